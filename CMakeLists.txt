@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.24)
+project(Shrike VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(SHRIKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SHRIKE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- The stack: Debian bookworm packages (see scripts/setup) ----------------------------------
+find_package(MPI REQUIRED COMPONENTS C CXX)
+# Zoltan2's config includes every Trilinos package's config: needs trilinos-all-dev + scotch.
+find_package(Trilinos REQUIRED COMPONENTS Zoltan2Core Kokkos Teuchos)
+find_package(GTest REQUIRED)
+find_library(EXODUS_LIB NAMES exoIIv2c exodus REQUIRED)
+find_path(EXODUS_INC exodusII.h REQUIRED)
+find_library(NETCDF_LIB netcdf REQUIRED)
+find_path(NETCDF_INC netcdf.h REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+add_library(shrike_stack INTERFACE)
+# Trilinos headers are third-party: include them as system headers to keep our warnings ours.
+target_include_directories(shrike_stack SYSTEM INTERFACE ${Trilinos_INCLUDE_DIRS}
+                           ${Trilinos_TPL_INCLUDE_DIRS} ${EXODUS_INC} ${NETCDF_INC})
+# Trilinos_LIBRARIES, not Trilinos_TPL_LIBRARIES (the latter names libraries Debian lacks).
+target_link_libraries(shrike_stack INTERFACE ${Trilinos_LIBRARIES} ${EXODUS_LIB} ${NETCDF_LIB}
+                      MPI::MPI_CXX)
+
+set(SHRIKE_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+
+# One library target per part. Components register themselves from static initialisers, so the
+# apps link the module libraries whole (see shrike_all below).
+function(shrike_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${SHRIKE_WARNINGS})
+endfunction()
+
+# Our libraries always link to each other whole (one feature for every reference to them).
+function(shrike_link target)
+  foreach(dep ${ARGN})
+    target_link_libraries(${target} PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,${dep}>")
+  endforeach()
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(modules/materials)
+add_subdirectory(modules/sph)
+add_subdirectory(modules/fem)
+add_subdirectory(modules/contact)
+
+# Everything a program needs: core and every module, archives linked whole so that each
+# component's self-registration is kept by the linker.
+add_library(shrike_all INTERFACE)
+foreach(lib shrike_core shrike_materials shrike_sph shrike_fem shrike_contact)
+  target_link_libraries(shrike_all INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${lib}>")
+endforeach()
+target_link_libraries(shrike_all INTERFACE shrike_stack)
+
+add_subdirectory(apps)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(docs)

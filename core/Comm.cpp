@@ -1,0 +1,109 @@
+#include "core/Comm.hpp"
+
+#include <mpi.h>
+
+#include <Kokkos_Core.hpp>
+
+#include <cstdlib>
+
+namespace shrike {
+
+Comm::Comm() {
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+Comm& Comm::world() {
+  static Comm c;
+  return c;
+}
+
+double Comm::minAll(double v) const {
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+  return v;
+}
+double Comm::maxAll(double v) const {
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return v;
+}
+double Comm::sumAll(double v) const {
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return v;
+}
+long long Comm::sumAll(long long v) const {
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+  return v;
+}
+long long Comm::maxAll(long long v) const {
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD);
+  return v;
+}
+void Comm::sumAll(std::vector<double>& v) const {
+  if (!v.empty())
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), int(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+}
+bool Comm::anyAll(bool v) const {
+  int i = v ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &i, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return i != 0;
+}
+void Comm::barrier() const { MPI_Barrier(MPI_COMM_WORLD); }
+
+std::string Comm::broadcast(const std::string& s, int root) const {
+  long long n = (long long)s.size();
+  MPI_Bcast(&n, 1, MPI_LONG_LONG, root, MPI_COMM_WORLD);
+  std::string out = rank_ == root ? s : std::string(size_t(n), '\0');
+  if (n > 0) MPI_Bcast(out.data(), int(n), MPI_CHAR, root, MPI_COMM_WORLD);
+  return out;
+}
+
+namespace {
+template <class T>
+std::vector<T> gatherImpl(const std::vector<T>& v, int root, MPI_Datatype type, int rank,
+                          int size) {
+  int n = int(v.size());
+  std::vector<int> counts(size), displs(size);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, root, MPI_COMM_WORLD);
+  std::vector<T> out;
+  if (rank == root) {
+    int total = 0;
+    for (int r = 0; r < size; ++r) displs[r] = total, total += counts[r];
+    out.resize(size_t(total));
+  }
+  MPI_Gatherv(v.data(), n, type, out.data(), counts.data(), displs.data(), type, root,
+              MPI_COMM_WORLD);
+  return out;
+}
+}  // namespace
+
+std::vector<double> Comm::gather(const std::vector<double>& v, int root) const {
+  return gatherImpl(v, root, MPI_DOUBLE, rank_, size_);
+}
+std::vector<long long> Comm::gather(const std::vector<long long>& v, int root) const {
+  return gatherImpl(v, root, MPI_LONG_LONG, rank_, size_);
+}
+std::vector<int> Comm::gather(const std::vector<int>& v, int root) const {
+  return gatherImpl(v, root, MPI_INT, rank_, size_);
+}
+
+void* Comm::raw() const {
+  static MPI_Comm c = MPI_COMM_WORLD;
+  return &c;
+}
+
+void abortAll(int code) {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::abort();
+}
+
+Session::Session(int& argc, char**& argv) {
+  MPI_Init(&argc, &argv);
+  Kokkos::initialize(argc, argv);
+}
+
+Session::~Session() {
+  Kokkos::finalize();
+  MPI_Finalize();
+}
+
+}  // namespace shrike

@@ -1,0 +1,53 @@
+// The only place where Shrike talks to MPI. Physics code sees Comm through the reductions the
+// time loop does on its behalf and through the plan objects of core/ (halo, migration).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace shrike {
+
+class Comm {
+ public:
+  static Comm& world();
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool root() const { return rank_ == 0; }
+
+  double minAll(double v) const;
+  double maxAll(double v) const;
+  double sumAll(double v) const;
+  long long sumAll(long long v) const;
+  long long maxAll(long long v) const;
+  void sumAll(std::vector<double>& v) const;  // in place, element-wise
+  bool anyAll(bool v) const;
+  void barrier() const;
+
+  // Root's string on every rank.
+  std::string broadcast(const std::string& s, int root = 0) const;
+  // Every rank's items concatenated in rank order on root (empty elsewhere).
+  std::vector<double> gather(const std::vector<double>& v, int root = 0) const;
+  std::vector<long long> gather(const std::vector<long long>& v, int root = 0) const;
+  std::vector<int> gather(const std::vector<int>& v, int root = 0) const;
+
+  void* raw() const;  // the MPI_Comm, for core/ code that hands it to Trilinos
+
+ private:
+  Comm();
+  int rank_ = 0, size_ = 1;
+};
+
+// Ends every rank (an error found on one rank only).
+[[noreturn]] void abortAll(int code);
+
+// MPI and Kokkos for the lifetime of a program.
+class Session {
+ public:
+  Session(int& argc, char**& argv);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+};
+
+}  // namespace shrike

@@ -1,0 +1,63 @@
+// What the scheduler runs. A component joins named phases of the step (theory.md §8) and may
+// bound the time step and add to the global sums. Components do not call MPI: the scheduler
+// refreshes halos and reduces across ranks between phases.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/Model.hpp"
+
+namespace shrike {
+
+// The phases of one step, in the order the scheduler runs them.
+enum class Phase {
+  Neighbours,   // neighbour lists (LPOCA grid), contact search
+  Rates,        // density rate, velocity gradient (theory.md eqs. 12, 15, 16)
+  Materials,    // stress and state update (Jaumann rate, EOS, return mapping)
+  Forces,       // internal forces and energy rate (eqs. 13, 14), FE internal forces
+  Contact,      // penalty contact forces
+  Constraints,  // boundary conditions on the new velocities
+  Update,       // fields advanced with their rates after the positions (e, h)
+};
+const char* phaseName(Phase p);
+constexpr int kNumPhases = 7;
+
+class Component {
+ public:
+  virtual ~Component() = default;
+  virtual std::string name() const = 0;
+  virtual std::vector<Phase> phases() const = 0;
+  virtual void run(Phase phase, Model& model) = 0;
+  // The largest stable step this component allows at the current state.
+  virtual double stableTimeStep(const Model&) const {
+    return std::numeric_limits<double>::infinity();
+  }
+  // True when this component's neighbour data no longer cover the particles' motion (the
+  // Verlet skin is used up): the scheduler then migrates, re-sorts and rebuilds on all ranks.
+  virtual bool needsRebuild(const Model&) const { return false; }
+  // The distance within which this component's items interact (halo width, sort cell size).
+  virtual double interactionRange(const Model&) const { return 0; }
+  // Adds this rank's share of energies and other history quantities.
+  virtual void addSums(const Model&, GlobalSums&) const {}
+};
+
+// A part: builds items (particles, elements) of a mesh block into the model, and adds the
+// solvers it needs to the scheduler. Registered under the part's Type ("SPH", ...).
+class Part {
+ public:
+  static constexpr const char* kKind = "Part";
+  virtual ~Part() = default;
+  virtual void build(Model& model) = 0;
+};
+
+// A boundary condition, initial condition or other component selected by Type in the input.
+class BoundaryCondition : public Component {
+ public:
+  static constexpr const char* kKind = "Boundary Condition";
+  // Called once the parts are built (sets resolved, initial values applied).
+  virtual void setup(Model&) {}
+};
+
+}  // namespace shrike

@@ -1,0 +1,73 @@
+// The model: everything one run holds. Physics modules reach their own data through typed
+// services (`model.service<MaterialLibrary>()`), so core/ knows the data layout it moves
+// (particles, nodes) without knowing the physics that uses it.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <typeindex>
+#include <vector>
+
+#include "core/MeshData.hpp"
+#include "core/Parameters.hpp"
+#include "core/Particles.hpp"
+
+namespace shrike {
+
+class Scheduler;
+
+// Quantities summed over all ranks for the time history (theory.md §7).
+struct GlobalSums {
+  double kinetic = 0, internal = 0, hourglass = 0, contact = 0, external = 0;
+  std::array<double, 3> momentum{0, 0, 0};
+  double mass = 0;
+  long long particles = 0;
+  // Extra named columns (wall forces, rigid-body resultants, ...), in registration order.
+  std::vector<std::pair<std::string, double>> extra;
+  double total() const { return kinetic + internal + hourglass + contact - external; }
+};
+
+struct TimeState {
+  double time = 0;
+  double dt = 0;      // dt^{n+1/2}: the step being taken
+  double dtPrev = 0;  // dt^{n-1/2}: the previous step (0 before the first)
+  long long step = 0;
+};
+
+struct Model {
+  Params input;  // the validated input
+  std::string inputFile;
+  MeshData mesh;  // as read (on every rank; the decomposition picks what each rank owns)
+  ParticleSet particles;
+  std::vector<std::string> partNames;  // part id -> part name
+  std::vector<std::string> particleSets;  // particle set bit -> name (from node sets)
+  TimeState t;
+  Scheduler* scheduler = nullptr;
+  // Set by the scheduler for the phases of a step in which particles were migrated and
+  // re-sorted, so that neighbour lists must be rebuilt.
+  bool rebuild = true;
+
+  // The service of type T, created by `make` on first use.
+  template <class T>
+  T& service(const std::function<std::shared_ptr<T>()>& make) {
+    auto& slot = services_[std::type_index(typeid(T))];
+    if (!slot) slot = make();
+    return *static_cast<T*>(slot.get());
+  }
+  template <class T>
+  T* findService() const {
+    auto it = services_.find(std::type_index(typeid(T)));
+    return it == services_.end() ? nullptr : static_cast<T*>(it->second.get());
+  }
+
+  int partId(const std::string& name);  // adds the part when new
+  int particleSetBit(const std::string& name) const;  // -1 when absent
+
+ private:
+  std::map<std::type_index, std::shared_ptr<void>> services_;
+};
+
+}  // namespace shrike

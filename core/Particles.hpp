@@ -1,0 +1,61 @@
+// Particle data: one structure of arrays in Kokkos views, owned particles first [0, numOwned),
+// ghosts after [numOwned, numOwned + numGhost). After the neighbour search's sort, the owned
+// particles of one grid cell are a contiguous range.
+#pragma once
+
+#include <cstdint>
+
+#include "core/Views.hpp"
+
+namespace shrike {
+
+// Particle status: active particles interact; eroded (failed) ones stay in the output.
+enum ParticleStatus : int { kActive = 0, kEroded = 1 };
+
+struct ParticleSet {
+  int numOwned = 0;
+  int numGhost = 0;
+  int size() const { return numOwned + numGhost; }
+
+  // Kinematics (central difference: v is the half-step velocity v^{n-1/2}).
+  Vec3View x, v, a;
+  Vec3View vs;  // velocity at the integer time t^n, extrapolated from v^{n-1/2} and v^{n+1/2}
+  Vec3View x0;  // reference position, for the DISPL output
+  // State.
+  ScalarView m;    // mass (constant)
+  ScalarView rho;  // density
+  ScalarView e;    // specific internal energy
+  ScalarView h;    // smoothing length
+  ScalarView h0;   // initial smoothing length (HMIN/HMAX bounds are relative to it)
+  ScalarView p;    // pressure
+  ScalarView c;    // sound speed
+  ScalarView epsp;          // equivalent plastic strain
+  SymTensorView S;          // deviatoric stress (Voigt xx yy zz xy yz zx)
+  // Rates (theory.md eqs. 12-16).
+  ScalarView drho, de;
+  SymTensorView D;  // strain rate
+  Vec3View W;       // spin (the three independent components of R: yz, zx, xy)
+  // Identity and bookkeeping.
+  GidView gid;
+  IntView material, part, status, neighbours;
+  Kokkos::View<std::uint32_t*, Layout, MemSpace> sets;  // bit k: member of particle set k
+
+  // Calls f(view) for every per-particle view: one list, so that resizing, permuting and
+  // packing for migration can never forget a field.
+  template <class F>
+  void forEachField(F&& f) {
+    f(x), f(v), f(a), f(vs), f(x0), f(m), f(rho), f(e), f(h), f(h0), f(p), f(c), f(epsp), f(S);
+    f(drho), f(de), f(D), f(W), f(gid), f(material), f(part), f(status), f(neighbours), f(sets);
+  }
+
+  // Resizes every view to hold `n` items, keeping the first min(n, old) items.
+  void resize(int n);
+  int capacity() const { return int(m.extent(0)); }
+  // Appends `n` owned particles (zero-initialised, status active); returns the first index.
+  // Only valid while there are no ghosts.
+  int appendOwned(int n);
+  // Reorders the owned particles: new position i holds old particle perm(i).
+  void permuteOwned(const IntView& perm);
+};
+
+}  // namespace shrike

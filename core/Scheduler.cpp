@@ -1,0 +1,192 @@
+#include "core/Scheduler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/CellGrid.hpp"
+#include "core/Comm.hpp"
+#include "core/Error.hpp"
+
+namespace shrike {
+
+const char* phaseName(Phase p) {
+  switch (p) {
+    case Phase::Neighbours: return "neighbours";
+    case Phase::Rates: return "rates";
+    case Phase::Materials: return "materials";
+    case Phase::Forces: return "forces";
+    case Phase::Contact: return "contact";
+    case Phase::Constraints: return "constraints";
+    case Phase::Update: return "update";
+  }
+  return "?";
+}
+
+Scheduler::Scheduler() {
+  for (int p = 0; p < kNumPhases; ++p) timer(phaseName(Phase(p)));
+  timer("halo");
+  timer("integrate");
+  timer("migrate");
+}
+
+Timer& Scheduler::timer(const std::string& name) {
+  for (auto& t : timers_)
+    if (t.name == name) return t;
+  timers_.push_back({name, 0, 0});
+  return timers_.back();
+}
+
+void Scheduler::add(std::shared_ptr<Component> c) {
+  for (Phase p : c->phases()) byPhase_[int(p)].push_back(c.get());
+  components_.push_back(std::move(c));
+}
+
+void Scheduler::setTimeStepLimits(double maxStep, double minStep, double scale) {
+  maxStep_ = maxStep, minStep_ = minStep, scale_ = scale;
+}
+
+void Scheduler::runPhase(Phase p, Model& model) {
+  ScopedTimer t(timers_[int(p)]);
+  for (Component* c : byPhase_[int(p)]) c->run(p, model);
+}
+
+void Scheduler::refresh(FieldGroup g, Model& model) {
+  if (!exchange_) return;
+  ScopedTimer t(timer("halo"));
+  exchange_->refresh(g, model);
+}
+
+// theory.md §6: migrate, sort the owned particles by cell code (the LPOCA order), rebuild the
+// halo. Done on every rank at once, when any component's skin is used up.
+void Scheduler::rebuild(Model& model) {
+  ScopedTimer t(timer("migrate"));
+  double range = 0;
+  for (const auto& c : components_) range = std::max(range, c->interactionRange(model));
+  range = Comm::world().maxAll(range);
+  if (exchange_) exchange_->migrate(model);
+  auto& P = model.particles;
+  P.numGhost = 0;
+  if (P.numOwned > 1 && range > 0) {
+    const CellBins bins = binItems(P.x, P.numOwned, range);
+    P.permuteOwned(bins.items);
+  }
+  if (exchange_) exchange_->buildHalo(model, range);
+  model.rebuild = true;
+}
+
+double Scheduler::stableTimeStep(const Model& model) {
+  double dt = maxStep_;
+  for (const auto& c : components_) dt = std::min(dt, c->stableTimeStep(model));
+  dt = Comm::world().minAll(dt * scale_);
+  if (!(dt >= minStep_) || !std::isfinite(dt)) {
+    std::ostringstream s;
+    s << "time step collapsed to " << dt << " (floor 'Min Time Step' = " << minStep_
+      << ") at step " << model.t.step << ", time " << model.t.time;
+    throw RunError(s.str());
+  }
+  return dt;
+}
+
+// theory.md §8, phases 1-6: the state at x^n, v^{n-1/2} gives a^n.
+void Scheduler::computeForces(Model& model) {
+  bool stale = model.t.step == 0 && model.t.dtPrev == 0;
+  for (const auto& c : components_) stale = stale || c->needsRebuild(model);
+  model.rebuild = false;
+  if (Comm::world().anyAll(stale))
+    rebuild(model);
+  else
+    refresh(FieldGroup::Kinematics, model);
+  runPhase(Phase::Neighbours, model);
+  runPhase(Phase::Rates, model);
+  refresh(FieldGroup::State, model);
+  runPhase(Phase::Materials, model);
+  refresh(FieldGroup::Stress, model);
+  runPhase(Phase::Forces, model);
+  runPhase(Phase::Contact, model);
+}
+
+void Scheduler::initialise(Model& model) {
+  model.t.dtPrev = 0;
+  Kokkos::deep_copy(model.particles.vs, model.particles.v);
+  computeForces(model);
+  model.t.dt = stableTimeStep(model);
+}
+
+void Scheduler::step(Model& model) {
+  // Central difference (theory.md eq. 20): v^{n+1/2} = v^{n-1/2} + dt^n a^n with
+  // dt^n = (dt^{n-1/2} + dt^{n+1/2}) / 2, then x^{n+1} = x^n + dt^{n+1/2} v^{n+1/2}.
+  const double dt = model.t.dt;
+  integrateVelocities(model, 0.5 * (model.t.dtPrev + dt));
+  runPhase(Phase::Constraints, model);
+  integratePositions(model, dt);
+  runPhase(Phase::Update, model);
+  model.t.time += dt;
+  model.t.step += 1;
+  model.t.dtPrev = dt;
+  computeForces(model);
+  model.t.dt = stableTimeStep(model);
+}
+
+void Scheduler::integrateVelocities(Model& model, double dtMid) {
+  ScopedTimer t(timer("integrate"));
+  auto& P = model.particles;
+  auto v = P.v;
+  auto vs = P.vs;
+  auto a = P.a;
+  auto status = P.status;
+  Kokkos::parallel_for(
+      "shrike::integrate_velocities", RangePolicy(0, P.numOwned), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < 3; ++d) vs(i, d) = v(i, d);  // v^{n-1/2}, kept for the extrapolation
+        if (status(i) != kActive) return;
+        for (int d = 0; d < 3; ++d) v(i, d) += dtMid * a(i, d);
+      });
+}
+
+void Scheduler::integratePositions(Model& model, double dt) {
+  ScopedTimer t(timer("integrate"));
+  auto& P = model.particles;
+  auto x = P.x;
+  auto v = P.v;
+  auto vs = P.vs;
+  // v^{n+1} = v^{n+1/2} + (dt/2) (v^{n+1/2} - v^{n-1/2}) / dt^n: linear in the constrained
+  // half-step velocities, so it honours boundary conditions and conserves momentum.
+  const double dtMid = 0.5 * (model.t.dtPrev + dt);
+  const double f = dtMid > 0 ? 0.5 * dt / dtMid : 0;
+  Kokkos::parallel_for(
+      "shrike::integrate_positions", RangePolicy(0, P.numOwned), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < 3; ++d) {
+          vs(i, d) = v(i, d) + f * (v(i, d) - vs(i, d));
+          x(i, d) += dt * v(i, d);
+        }
+      });
+}
+
+GlobalSums Scheduler::localSums(const Model& model) const {
+  GlobalSums s;
+  const auto& P = model.particles;
+  auto m = P.m;
+  auto v = P.vs;
+  auto e = P.e;
+  // Kinetic energy and momentum at t^n from the integer-time velocity (theory.md §8): the
+  // half-step velocity alone would lag the internal energy by half a step.
+  double ke = 0, ie = 0, mass = 0, px = 0, py = 0, pz = 0;
+  Kokkos::parallel_reduce(
+      "shrike::particle_sums", RangePolicy(0, P.numOwned),
+      KOKKOS_LAMBDA(int i, double& k, double& u, double& mm, double& x, double& y, double& z) {
+        k += 0.5 * m(i) * (v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2));
+        u += m(i) * e(i);
+        mm += m(i);
+        x += m(i) * v(i, 0);
+        y += m(i) * v(i, 1);
+        z += m(i) * v(i, 2);
+      },
+      ke, ie, mass, px, py, pz);
+  s.kinetic = ke, s.internal = ie, s.mass = mass;
+  s.momentum = {px, py, pz};
+  s.particles = P.numOwned;
+  for (const auto& c : components_) c->addSums(model, s);
+  return s;
+}
+
+}  // namespace shrike

@@ -1,0 +1,102 @@
+// The scheduler: one explicit step as a fixed, visible sequence of phases (theory.md §8), one
+// central-difference integrator for every kinematic item, per-phase timers.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <typeindex>
+#include <vector>
+
+#include "core/Component.hpp"
+
+namespace shrike {
+
+// Groups of fields that move together when ghosts are refreshed (theory.md §6).
+enum class FieldGroup { Kinematics, State, Stress };
+
+// What the scheduler calls to communicate: core/comm implements it; physics never sees it.
+class ParticleExchange {
+ public:
+  virtual ~ParticleExchange() = default;
+  // Owned particles that left their rank's region move to its owner (ghosts are dropped).
+  virtual void migrate(Model& model) = 0;
+  // Builds the ghost set for interaction range `range` and fills the ghosts' fields.
+  virtual void buildHalo(Model& model, double range) = 0;
+  // Ghosts get the fields of `group` from their owners.
+  virtual void refresh(FieldGroup group, Model& model) = 0;
+};
+
+struct Timer {
+  std::string name;
+  double seconds = 0;
+  long long calls = 0;
+};
+
+class Scheduler {
+ public:
+  Scheduler();
+
+  void add(std::shared_ptr<Component> c);
+  // The one component of type T, created by `make` on first call (an SPH solver for all parts).
+  template <class T>
+  T& ensure(const std::function<std::shared_ptr<T>()>& make) {
+    for (auto& [type, c] : unique_)
+      if (type == std::type_index(typeid(T))) return *static_cast<T*>(c.get());
+    auto c = make();
+    unique_.emplace_back(std::type_index(typeid(T)), c);
+    add(c);
+    return *c;
+  }
+  const std::vector<std::shared_ptr<Component>>& components() const { return components_; }
+  void setExchange(std::shared_ptr<ParticleExchange> x) { exchange_ = std::move(x); }
+  ParticleExchange* exchange() const { return exchange_.get(); }
+
+  // Time step limits (theory.md eq. 19): dt = min(components' steps, Max Time Step).
+  void setTimeStepLimits(double maxStep, double minStep, double scale);
+
+  // The state at t = 0: halos, neighbours, rates and forces, so that the first step and the
+  // first output see consistent fields.
+  void initialise(Model& model);
+  // One step n -> n+1.
+  void step(Model& model);
+
+  // This rank's sums plus every component's; the caller reduces over ranks.
+  GlobalSums localSums(const Model& model) const;
+  const std::vector<Timer>& timers() const { return timers_; }
+  double stableTimeStep(const Model& model);  // global, over all ranks
+
+ private:
+  void runPhase(Phase p, Model& model);
+  void refresh(FieldGroup g, Model& model);
+  void rebuild(Model& model);
+  void integrateVelocities(Model& model, double dtMid);
+  void integratePositions(Model& model, double dt);
+  void computeForces(Model& model);
+  Timer& timer(const std::string& name);
+
+  std::vector<std::shared_ptr<Component>> components_;
+  std::vector<std::pair<std::type_index, std::shared_ptr<Component>>> unique_;
+  std::array<std::vector<Component*>, kNumPhases> byPhase_;
+  std::shared_ptr<ParticleExchange> exchange_;
+  std::vector<Timer> timers_;
+  double maxStep_ = 1e30, minStep_ = 0, scale_ = 1;
+};
+
+// Wall-clock scope timer.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(Timer& t) : t_(t), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() {
+    t_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    t_.calls++;
+  }
+
+ private:
+  Timer& t_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace shrike

@@ -1,0 +1,279 @@
+#include "core/Simulation.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "core/Comm.hpp"
+#include "core/Error.hpp"
+#include "core/Progress.hpp"
+#include "core/Registry.hpp"
+#include "core/io/Exodus.hpp"
+#include "core/io/Results.hpp"
+#include "core/io/TimeHistory.hpp"
+
+namespace shrike {
+
+namespace {
+constexpr const char* kSectionKind = "Section";
+
+Spec meshSpec() {
+  Spec s("The Exodus II mesh the parts refer to by block name.");
+  s.string("File", "",
+           "Exodus II mesh file (relative paths are relative to the input file); empty when "
+           "every part generates its own items");
+  return s;
+}
+
+Spec timeSpec() {
+  Spec s("Time integration: one central-difference integrator for all items.");
+  s.realRequired("End Time", "ms", "simulated time at which the run ends").positive();
+  s.real("Max Time Step", 1e30, "ms", "upper bound on the time step").positive();
+  s.real("Min Time Step", 1e-12, "ms",
+         "the run stops with an error when the stable step falls below this")
+      .nonNegative();
+  s.real("Time Step Scale", 1.0, "",
+         "factor on the smallest component step (each component applies its own CFL number)")
+      .min(0, true)
+      .max(1);
+  s.integer("Max Steps", -1, "stop after this many steps (-1: no limit)").min(-1);
+  return s;
+}
+
+Spec outputSpec() {
+  Spec s("Results for ParaView (Exodus II), the time history (CSV) and the progress line.");
+  s.string("Directory", "out", "directory for every output file (created when missing)");
+  s.string("Prefix", "", "base name of the output files; empty: the input file's name");
+  s.real("Interval", 0, "ms", "time between result frames; 0: 20 frames over the run")
+      .nonNegative();
+  s.real("History Interval", 0, "ms", "time between time-history rows; 0: every step")
+      .nonNegative();
+  s.real("Progress Interval", 10, "s", "wall-clock time between progress lines").positive();
+  return s;
+}
+}  // namespace
+
+bool registerSection(const std::string& name, const std::string& doc,
+                     std::function<Spec()> spec) {
+  Registry::instance().add({kSectionKind, name, doc, std::move(spec)});
+  return true;
+}
+
+Spec inputSpec() {
+  Spec s("A Shrike run.");
+  s.string("Title", "", "a title for the run, written to the outputs");
+  s.sublist("Mesh", meshSpec());
+  s.instances("Materials", "Material", "named materials, each selected by its Type");
+  s.instances("Parts", "Part", "named parts: a mesh block or generated items, with a material");
+  s.instances("Boundary Conditions", "Boundary Condition",
+              "named boundary conditions, each selected by its Type");
+  s.sublist("Time", timeSpec(), true);
+  s.sublist("Output", outputSpec());
+  for (const auto& name : Registry::instance().names(kSectionKind))
+    s.sublist(name, Registry::instance().find(kSectionKind, name)->spec());
+  return s;
+}
+
+Params readInput(const std::string& file) {
+  const Comm& comm = Comm::world();
+  std::string text, error;
+  if (comm.root()) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+      error = file + ": cannot open the input file";
+    else if (std::filesystem::is_directory(file))
+      error = file + ": is a directory, not an input file";
+    else {
+      std::ostringstream s;
+      s << in.rdbuf();
+      text = s.str();
+    }
+  }
+  error = comm.broadcast(error);
+  if (!error.empty()) throw InputError(error);
+  text = comm.broadcast(text);
+  return validate(parseXml(text, file), inputSpec(), file);
+}
+
+struct Simulation::Outputs {
+  std::unique_ptr<Results> results;
+  std::unique_ptr<TimeHistory> history;
+  std::unique_ptr<Progress> progress;
+  std::vector<std::string> globalNames;
+  double interval = 0, historyInterval = 0, nextFrame = 0, nextHistory = 0;
+  long long lastFrameStep = -1, lastHistoryStep = -1;
+};
+
+Simulation::Simulation(const std::string& inputFile, RunOptions options)
+    : options_(std::move(options)) {
+  model_.inputFile = inputFile;
+  model_.input = readInput(inputFile);
+  model_.scheduler = &scheduler_;
+  const Params out = model_.input.sublist("Output");
+  prefix_ = out.string("Prefix");
+  if (prefix_.empty()) prefix_ = std::filesystem::path(inputFile).stem().string();
+}
+
+Simulation::~Simulation() = default;
+
+std::string Simulation::resultsFile() const {
+  const std::string dir = options_.outputDirectory.empty()
+                              ? model_.input.sublist("Output").string("Directory")
+                              : options_.outputDirectory;
+  return (std::filesystem::path(dir) / (prefix_ + ".e")).string();
+}
+std::string Simulation::historyFile() const {
+  return (std::filesystem::path(resultsFile()).parent_path() / (prefix_ + ".csv")).string();
+}
+
+void Simulation::setup() {
+  const Comm& comm = Comm::world();
+  const Params& in = model_.input;
+
+  // Mesh: every rank reads it (the decomposition then chooses what each rank owns).
+  std::string meshFile = in.sublist("Mesh").string("File");
+  if (!meshFile.empty()) {
+    std::filesystem::path p(meshFile);
+    if (p.is_relative()) p = std::filesystem::path(model_.inputFile).parent_path() / p;
+    std::string error;
+    try {
+      model_.mesh = readExodus(p.string());
+    } catch (const InputError& e) {
+      error = std::string(e.what()) + " (from " + in.file() + ": Shrike/Mesh/File)";
+    }
+    if (comm.anyAll(!error.empty())) throw InputError(error.empty() ? "mesh unreadable" : error);
+  }
+
+  const Params parts = in.sublist("Parts");
+  if (parts.sublistNames().empty())
+    in.fail("the input defines no parts: add a 'Parts' list with at least one part");
+  for (const auto& name : parts.sublistNames()) Factory<Part>::create(parts.sublist(name))->build(model_);
+
+  const Params bcs = in.sublist("Boundary Conditions");
+  for (const auto& name : bcs.sublistNames()) {
+    std::shared_ptr<BoundaryCondition> bc = Factory<BoundaryCondition>::create(bcs.sublist(name));
+    bc->setup(model_);
+    scheduler_.add(bc);
+  }
+
+  const Params time = in.sublist("Time");
+  scheduler_.setTimeStepLimits(time.real("Max Time Step"), time.real("Min Time Step"),
+                               time.real("Time Step Scale"));
+  if (options_.checkOnly) return;
+
+  // Outputs: the directory must be writable before the run starts, not at its end.
+  out_ = std::make_unique<Outputs>();
+  const std::string results = resultsFile();
+  const auto dir = std::filesystem::path(results).parent_path();
+  std::string error;
+  if (comm.root()) {
+    std::error_code ec;
+    if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+    if (ec) error = "cannot create the output directory '" + dir.string() + "': " + ec.message();
+    else {
+      std::ofstream resolved(dir / (prefix_ + ".resolved.xml"));
+      resolved << toXml(in);
+      if (!resolved) error = "cannot write to the output directory '" + dir.string() + "'";
+    }
+  }
+  error = comm.broadcast(error);
+  if (!error.empty()) throw InputError(in.file() + ": Shrike/Output/Directory: " + error);
+
+  scheduler_.initialise(model_);
+  const GlobalSums s = sums();
+  for (const auto& c : TimeHistory::baseColumns())
+    if (c != "time" && c != "dt" && c != "step") out_->globalNames.push_back(c);
+  std::vector<std::string> extra;
+  for (const auto& [n, v] : s.extra) extra.push_back(n), out_->globalNames.push_back(n);
+  out_->results = std::make_unique<Results>(results, model_, out_->globalNames);
+  if (comm.root()) out_->history = std::make_unique<TimeHistory>(historyFile(), extra, false);
+  const Params o = in.sublist("Output");
+  const double end = time.real("End Time");
+  out_->interval = o.real("Interval") > 0 ? o.real("Interval") : end / 20;
+  out_->historyInterval = o.real("History Interval");
+  out_->progress = std::make_unique<Progress>(end, o.real("Progress Interval"));
+  output(true);
+}
+
+GlobalSums Simulation::sums() const {
+  const Comm& comm = Comm::world();
+  GlobalSums s = scheduler_.localSums(model_);
+  std::vector<double> v = {s.kinetic,     s.internal,    s.hourglass,   s.contact,
+                           s.external,    s.momentum[0], s.momentum[1], s.momentum[2],
+                           s.mass};
+  for (const auto& [n, x] : s.extra) v.push_back(x);
+  comm.sumAll(v);
+  s.kinetic = v[0], s.internal = v[1], s.hourglass = v[2], s.contact = v[3], s.external = v[4];
+  s.momentum = {v[5], v[6], v[7]};
+  s.mass = v[8];
+  for (size_t k = 0; k < s.extra.size(); ++k) s.extra[k].second = v[9 + k];
+  s.particles = comm.sumAll(s.particles);
+  return s;
+}
+
+void Simulation::output(bool force) {
+  // `force` writes whatever was not yet written at this step (the first and the last state).
+  const double t = model_.t.time;
+  const long long step = model_.t.step;
+  const double eps = 1e-9 * out_->interval;
+  const bool history =
+      step != out_->lastHistoryStep && (force || out_->historyInterval == 0 || t + eps >= out_->nextHistory);
+  const bool frame = step != out_->lastFrameStep && (force || t + eps >= out_->nextFrame);
+  if (!history && !frame) return;
+  const GlobalSums s = sums();
+  if (history) {
+    if (out_->history) out_->history->write(model_.t, s);
+    out_->lastHistoryStep = step;
+    if (out_->historyInterval > 0)
+      while (out_->nextHistory <= t + eps) out_->nextHistory += out_->historyInterval;
+  }
+  if (frame) {
+    std::vector<double> g = {s.kinetic,     s.internal,    s.hourglass,   s.contact,
+                             s.total(),     s.momentum[0], s.momentum[1], s.momentum[2],
+                             s.mass,        double(s.particles)};
+    for (const auto& [n, v] : s.extra) g.push_back(v);
+    out_->results->write(model_, g);
+    out_->lastFrameStep = step;
+    while (out_->nextFrame <= t + eps) out_->nextFrame += out_->interval;
+  }
+}
+
+long long Simulation::run() {
+  const Comm& comm = Comm::world();
+  const Params time = model_.input.sublist("Time");
+  const double end = time.real("End Time");
+  const int maxSteps = time.integer("Max Steps");
+  long long steps = 0;
+  const long long items = comm.sumAll((long long)model_.particles.numOwned);
+  auto say = [&](const std::string& line) {
+    if (comm.root() && !options_.quiet && !line.empty()) std::cout << line << std::endl;
+  };
+  say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items, true));
+  while (model_.t.time < end * (1 - 1e-12) && (maxSteps < 0 || steps < maxSteps)) {
+    // Land exactly on the end time rather than overshooting it.
+    if (model_.t.time + model_.t.dt > end) model_.t.dt = end - model_.t.time;
+    scheduler_.step(model_);
+    ++steps;
+    output(false);
+    say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items));
+  }
+  output(true);
+  say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items, true));
+  if (comm.root() && !options_.quiet) {
+    std::cout << "\nphase timers (rank 0):\n";
+    double total = 0;
+    for (const auto& t : scheduler_.timers()) total += t.seconds;
+    for (const auto& t : scheduler_.timers())
+      if (t.calls > 0)
+        std::printf("  %-12s %10.3f s  %5.1f %%  (%lld calls)\n", t.name.c_str(), t.seconds,
+                    total > 0 ? 100 * t.seconds / total : 0.0, t.calls);
+    std::cout << "results: " << resultsFile() << "\nhistory: " << historyFile() << std::endl;
+  }
+  return steps;
+}
+
+}  // namespace shrike

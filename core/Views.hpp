@@ -1,0 +1,49 @@
+// The one place where Shrike chooses its Kokkos spaces and declares its view types.
+// Every kernel in the code runs in ExecSpace over views declared here, so that the same
+// source builds against a Serial, OpenMP or CUDA Kokkos (Debian's has only Serial).
+#pragma once
+
+#include <Kokkos_Core.hpp>
+
+namespace shrike {
+
+// Device math: Kokkos 3.x keeps it in Kokkos::Experimental, 4.x in Kokkos.
+namespace kmath {
+#if KOKKOS_VERSION >= 40000
+using Kokkos::fabs;
+using Kokkos::log;
+using Kokkos::pow;
+using Kokkos::sqrt;
+#else
+using Kokkos::Experimental::fabs;
+using Kokkos::Experimental::log;
+using Kokkos::Experimental::pow;
+using Kokkos::Experimental::sqrt;
+#endif
+}  // namespace kmath
+
+using ExecSpace = Kokkos::DefaultExecutionSpace;
+using MemSpace = ExecSpace::memory_space;
+using HostSpace = Kokkos::HostSpace;
+using Layout = Kokkos::LayoutLeft;  // structure of arrays: component-major for vectors
+
+using Real = double;
+using GlobalId = long long;  // global ids of particles, nodes and elements (Exodus uses 64-bit)
+
+// Per-item scalars and small vectors (owned items first, ghosts after).
+using ScalarView = Kokkos::View<Real*, Layout, MemSpace>;
+using IntView = Kokkos::View<int*, Layout, MemSpace>;
+using GidView = Kokkos::View<GlobalId*, Layout, MemSpace>;
+using Vec3View = Kokkos::View<Real* [3], Layout, MemSpace>;
+// Symmetric tensors in Voigt order xx, yy, zz, xy, yz, zx.
+using SymTensorView = Kokkos::View<Real* [6], Layout, MemSpace>;
+// Full 3x3 tensors, row-major in the last index: (i, 3*a+b).
+using TensorView = Kokkos::View<Real* [9], Layout, MemSpace>;
+using Int2DView = Kokkos::View<int**, Layout, MemSpace>;
+
+template <class V>
+using HostMirror = typename V::HostMirror;
+
+using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
+
+}  // namespace shrike

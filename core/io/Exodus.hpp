@@ -1,0 +1,62 @@
+// Exodus II mesh input and results output (Exodus 6.02 C API, classic netCDF files).
+// Everything Exodus-specific (1-based numbering, library handles, error codes) stays in
+// Exodus.cpp, so the rest of the code only sees MeshData and shrike errors.
+#pragma once
+
+#include "core/MeshData.hpp"
+
+#include <string>
+#include <vector>
+
+namespace shrike {
+
+// Reads a whole mesh: coordinates (z = 0 for 2D files), node and element id maps, element blocks
+// with names and attributes, node sets and side sets. Block types are matched case-insensitively:
+// HEX/HEX8/HEXAHEDRON -> Hex8, SHELL/SHELL4/QUAD/QUAD4 -> Shell4, SPHERE -> Sphere. Every problem
+// with the file (missing, not Exodus, truncated, inconsistent, unsupported element type) throws
+// InputError naming the file and the offending item; a bad file never crashes the reader.
+MeshData readExodus(const std::string& file);
+
+// Writes a mesh without results (the mesh generator's output). Throws RunError on any failure.
+void writeExodusMesh(const std::string& file, const MeshData& mesh);
+
+struct ExodusLayout {
+  std::vector<std::string> nodal;       // nodal variable names, e.g. DISPLX, DISPLY, DISPLZ, VELX ...
+  std::vector<std::string> element;     // element variable names (union over blocks)
+  std::vector<std::vector<int>> truth;  // [block][elemvar] 1 if that block has that variable;
+                                        // empty = all 1
+  std::vector<std::string> global;      // global variable names
+};
+
+// A results file: the mesh once, then one time step per writeStep. Created on construction
+// (clobbering an existing file); each step is flushed with ex_update so that a crash keeps every
+// completed step; closed in the destructor. Every failure throws RunError naming the file and the
+// operation. Values are in the mesh's node and element order.
+class ExodusWriter {
+ public:
+  ExodusWriter(const std::string& file, const MeshData& mesh, const ExodusLayout& layout);
+  ~ExodusWriter();
+  ExodusWriter(const ExodusWriter&) = delete;
+  ExodusWriter& operator=(const ExodusWriter&) = delete;
+
+  // nodal[var][node]; element[block][var][elem] (the vector of a variable whose truth is 0 may be
+  // empty, and element may be empty when the layout has no element variables); global[var].
+  // All sizes are checked before anything is written.
+  void writeStep(double time, const std::vector<std::vector<double>>& nodal,
+                 const std::vector<std::vector<std::vector<double>>>& element,
+                 const std::vector<double>& global);
+  int stepsWritten() const { return steps_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+  int handle_ = -1;  // Exodus file id
+  int steps_ = 0;
+  int numNodes_ = 0;
+  std::vector<int> blockIds_;
+  std::vector<int> blockElements_;
+  std::vector<std::vector<int>> truth_;  // resolved: [block][elemvar], 0 for empty blocks
+  size_t numNodal_ = 0, numElement_ = 0, numGlobal_ = 0;
+};
+
+}  // namespace shrike

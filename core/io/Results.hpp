@@ -1,0 +1,39 @@
+// The results series for ParaView: one Exodus file holding the FE blocks and one SPHERE block
+// per particle part, nodal DISPL/VEL, per-particle fields as element variables, and the global
+// sums. Data are gathered to rank 0 and ordered by global id, so the file does not depend on
+// the number of ranks.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/Model.hpp"
+
+namespace shrike {
+
+class ExodusWriter;
+
+class Results {
+ public:
+  // Collective. `globals` are the names of the global variables written at every step.
+  Results(const std::string& file, const Model& model, const std::vector<std::string>& globals);
+  ~Results();
+  // Collective: gathers and writes one time step.
+  void write(const Model& model, const std::vector<double>& globals);
+  const std::string& file() const { return file_; }
+  int stepsWritten() const;
+
+  static std::vector<std::string> particleFields();
+
+ private:
+  std::string file_;
+  std::unique_ptr<ExodusWriter> writer_;  // rank 0 only
+  long long numParticles_ = 0;
+  std::vector<int> blockOfPart_;             // part id -> output block index (-1: none)
+  std::vector<long long> blockFirstGid_;     // first global id of each output block
+  std::vector<int> blockSize_;
+  std::vector<double> x0_;                   // reference positions by gid-1 (rank 0)
+};
+
+}  // namespace shrike

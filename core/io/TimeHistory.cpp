@@ -1,0 +1,49 @@
+#include "core/io/TimeHistory.hpp"
+
+#include <cerrno>
+#include <cstring>
+
+#include "core/Error.hpp"
+
+namespace shrike {
+
+std::vector<std::string> TimeHistory::baseColumns() {
+  return {"time",          "dt",           "step",       "kinetic_energy",
+          "internal_energy", "hourglass_energy", "contact_energy", "total_energy",
+          "momentum_x",    "momentum_y",   "momentum_z", "mass",
+          "particles"};
+}
+
+TimeHistory::TimeHistory(const std::string& file, const std::vector<std::string>& extra,
+                         bool append)
+    : file_(file), numExtra_(extra.size()) {
+  f_ = std::fopen(file.c_str(), append ? "a" : "w");
+  if (!f_)
+    throw RunError("cannot open the time history '" + file + "' for writing: " +
+                   std::strerror(errno));
+  if (!append) {
+    std::string header;
+    for (const auto& c : baseColumns()) header += (header.empty() ? "" : ",") + c;
+    for (const auto& c : extra) header += "," + c;
+    std::fprintf(f_, "%s\n", header.c_str());
+    std::fflush(f_);
+  }
+}
+
+TimeHistory::~TimeHistory() {
+  if (f_) std::fclose(f_);
+}
+
+void TimeHistory::write(const TimeState& t, const GlobalSums& s) {
+  int n = std::fprintf(f_, "%.9e,%.9e,%lld,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e,%lld",
+                       t.time, t.dt, t.step, s.kinetic, s.internal, s.hourglass, s.contact,
+                       s.total(), s.momentum[0], s.momentum[1], s.momentum[2], s.mass,
+                       s.particles);
+  for (size_t k = 0; k < numExtra_; ++k)
+    n = std::fprintf(f_, ",%.12e", k < s.extra.size() ? s.extra[k].second : 0.0);
+  n = std::fprintf(f_, "\n");
+  if (n < 0 || std::fflush(f_) != 0)
+    throw RunError("writing the time history '" + file_ + "' failed: " + std::strerror(errno));
+}
+
+}  // namespace shrike

@@ -1,0 +1,4 @@
+shrike_library(shrike_contact
+  Module.cpp
+)
+shrike_link(shrike_contact shrike_core)

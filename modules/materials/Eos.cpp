@@ -1,0 +1,213 @@
+// The equations of state. Each is a small functor evaluated pointwise in one labelled kernel.
+#include "modules/materials/Eos.hpp"
+
+#include <cmath>
+
+namespace shrike {
+
+namespace {
+
+// Evaluates F(rho, e, p, c) at every active point of material `id`.
+template <class F>
+void forPoints(const char* label, const MaterialPoints& pts, int id, const F& f) {
+  auto mat = pts.material;
+  auto rho = pts.rho;
+  auto e = pts.e;
+  auto p = pts.p;
+  auto c = pts.c;
+  Kokkos::parallel_for(
+      label, RangePolicy(0, pts.count), KOKKOS_LAMBDA(int i) {
+        if (mat(i) != id) return;
+        f(rho(i), e(i), p(i), c(i));
+      });
+}
+
+// ---------------------------------------------------------------------- Mie-Gruneisen ---
+// theory.md eq. (21): the paper's form, compression and tension branches, mu = rho/rho0 - 1.
+struct MieGruneisenF {
+  double rho0, C, S1, S2, S3, g0, a;
+  KOKKOS_INLINE_FUNCTION double cold(double mu) const {
+    if (mu > 0) {
+      const double den = 1 - (S1 - 1) * mu - S2 * mu * mu / (mu + 1) -
+                         S3 * mu * mu * mu / ((mu + 1) * (mu + 1));
+      // The Hugoniot's denominator vanishes at extreme compression; keep it positive.
+      const double d = den > 0.05 ? den : 0.05;
+      return rho0 * C * C * mu * (1 + (1 - 0.5 * g0) * mu - 0.5 * a * mu * mu) / (d * d);
+    }
+    return rho0 * C * C * mu;
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(double rho, double e, double& p, double& c) const {
+    const double mu = rho / rho0 - 1;
+    const double gam = g0 + a * mu;
+    p = cold(mu) + gam * rho * e;
+    // c^2 = dp/drho|_e + (p / rho^2) dp/de|_rho, the cold part by a central difference in mu.
+    const double dmu = 1e-6;
+    const double dcold = (cold(mu + dmu) - cold(mu - dmu)) / (2 * dmu) / rho0;
+    const double c2 = dcold + a / rho0 * rho * e + gam * e + p / (rho * rho) * gam * rho;
+    c = c2 > 0.01 * C * C ? kmath::sqrt(c2) : 0.1 * C;
+  }
+};
+
+class MieGruneisen : public Eos {
+ public:
+  static Spec spec() {
+    Spec s;
+    s.realRequired("C", "mm/ms", "bulk sound speed C (intercept of the Us-up line)").positive();
+    s.real("S1", 0, "", "first Hugoniot slope coefficient");
+    s.real("S2", 0, "", "second Hugoniot slope coefficient");
+    s.real("S3", 0, "", "third Hugoniot slope coefficient");
+    s.real("Gamma0", 0, "", "Gruneisen gamma gamma0");
+    s.real("A", 0, "", "first-order volume correction a to gamma0");
+    s.real("E0", 0, "J/kg", "initial specific internal energy e0 (J/kg = mm^2/ms^2)");
+    return s;
+  }
+  explicit MieGruneisen(const Params& p)
+      : f_{0, p.real("C"), p.real("S1"), p.real("S2"), p.real("S3"), p.real("Gamma0"), p.real("A")},
+        e0_(p.real("E0")) {}
+  void evaluate(const MaterialPoints& pts, int id) const override {
+    MieGruneisenF f = f_;
+    f.rho0 = rho0_;
+    forPoints("shrike::eos_mie_gruneisen", pts, id, f);
+  }
+  void pointValue(double rho, double e, double& p, double& c) const override {
+    MieGruneisenF f = f_;
+    f.rho0 = rho0_;
+    f(rho, e, p, c);
+  }
+  double initialEnergy() const override { return e0_; }
+
+ private:
+  MieGruneisenF f_;
+  double e0_;
+};
+SHRIKE_REGISTER(Eos, MieGruneisen, "Mie-Gruneisen",
+                "Shock-Hugoniot EOS (LS-DYNA *EOS_GRUNEISEN), in the LOGOS paper's form: "
+                "p = rho0 C^2 mu [1 + (1 - g0/2) mu - a/2 mu^2] / [1 - (S1-1) mu - S2 mu^2/(mu+1) "
+                "- S3 mu^3/(mu+1)^2]^2 + (g0 + a mu) rho e in compression, rho0 C^2 mu + (g0 + a "
+                "mu) rho e in tension (theory.md eq. 21).")
+
+// ------------------------------------------------------------------ Linear Polynomial ---
+// theory.md eq. (22), LS-DYNA *EOS_LINEAR_POLYNOMIAL with E = rho0 e.
+struct LinearPolynomialF {
+  double rho0, c0, c1, c2, c3, c4, c5, c6;
+  KOKKOS_INLINE_FUNCTION void operator()(double rho, double e, double& p, double& c) const {
+    const double mu = rho / rho0 - 1;
+    const double mu2 = mu > 0 ? mu * mu : 0;  // quadratic terms vanish in tension
+    const double E = rho0 * e;
+    p = c0 + c1 * mu + c2 * mu2 + c3 * mu * mu * mu + (c4 + c5 * mu + c6 * mu2) * E;
+    const double dpdmu = c1 + 2 * c2 * (mu > 0 ? mu : 0) + 3 * c3 * mu * mu +
+                         (c5 + 2 * c6 * (mu > 0 ? mu : 0)) * E;
+    const double dpdE = c4 + c5 * mu + c6 * mu2;
+    const double cs2 = dpdmu / rho0 + p / (rho * rho) * dpdE * rho0;
+    const double floor = 1e-4 * c1 / rho0;
+    c = kmath::sqrt(cs2 > floor ? cs2 : floor);
+  }
+};
+
+class LinearPolynomial : public Eos {
+ public:
+  static Spec spec() {
+    Spec s;
+    s.real("C0", 0, "GPa", "constant pressure term");
+    s.realRequired("C1", "GPa", "linear (bulk modulus) term").positive();
+    s.real("C2", 0, "GPa", "quadratic term (compression only)");
+    s.real("C3", 0, "GPa", "cubic term");
+    s.real("C4", 0, "", "energy term");
+    s.real("C5", 0, "", "energy x mu term");
+    s.real("C6", 0, "", "energy x mu^2 term (compression only)");
+    return s;
+  }
+  explicit LinearPolynomial(const Params& p)
+      : f_{0, p.real("C0"), p.real("C1"), p.real("C2"), p.real("C3"), p.real("C4"), p.real("C5"),
+           p.real("C6")} {}
+  void evaluate(const MaterialPoints& pts, int id) const override {
+    auto f = f_;
+    f.rho0 = rho0_;
+    forPoints("shrike::eos_linear_polynomial", pts, id, f);
+  }
+  void pointValue(double rho, double e, double& p, double& c) const override {
+    auto f = f_;
+    f.rho0 = rho0_;
+    f(rho, e, p, c);
+  }
+
+ private:
+  LinearPolynomialF f_;
+};
+SHRIKE_REGISTER(Eos, LinearPolynomial, "Linear Polynomial",
+                "p = C0 + C1 mu + C2 mu^2 + C3 mu^3 + (C4 + C5 mu + C6 mu^2) rho0 e, mu = "
+                "rho/rho0 - 1, quadratic terms dropped in tension (LS-DYNA "
+                "*EOS_LINEAR_POLYNOMIAL; theory.md eq. 22).")
+
+// ------------------------------------------------------------------------------ Tait ---
+// theory.md eq. (23): p = B ((rho/rho0)^gamma - 1) + p0, B = rho0 c0^2 / gamma.
+struct TaitF {
+  double rho0, c0, gamma, p0;
+  KOKKOS_INLINE_FUNCTION void operator()(double rho, double, double& p, double& c) const {
+    const double B = rho0 * c0 * c0 / gamma;
+    const double r = kmath::pow(rho / rho0, gamma);
+    p = B * (r - 1) + p0;
+    c = kmath::sqrt(gamma * B * r / rho);
+  }
+};
+
+class Tait : public Eos {
+ public:
+  static Spec spec() {
+    Spec s;
+    s.realRequired("Sound Speed", "mm/ms", "reference sound speed c0").positive();
+    s.real("Gamma", 7.0, "", "Tait exponent (7 for water)").positive();
+    s.real("Reference Pressure", 0, "GPa", "background pressure p0");
+    return s;
+  }
+  explicit Tait(const Params& p)
+      : f_{0, p.real("Sound Speed"), p.real("Gamma"), p.real("Reference Pressure")} {}
+  void evaluate(const MaterialPoints& pts, int id) const override {
+    auto f = f_;
+    f.rho0 = rho0_;
+    forPoints("shrike::eos_tait", pts, id, f);
+  }
+  void pointValue(double rho, double e, double& p, double& c) const override {
+    auto f = f_;
+    f.rho0 = rho0_;
+    f(rho, e, p, c);
+  }
+
+ private:
+  TaitF f_;
+};
+SHRIKE_REGISTER(Eos, Tait, "Tait",
+                "Weakly compressible liquid (water): p = rho0 c0^2/gamma ((rho/rho0)^gamma - 1) + "
+                "p0 (theory.md eq. 23).")
+
+// ------------------------------------------------------------------------- Ideal Gas ---
+// theory.md eq. (24): p = (gamma - 1) rho e, c = sqrt(gamma p / rho).
+struct IdealGasF {
+  double gamma;
+  KOKKOS_INLINE_FUNCTION void operator()(double rho, double e, double& p, double& c) const {
+    p = (gamma - 1) * rho * (e > 0 ? e : 0);
+    c = kmath::sqrt(gamma * (gamma - 1) * (e > 0 ? e : 0));
+  }
+};
+
+class IdealGas : public Eos {
+ public:
+  static Spec spec() {
+    Spec s;
+    s.real("Gamma", 1.4, "", "ratio of specific heats").min(1, true);
+    return s;
+  }
+  explicit IdealGas(const Params& p) : f_{p.real("Gamma")} {}
+  void evaluate(const MaterialPoints& pts, int id) const override {
+    forPoints("shrike::eos_ideal_gas", pts, id, f_);
+  }
+  void pointValue(double rho, double e, double& p, double& c) const override { f_(rho, e, p, c); }
+
+ private:
+  IdealGasF f_;
+};
+SHRIKE_REGISTER(Eos, IdealGas, "Ideal Gas",
+                "Gamma-law gas: p = (gamma - 1) rho e (theory.md eq. 24).")
+
+}  // namespace
+}  // namespace shrike

@@ -1,0 +1,67 @@
+// A material: density, an equation of state and a strength model, shared by SPH particles
+// and FE integration points (theory.md §3).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/Registry.hpp"
+#include "modules/materials/Eos.hpp"
+#include "modules/materials/MaterialPoints.hpp"
+
+namespace shrike {
+
+class Material {
+ public:
+  static constexpr const char* kKind = "Material";
+  explicit Material(const Params& p);
+  virtual ~Material() = default;
+
+  // Declares what every material has (density, EOS, erosion); models add their own.
+  static Spec baseSpec(bool eosRequired, bool strength);
+
+  // Advances the deviatoric stress and plastic state over dt (Jaumann rate, return mapping),
+  // then pressure and sound speed from the EOS, then erosion (theory.md §3).
+  void update(const MaterialPoints& pts, int id, double dt) const;
+
+  const std::string& name() const { return name_; }
+  double density() const { return rho0_; }
+  double shearModulus() const { return G_; }
+  double bulkModulus() const;
+  const Eos& eos() const { return *eos_; }
+  bool rigid() const { return rigid_; }
+  bool hasStrength() const { return G_ > 0; }
+  // Longitudinal wave speed at the reference state (time step, contact stiffness).
+  double referenceWaveSpeed() const;
+
+ protected:
+  // The deviatoric update of this model at the points of material `id`.
+  virtual void updateDeviator(const MaterialPoints& pts, int id, double dt) const {}
+
+  std::string name_;
+  double rho0_ = 0;
+  double G_ = 0;       // shear modulus (0: fluid)
+  double K_ = 0;       // bulk modulus of the default linear EOS (solids without an EOS)
+  double erosionStrain_ = 0;
+  bool rigid_ = false;
+  std::unique_ptr<Eos> eos_;
+};
+
+// Every material of the input, by name and by id (the index used in item views).
+class MaterialLibrary {
+ public:
+  explicit MaterialLibrary(const Params& materials);
+  int id(const std::string& name, const Params& where) const;  // InputError when unknown
+  const Material& operator[](int id) const { return *materials_[size_t(id)]; }
+  int size() const { return int(materials_.size()); }
+
+ private:
+  std::vector<std::unique_ptr<Material>> materials_;
+};
+
+// The library of the model's input, built on first use.
+struct Model;
+MaterialLibrary& materials(Model& model);
+
+}  // namespace shrike

@@ -1,0 +1,22 @@
+// Material points: SPH particles and FE integration points alike. A material model maps
+// (strain rate, spin, density, energy, state) at a point to (stress, state, sound speed); the
+// models see only this view of the points, never the discretisation around them.
+#pragma once
+
+#include "core/Views.hpp"
+
+namespace shrike {
+
+struct MaterialPoints {
+  int count = 0;          // points [0, count)
+  IntView material;       // material id of each point
+  IntView status;         // 0 active; the model may set kEroded (1)
+  ScalarView rho, e;      // density, specific internal energy (inputs)
+  ScalarView p, c;        // pressure, sound speed (outputs)
+  ScalarView epsp;        // equivalent plastic strain (state)
+  SymTensorView S;        // deviatoric stress (state), Voigt xx yy zz xy yz zx
+  SymTensorView D;        // strain rate (input)
+  Vec3View W;             // spin components (R_yz, R_zx, R_xy) (input)
+};
+
+}  // namespace shrike

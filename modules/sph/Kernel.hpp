@@ -1,0 +1,34 @@
+// The cubic B-spline kernel in 3D, support 2h (theory.md eq. 11).
+#pragma once
+
+#include "core/Views.hpp"
+
+namespace shrike {
+
+struct CubicSpline {
+  static constexpr double kSupport = 2.0;  // in units of h
+  // W(r, h) = 1/(pi h^3) f(r/h).
+  KOKKOS_INLINE_FUNCTION static double W(double r, double h) {
+    const double q = r / h;
+    const double s = 1.0 / (M_PI * h * h * h);
+    if (q < 1) return s * (1 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2) {
+      const double t = 2 - q;
+      return s * 0.25 * t * t * t;
+    }
+    return 0;
+  }
+  // dW/dr; the gradient with respect to x_i is dWdr * r_ik / |r_ik|.
+  KOKKOS_INLINE_FUNCTION static double dWdr(double r, double h) {
+    const double q = r / h;
+    const double s = 1.0 / (M_PI * h * h * h * h);
+    if (q < 1) return s * (-3 * q + 2.25 * q * q);
+    if (q < 2) {
+      const double t = 2 - q;
+      return s * (-0.75 * t * t);
+    }
+    return 0;
+  }
+};
+
+}  // namespace shrike

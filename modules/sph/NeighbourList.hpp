@@ -1,0 +1,28 @@
+// Neighbour lists by the paper's LPOCA search (theory.md §2.6): particles binned in cells of
+// the largest interaction range, 27-cell lookup, no cap on neighbours per particle. The list
+// holds every pair within the range plus a Verlet skin and is reused until a particle has
+// moved half the skin or its h has grown past the margin.
+#pragma once
+
+#include "core/Particles.hpp"
+#include "core/Views.hpp"
+
+namespace shrike {
+
+struct NeighbourList {
+  IntView offsets;  // numCentres + 1
+  IntView list;     // neighbour indices (owned or ghost), centres excluded
+  int numCentres = 0;
+  long long numPairs() const { return numCentres ? (long long)list.extent(0) : 0; }
+};
+
+// Pairs (i, k), i in [0, numCentres), k in [0, numItems), k != i, with
+// |x_i - x_k| < 2 max(h_i, h_k) (1 + hMargin) + skin.
+NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
+                                 int numItems, double hMargin, double skin);
+
+// The same pairs by testing every pair: the reference for tests.
+NeighbourList bruteForceNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
+                                      int numItems, double hMargin, double skin);
+
+}  // namespace shrike

@@ -1,0 +1,177 @@
+// Boundary conditions on particles (theory.md §2.8): prescribed velocity on a particle set,
+// gravity, planar rigid walls with their reaction force.
+#include <cmath>
+
+#include "core/Component.hpp"
+#include "core/Error.hpp"
+#include "core/Registry.hpp"
+
+namespace shrike {
+
+namespace {
+
+// The bit of a named particle set, or an InputError listing the sets.
+int setBit(const Model& model, const Params& p, const std::string& name) {
+  const int bit = model.particleSetBit(name);
+  if (bit >= 0) return bit;
+  std::string msg = "parameter 'Set' = '" + name + "' names no particle set.";
+  const std::string close = closestMatch(name, model.particleSets);
+  if (!close.empty()) msg += " Did you mean '" + close + "'?";
+  p.fail(msg + " Particle sets (parts and node sets holding particles): " +
+         (model.particleSets.empty() ? std::string("(none)") : joinQuoted(model.particleSets)) +
+         ".");
+}
+
+// ---------------------------------------------------------------------------- Velocity ---
+class PrescribedVelocity : public BoundaryCondition {
+ public:
+  static Spec spec() {
+    Spec s;
+    s.stringRequired("Set", "particle set (a part name or an Exodus node set)");
+    s.vec3("Velocity", {0, 0, 0}, "mm/ms", "prescribed velocity");
+    s.boolean("X", true, "prescribe the x component");
+    s.boolean("Y", true, "prescribe the y component");
+    s.boolean("Z", true, "prescribe the z component");
+    return s;
+  }
+  explicit PrescribedVelocity(const Params& p) : p_(p), v_(p.vec3("Velocity")) {
+    mask_[0] = p.boolean("X"), mask_[1] = p.boolean("Y"), mask_[2] = p.boolean("Z");
+    if (!mask_[0] && !mask_[1] && !mask_[2]) p.fail("X, Y and Z are all false: nothing to prescribe");
+  }
+  void setup(Model& model) override {
+    bit_ = setBit(model, p_, p_.string("Set"));
+    apply(model);  // the initial velocity too
+  }
+  std::string name() const override { return "Velocity " + p_.name(); }
+  std::vector<Phase> phases() const override { return {Phase::Constraints}; }
+  void run(Phase, Model& model) override { apply(model); }
+
+ private:
+  void apply(Model& model) {
+    auto& P = model.particles;
+    auto v = P.v;
+    auto sets = P.sets;
+    const std::uint32_t bit = 1u << bit_;
+    const double val[3] = {v_[0], v_[1], v_[2]};
+    const bool m[3] = {mask_[0], mask_[1], mask_[2]};
+    Kokkos::parallel_for(
+        "shrike::bc_velocity", RangePolicy(0, P.numOwned), KOKKOS_LAMBDA(int i) {
+          if (!(sets(i) & bit)) return;
+          for (int d = 0; d < 3; ++d)
+            if (m[d]) v(i, d) = val[d];
+        });
+  }
+  Params p_;
+  std::array<double, 3> v_;
+  bool mask_[3];
+  int bit_ = 0;
+};
+SHRIKE_REGISTER(BoundaryCondition, PrescribedVelocity, "Velocity",
+                "Prescribed velocity components on a particle set (fixed when zero).")
+
+// ----------------------------------------------------------------------------- Gravity ---
+class Gravity : public BoundaryCondition {
+ public:
+  static Spec spec() {
+    Spec s;
+    s.vec3Required("Acceleration", "mm/ms^2", "gravitational acceleration (9.81 m/s^2 = 9.81e-3 mm/ms^2)");
+    return s;
+  }
+  explicit Gravity(const Params& p) : g_(p.vec3("Acceleration")) {}
+  std::string name() const override { return "Gravity"; }
+  std::vector<Phase> phases() const override { return {Phase::Forces, Phase::Update}; }
+  void run(Phase phase, Model& model) override {
+    auto& P = model.particles;
+    auto a = P.a;
+    auto v = P.v;
+    auto m = P.m;
+    auto st = P.status;
+    const double g[3] = {g_[0], g_[1], g_[2]};
+    if (phase == Phase::Forces) {
+      Kokkos::parallel_for(
+          "shrike::bc_gravity", RangePolicy(0, P.numOwned), KOKKOS_LAMBDA(int i) {
+            if (st(i) != kActive) return;
+            for (int d = 0; d < 3; ++d) a(i, d) += g[d];
+          });
+    } else {
+      // Work of gravity over the step just taken, with the half-step velocity.
+      double w = 0;
+      Kokkos::parallel_reduce(
+          "shrike::bc_gravity_work", RangePolicy(0, P.numOwned),
+          KOKKOS_LAMBDA(int i, double& s) {
+            if (st(i) == kActive) s += m(i) * (g[0] * v(i, 0) + g[1] * v(i, 1) + g[2] * v(i, 2));
+          },
+          w);
+      work_ += w * model.t.dt;
+    }
+  }
+  void addSums(const Model&, GlobalSums& s) const override { s.external += work_; }
+
+ private:
+  std::array<double, 3> g_;
+  double work_ = 0;
+};
+SHRIKE_REGISTER(BoundaryCondition, Gravity, "Gravity",
+                "Uniform gravitational acceleration on every particle; its work enters the "
+                "energy balance as external work.")
+
+// -------------------------------------------------------------------------- Rigid Wall ---
+// A planar stonewall (LS-DYNA *RIGIDWALL_PLANAR): a particle that would cross the plane in
+// this step has its normal velocity reduced so that it lands on the plane. The impulse taken
+// is the wall's reaction; its rate is the force written to the time history.
+class RigidWall : public BoundaryCondition {
+ public:
+  static Spec spec() {
+    Spec s;
+    s.vec3Required("Point", "mm", "a point of the wall plane");
+    s.vec3Required("Normal", "", "normal of the wall, pointing to the side where particles are");
+    return s;
+  }
+  explicit RigidWall(const Params& p) : name_(p.name()), point_(p.vec3("Point")) {
+    auto n = p.vec3("Normal");
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!(l > 0)) p.fail("'Normal' must be a non-zero vector");
+    for (int d = 0; d < 3; ++d) normal_[size_t(d)] = n[size_t(d)] / l;
+  }
+  std::string name() const override { return "Rigid Wall " + name_; }
+  std::vector<Phase> phases() const override { return {Phase::Constraints}; }
+  void run(Phase, Model& model) override {
+    auto& P = model.particles;
+    auto x = P.x;
+    auto v = P.v;
+    auto m = P.m;
+    const double n[3] = {normal_[0], normal_[1], normal_[2]};
+    const double q[3] = {point_[0], point_[1], point_[2]};
+    const double dt = model.t.dt;
+    double impulse = 0;
+    Kokkos::parallel_reduce(
+        "shrike::bc_rigid_wall", RangePolicy(0, P.numOwned),
+        KOKKOS_LAMBDA(int i, double& J) {
+          const double d = (x(i, 0) - q[0]) * n[0] + (x(i, 1) - q[1]) * n[1] + (x(i, 2) - q[2]) * n[2];
+          const double vn = v(i, 0) * n[0] + v(i, 1) * n[1] + v(i, 2) * n[2];
+          const double dc = d > 0 ? d : 0.0;
+          if (d + dt * vn >= 0) return;
+          const double target = -dc / dt;  // the normal velocity that reaches the plane
+          const double dv = target - vn;   // > 0
+          for (int k = 0; k < 3; ++k) v(i, k) += dv * n[k];
+          J += m(i) * dv;
+        },
+        impulse);
+    const double dtMid = 0.5 * (model.t.dtPrev + model.t.dt);
+    force_ = dtMid > 0 ? impulse / dtMid : 0;
+  }
+  void addSums(const Model&, GlobalSums& s) const override {
+    s.extra.emplace_back("wall_" + name_ + "_force", force_);
+  }
+
+ private:
+  std::string name_;
+  std::array<double, 3> point_, normal_{0, 0, 1};
+  double force_ = 0;
+};
+SHRIKE_REGISTER(BoundaryCondition, RigidWall, "Rigid Wall",
+                "A fixed planar rigid wall (stonewall) for particles; the normal reaction force "
+                "(kN) is written to the time history as wall_<name>_force.")
+
+}  // namespace
+}  // namespace shrike

@@ -1,0 +1,240 @@
+// Part type "SPH": particles from an Exodus SPHERE block, or generated on a lattice.
+#include <cmath>
+
+#include "core/Component.hpp"
+#include "core/Error.hpp"
+#include "core/Registry.hpp"
+#include "core/meshgen/Generators.hpp"
+#include "modules/materials/Material.hpp"
+#include "modules/sph/SphSolver.hpp"
+
+namespace shrike {
+
+namespace {
+
+class SphPart : public Part {
+ public:
+  static Spec spec() {
+    Spec s;
+    s.stringRequired("Material", "name of the material (a sublist of 'Materials')");
+    s.string("Block", "",
+             "Exodus SPHERE block holding the particles (or, with Generate = 'Fill Block', the "
+             "HEX8 block to fill)");
+    s.string("Generate", "None", "generate the particles on a simple-cubic lattice instead")
+        .oneOf({"None", "Box", "Sphere", "Cylinder", "Bird", "Fill Block"});
+    s.real("Spacing", 0, "mm",
+           "lattice spacing of generated particles; for SPHERE blocks, overrides the spacing "
+           "taken from the volume attribute (0: from the attribute)")
+        .nonNegative();
+    s.vec3("Lower Corner", {0, 0, 0}, "mm", "Box: lower corner");
+    s.vec3("Upper Corner", {0, 0, 0}, "mm", "Box: upper corner");
+    s.vec3("Center", {0, 0, 0}, "mm", "Sphere, Bird: centre; Cylinder: centre of the base");
+    s.vec3("Axis", {1, 0, 0}, "", "Cylinder, Bird: axis direction");
+    s.real("Radius", 0, "mm", "Sphere, Cylinder: radius").nonNegative();
+    s.real("Diameter", 0, "mm", "Bird: diameter").nonNegative();
+    s.real("Length", 0, "mm", "Cylinder: length; Bird: total length (hemispheres included)")
+        .nonNegative();
+    s.real("CSLH", 1.2, "", "initial smoothing length h0 = CSLH x particle spacing (LS-DYNA "
+                            "*SECTION_SPH CSLH)")
+        .positive();
+    s.real("HMIN", 0.2, "", "smallest h as a fraction of h0").positive();
+    s.real("HMAX", 2.0, "", "largest h as a fraction of h0").positive();
+    s.vec3("Initial Velocity", {0, 0, 0}, "mm/ms", "initial velocity of every particle");
+    return s;
+  }
+
+  explicit SphPart(const Params& p) : p_(p) {
+    if (p.real("HMIN") > 1 || p.real("HMAX") < 1)
+      p.fail("need HMIN <= 1 <= HMAX (got HMIN = " + std::to_string(p.real("HMIN")) +
+             ", HMAX = " + std::to_string(p.real("HMAX")) + ")");
+  }
+
+  void build(Model& model) override {
+    const Params& p = p_;
+    const std::string gen = p.string("Generate");
+    const double dx = p.real("Spacing");
+    MeshData lattice;
+    const MeshBlock* block = nullptr;
+    const MeshData* source = &model.mesh;
+    auto needSpacing = [&] {
+      if (dx <= 0) p.fail("Generate = '" + gen + "' needs a positive 'Spacing'");
+    };
+    if (gen == "None") {
+      const std::string name = p.string("Block");
+      if (name.empty())
+        p.fail("give either 'Block' (an Exodus SPHERE block) or 'Generate' (a lattice shape)");
+      block = findBlock(model, name, ElementType::Sphere);
+    } else {
+      needSpacing();
+      if (gen == "Box") {
+        const auto lo = p.vec3("Lower Corner"), hi = p.vec3("Upper Corner");
+        for (int d = 0; d < 3; ++d)
+          if (!(hi[d] > lo[d])) p.fail("'Upper Corner' must exceed 'Lower Corner' in x, y and z");
+        lattice = particleBox(p.name(), lo, hi, dx);
+      } else if (gen == "Sphere") {
+        positive("Radius");
+        lattice = particleSphere(p.name(), p.vec3("Center"), p.real("Radius"), dx);
+      } else if (gen == "Cylinder") {
+        positive("Radius"), positive("Length");
+        lattice = particleCylinder(p.name(), p.vec3("Center"), axis(), p.real("Radius"),
+                                   p.real("Length"), dx);
+      } else if (gen == "Bird") {
+        positive("Diameter"), positive("Length");
+        if (p.real("Length") < p.real("Diameter"))
+          p.fail("a bird's 'Length' must be at least its 'Diameter'");
+        lattice = particleBird(p.name(), p.vec3("Center"), axis(), p.real("Diameter"),
+                               p.real("Length"), dx);
+      } else if (gen == "Fill Block") {
+        const std::string name = p.string("Block");
+        findBlock(model, name, ElementType::Hex8);
+        lattice = particleFillHex(model.mesh, name, dx, p.name());
+      }
+      if (lattice.blocks.empty() || lattice.blocks[0].numElements() == 0)
+        p.fail("Generate = '" + gen + "' produced no particles (shape smaller than 'Spacing'?)");
+      block = &lattice.blocks[0];
+      source = &lattice;
+    }
+    addParticles(model, *source, *block, gen == "None" ? p.string("Block") : p.name());
+  }
+
+ private:
+  void positive(const char* name) const {
+    if (!(p_.real(name) > 0)) p_.fail(std::string("'") + name + "' must be positive here");
+  }
+  std::array<double, 3> axis() const {
+    auto a = p_.vec3("Axis");
+    const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    if (!(n > 0)) p_.fail("'Axis' must be a non-zero vector");
+    return {a[0] / n, a[1] / n, a[2] / n};
+  }
+
+  const MeshBlock* findBlock(const Model& model, const std::string& name, ElementType type) const {
+    std::vector<std::string> names;
+    for (const auto& b : model.mesh.blocks) {
+      if (b.name == name) {
+        if (b.type != type)
+          p_.fail("block '" + name + "' has elements of type " + exodusName(b.type) +
+                  ", this part needs " + exodusName(type));
+        if (b.numElements() == 0) p_.fail("block '" + name + "' is empty");
+        return &b;
+      }
+      names.push_back(b.name);
+    }
+    std::string msg = "parameter 'Block' = '" + name + "' is not a block of the mesh";
+    if (model.mesh.numNodes() == 0) msg += " (no mesh was given: set Mesh/File)";
+    const std::string close = closestMatch(name, names);
+    if (!close.empty()) msg += ". Did you mean '" + close + "'?";
+    p_.fail(msg + (names.empty() ? "" : ". Blocks: " + joinQuoted(names)));
+  }
+
+  void addParticles(Model& model, const MeshData& mesh, const MeshBlock& b,
+                    const std::string& what) {
+    const Params& p = p_;
+    MaterialLibrary& lib = materials(model);
+    const int mat = lib.id(p.string("Material"), p);
+    const Material& material = lib[mat];
+    const int part = model.partId(p.name());
+    sphSolver(model).setPartLimits(part, p.real("HMIN"), p.real("HMAX"));
+    const int n = b.numElements();
+
+    // Volume of each particle: from the "volume" attribute, or the spacing cubed.
+    int volAttr = -1;
+    for (size_t k = 0; k < b.attributeNames.size(); ++k) {
+      std::string a = b.attributeNames[k];
+      for (auto& ch : a) ch = char(std::tolower((unsigned char)ch));
+      if (a == "volume") volAttr = int(k);
+    }
+    const double spacing = p.real("Spacing");
+    if (volAttr < 0 && spacing <= 0)
+      p.fail("SPHERE block '" + what + "' has no 'volume' attribute: give 'Spacing'");
+
+    // Particle sets: the part itself, and every node set holding its particles.
+    std::vector<std::pair<int, std::vector<char>>> sets;
+    auto setBit = [&](const std::string& name) {
+      int bit = model.particleSetBit(name);
+      if (bit < 0) {
+        if (model.particleSets.size() >= 32)
+          p.fail("more than 32 particle sets; particle-set membership is a 32-bit mask");
+        model.particleSets.push_back(name);
+        bit = int(model.particleSets.size()) - 1;
+      }
+      return bit;
+    };
+    const int partBit = setBit(p.name());
+    std::vector<char> inBlock(size_t(mesh.numNodes()), 0);
+    for (int e = 0; e < n; ++e) inBlock[size_t(b.connectivity[size_t(e)])] = 1;
+    for (const auto& ns : mesh.nodeSets) {
+      std::vector<char> member(size_t(mesh.numNodes()), 0);
+      bool any = false;
+      for (int nd : ns.nodes)
+        if (inBlock[size_t(nd)]) member[size_t(nd)] = 1, any = true;
+      if (any) sets.emplace_back(setBit(ns.name), std::move(member));
+    }
+
+    auto& P = model.particles;
+    long long firstGid = 1;
+    {
+      auto g = Kokkos::create_mirror_view_and_copy(HostSpace(), P.gid);
+      for (int i = 0; i < P.numOwned; ++i) firstGid = std::max(firstGid, (long long)g(i) + 1);
+    }
+    const int first = P.appendOwned(n);
+    auto hx = Kokkos::create_mirror_view(P.x);
+    auto hv = Kokkos::create_mirror_view(P.v);
+    auto hm = Kokkos::create_mirror_view(P.m);
+    auto hrho = Kokkos::create_mirror_view(P.rho);
+    auto he = Kokkos::create_mirror_view(P.e);
+    auto hh = Kokkos::create_mirror_view(P.h);
+    auto hgid = Kokkos::create_mirror_view(P.gid);
+    auto hmat = Kokkos::create_mirror_view(P.material);
+    auto hpart = Kokkos::create_mirror_view(P.part);
+    auto hsets = Kokkos::create_mirror_view(P.sets);
+    Kokkos::deep_copy(hx, P.x), Kokkos::deep_copy(hv, P.v), Kokkos::deep_copy(hm, P.m);
+    Kokkos::deep_copy(hrho, P.rho), Kokkos::deep_copy(he, P.e), Kokkos::deep_copy(hh, P.h);
+    Kokkos::deep_copy(hgid, P.gid), Kokkos::deep_copy(hmat, P.material);
+    Kokkos::deep_copy(hpart, P.part), Kokkos::deep_copy(hsets, P.sets);
+    const auto v0 = p.vec3("Initial Velocity");
+    const double cslh = p.real("CSLH");
+    for (int e = 0; e < n; ++e) {
+      const int i = first + e;
+      const int node = b.connectivity[size_t(e)];
+      double vol = spacing > 0 ? spacing * spacing * spacing : 0;
+      if (volAttr >= 0 && spacing <= 0)
+        vol = b.attributes[size_t(e) * b.attributeNames.size() + size_t(volAttr)];
+      if (!(vol > 0))
+        p.fail("particle " + std::to_string(e + 1) + " of block '" + what +
+               "' has a non-positive volume");
+      hx(i, 0) = mesh.x[size_t(node)], hx(i, 1) = mesh.y[size_t(node)];
+      hx(i, 2) = mesh.z[size_t(node)];
+      for (int d = 0; d < 3; ++d) hv(i, d) = v0[size_t(d)];
+      hrho(i) = material.density();
+      hm(i) = material.density() * vol;
+      he(i) = material.eos().initialEnergy();
+      hh(i) = cslh * std::cbrt(vol);
+      hgid(i) = firstGid + e;
+      hmat(i) = mat;
+      hpart(i) = part;
+      std::uint32_t bits = 1u << partBit;
+      for (const auto& [bit, member] : sets)
+        if (member[size_t(node)]) bits |= 1u << bit;
+      hsets(i) = bits;
+    }
+    Kokkos::deep_copy(P.x, hx), Kokkos::deep_copy(P.v, hv), Kokkos::deep_copy(P.m, hm);
+    Kokkos::deep_copy(P.rho, hrho), Kokkos::deep_copy(P.e, he), Kokkos::deep_copy(P.h, hh);
+    Kokkos::deep_copy(P.gid, hgid), Kokkos::deep_copy(P.material, hmat);
+    Kokkos::deep_copy(P.part, hpart), Kokkos::deep_copy(P.sets, hsets);
+    Kokkos::deep_copy(Kokkos::subview(P.h0, std::make_pair(first, first + n)),
+                      Kokkos::subview(P.h, std::make_pair(first, first + n)));
+    Kokkos::deep_copy(Kokkos::subview(P.x0, std::make_pair(first, first + n), Kokkos::ALL),
+                      Kokkos::subview(P.x, std::make_pair(first, first + n), Kokkos::ALL));
+  }
+
+  Params p_;
+};
+
+}  // namespace
+
+SHRIKE_REGISTER(Part, SphPart, "SPH",
+                "Smoothed particles of constant mass (theory.md §2): from an Exodus SPHERE block "
+                "or generated on a lattice; mass = density x volume, h0 = CSLH x spacing.")
+
+}  // namespace shrike

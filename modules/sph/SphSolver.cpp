@@ -1,0 +1,341 @@
+#include "modules/sph/SphSolver.hpp"
+
+#include <cmath>
+
+#include "core/Registry.hpp"
+#include "core/Scheduler.hpp"
+#include "core/Simulation.hpp"
+#include "modules/materials/Material.hpp"
+#include "modules/sph/Kernel.hpp"
+
+namespace shrike {
+
+namespace {
+Spec sphSectionSpec() {
+  Spec s("Options of the SPH solver shared by every SPH part (LS-DYNA *CONTROL_SPH).");
+  s.real("Linear Viscosity", 1.0, "", "Monaghan artificial viscosity, linear coefficient a")
+      .nonNegative();
+  s.real("Quadratic Viscosity", 2.0, "",
+         "Monaghan artificial viscosity, quadratic coefficient b")
+      .nonNegative();
+  s.real("CFL", 0.3, "", "Courant number C_sph of the SPH time step (theory.md eq. 19)")
+      .positive()
+      .max(1);
+  s.real("Skin", 0.1, "",
+         "Verlet skin of the neighbour list, as a fraction of the largest initial h")
+      .nonNegative();
+  s.boolean("Gradient Correction", true,
+            "normalise the velocity gradient so that linear fields are reproduced exactly");
+  return s;
+}
+const bool kSection = registerSection("SPH", "SPH solver options", sphSectionSpec);
+}  // namespace
+
+SphSolver& sphSolver(Model& model) {
+  return model.scheduler->ensure<SphSolver>([&] {
+    const Params p = model.input.sublist("SPH");
+    SphOptions o;
+    o.linearViscosity = p.real("Linear Viscosity");
+    o.quadraticViscosity = p.real("Quadratic Viscosity");
+    o.cfl = p.real("CFL");
+    o.skinFactor = p.real("Skin");
+    o.gradientCorrection = p.boolean("Gradient Correction");
+    return std::make_shared<SphSolver>(o);
+  });
+}
+
+void SphSolver::setPartLimits(int part, double hmin, double hmax) {
+  if (int(hmin_.size()) <= part) hmin_.resize(size_t(part) + 1, 0), hmax_.resize(size_t(part) + 1, 1e30);
+  hmin_[size_t(part)] = hmin, hmax_[size_t(part)] = hmax;
+}
+
+void SphSolver::run(Phase phase, Model& model) {
+  switch (phase) {
+    case Phase::Neighbours: buildNeighbours(model); break;
+    case Phase::Rates: computeRates(model); break;
+    case Phase::Materials: updateMaterials(model); break;
+    case Phase::Forces: computeForces(model); break;
+    case Phase::Update: advanceEnergy(model); break;
+    default: break;
+  }
+}
+
+// ---------------------------------------------------------------------- neighbours ---
+
+double SphSolver::interactionRange(const Model& model) const {
+  const auto& P = model.particles;
+  auto h = P.h;
+  double hmax = 0;
+  Kokkos::parallel_reduce(
+      "shrike::sph_hmax", RangePolicy(0, P.numOwned),
+      KOKKOS_LAMBDA(int i, double& m) { m = h(i) > m ? h(i) : m; }, Kokkos::Max<double>(hmax));
+  const double skin = skin_ >= 0 ? skin_ : opt_.skinFactor * hmax;
+  return CubicSpline::kSupport * (1 + opt_.hMargin) * hmax + skin;
+}
+
+bool SphSolver::needsRebuild(const Model& model) const {
+  const auto& P = model.particles;
+  if (model.rebuild || int(hBuild_.extent(0)) != P.numOwned || skin_ < 0) return true;
+  auto x = P.x;
+  auto h = P.h;
+  auto xb = xBuild_;
+  auto hb = hBuild_;
+  const double half2 = 0.25 * skin_ * skin_;
+  const double grow = 1 + opt_.hMargin;
+  int stale = 0;
+  Kokkos::parallel_reduce(
+      "shrike::sph_skin_check", RangePolicy(0, P.numOwned),
+      KOKKOS_LAMBDA(int i, int& s) {
+        const double dx = x(i, 0) - xb(i, 0), dy = x(i, 1) - xb(i, 1), dz = x(i, 2) - xb(i, 2);
+        if (dx * dx + dy * dy + dz * dz > half2 || h(i) > grow * hb(i)) s = 1;
+      },
+      Kokkos::Max<int>(stale));
+  return stale != 0;
+}
+
+void SphSolver::buildNeighbours(Model& model) {
+  auto& P = model.particles;
+  if (!model.rebuild && int(hBuild_.extent(0)) == P.numOwned) return;
+  if (skin_ < 0) {
+    auto h0 = P.h0;
+    double hmax = 0;
+    Kokkos::parallel_reduce(
+        "shrike::sph_h0max", RangePolicy(0, P.numOwned),
+        KOKKOS_LAMBDA(int i, double& m) { m = h0(i) > m ? h0(i) : m; }, Kokkos::Max<double>(hmax));
+    skin_ = opt_.skinFactor * hmax;
+  }
+  list_ = buildNeighbourList(P.x, P.h, P.numOwned, P.size(), opt_.hMargin, skin_);
+  xBuild_ = Vec3View("sph.xBuild", P.numOwned);
+  hBuild_ = ScalarView("sph.hBuild", P.numOwned);
+  Kokkos::deep_copy(xBuild_, Kokkos::subview(P.x, std::make_pair(0, P.numOwned), Kokkos::ALL));
+  Kokkos::deep_copy(hBuild_, Kokkos::subview(P.h, std::make_pair(0, P.numOwned)));
+}
+
+// ---------------------------------------------------------------------------- rates ---
+
+void SphSolver::computeRates(Model& model) {
+  auto& P = model.particles;
+  const int n = P.numOwned;
+  auto x = P.x;
+  auto v = P.v;
+  auto m = P.m;
+  auto rho = P.rho;
+  auto h = P.h;
+  auto st = P.status;
+  auto drho = P.drho;
+  auto D = P.D;
+  auto W = P.W;
+  auto nb = P.neighbours;
+  auto off = list_.offsets;
+  auto list = list_.list;
+  const bool correct = opt_.gradientCorrection;
+  if (int(divv_.extent(0)) < n) divv_ = ScalarView("sph.divv", n);
+  auto divv = divv_;
+
+  Kokkos::parallel_for(
+      "shrike::sph_rates", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
+        double dr = 0;
+        double L[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        int count = 0;
+        if (st(i) == kActive)
+          for (int s = off(i); s < off(i + 1); ++s) {
+            const int k = list(s);
+            if (st(k) != kActive) continue;
+            const double r[3] = {x(i, 0) - x(k, 0), x(i, 1) - x(k, 1), x(i, 2) - x(k, 2)};
+            const double rr = kmath::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+            const double hik = 0.5 * (h(i) + h(k));
+            if (rr >= CubicSpline::kSupport * hik || rr == 0) continue;
+            ++count;
+            const double g = CubicSpline::dWdr(rr, hik) / rr;
+            const double grad[3] = {g * r[0], g * r[1], g * r[2]};  // grad_i W_ik
+            const double vki[3] = {v(k, 0) - v(i, 0), v(k, 1) - v(i, 1), v(k, 2) - v(i, 2)};
+            // theory.md eq. (12): drho_i/dt = sum_k m_k v_ik . grad_i W_ik
+            dr -= m(k) * (vki[0] * grad[0] + vki[1] * grad[1] + vki[2] * grad[2]);
+            // theory.md eq. (15): L_i = sum_k V_k (v_k - v_i) (x) grad_i W_ik
+            const double Vk = m(k) / rho(k);
+            for (int a = 0; a < 3; ++a)
+              for (int b = 0; b < 3; ++b) {
+                L[a][b] += Vk * vki[a] * grad[b];
+                B[a][b] -= Vk * r[a] * grad[b];  // sum_k V_k (x_k - x_i) (x) grad_i W_ik
+              }
+          }
+        if (correct && count >= 4) {
+          // L <- L B^{-1} (theory.md eq. 15a) when B is well conditioned.
+          const double det = B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
+                             B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
+                             B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0]);
+          if (det > 1e-3) {
+            double Bi[3][3];
+            Bi[0][0] = (B[1][1] * B[2][2] - B[1][2] * B[2][1]) / det;
+            Bi[0][1] = (B[0][2] * B[2][1] - B[0][1] * B[2][2]) / det;
+            Bi[0][2] = (B[0][1] * B[1][2] - B[0][2] * B[1][1]) / det;
+            Bi[1][0] = (B[1][2] * B[2][0] - B[1][0] * B[2][2]) / det;
+            Bi[1][1] = (B[0][0] * B[2][2] - B[0][2] * B[2][0]) / det;
+            Bi[1][2] = (B[0][2] * B[1][0] - B[0][0] * B[1][2]) / det;
+            Bi[2][0] = (B[1][0] * B[2][1] - B[1][1] * B[2][0]) / det;
+            Bi[2][1] = (B[0][1] * B[2][0] - B[0][0] * B[2][1]) / det;
+            Bi[2][2] = (B[0][0] * B[1][1] - B[0][1] * B[1][0]) / det;
+            double C[3][3];
+            for (int a = 0; a < 3; ++a)
+              for (int b = 0; b < 3; ++b) {
+                C[a][b] = 0;
+                for (int c = 0; c < 3; ++c) C[a][b] += L[a][c] * Bi[c][b];
+              }
+            for (int a = 0; a < 3; ++a)
+              for (int b = 0; b < 3; ++b) L[a][b] = C[a][b];
+          }
+        }
+        drho(i) = dr;
+        nb(i) = count;
+        // theory.md eqs. (16): strain rate and spin.
+        D(i, 0) = L[0][0], D(i, 1) = L[1][1], D(i, 2) = L[2][2];
+        D(i, 3) = 0.5 * (L[0][1] + L[1][0]);
+        D(i, 4) = 0.5 * (L[1][2] + L[2][1]);
+        D(i, 5) = 0.5 * (L[2][0] + L[0][2]);
+        W(i, 0) = 0.5 * (L[1][2] - L[2][1]);
+        W(i, 1) = 0.5 * (L[2][0] - L[0][2]);
+        W(i, 2) = 0.5 * (L[0][1] - L[1][0]);
+        divv(i) = L[0][0] + L[1][1] + L[2][2];
+      });
+
+  // Density and smoothing length to time n with the rates at n-1/2 (theory.md eqs. 12, 18).
+  const double dt = model.t.dtPrev;
+  if (dt <= 0) return;
+  const int np = int(hmin_.size());
+  Kokkos::View<double* [2], Layout, MemSpace> lim("sph.hlimits", np);
+  auto hl = Kokkos::create_mirror_view(lim);
+  for (int p = 0; p < np; ++p) hl(p, 0) = hmin_[size_t(p)], hl(p, 1) = hmax_[size_t(p)];
+  Kokkos::deep_copy(lim, hl);
+  auto h0 = P.h0;
+  auto part = P.part;
+  Kokkos::parallel_for(
+      "shrike::sph_advance_density", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
+        if (st(i) != kActive) return;
+        const double r0 = rho(i);
+        rho(i) = r0 + dt * drho(i);
+        // dh/dt = -h/(3 rho) drho/dt, bounded by [HMIN, HMAX] h0.
+        double hn = h(i) * (1 - dt * drho(i) / (3 * r0));
+        const double lo = lim(part(i), 0) * h0(i), hi = lim(part(i), 1) * h0(i);
+        h(i) = hn < lo ? lo : (hn > hi ? hi : hn);
+      });
+}
+
+// ------------------------------------------------------------------------ materials ---
+
+void SphSolver::updateMaterials(Model& model) {
+  auto& P = model.particles;
+  MaterialPoints pts;
+  pts.count = P.numOwned;
+  pts.material = P.material, pts.status = P.status, pts.rho = P.rho, pts.e = P.e;
+  pts.p = P.p, pts.c = P.c, pts.epsp = P.epsp, pts.S = P.S, pts.D = P.D, pts.W = P.W;
+  const MaterialLibrary& lib = materials(model);
+  for (int id = 0; id < lib.size(); ++id) lib[id].update(pts, id, model.t.dtPrev);
+}
+
+// --------------------------------------------------------------------------- forces ---
+
+void SphSolver::computeForces(Model& model) {
+  auto& P = model.particles;
+  const int n = P.numOwned;
+  auto x = P.x;
+  auto v = P.vs;  // velocity at t^n (theory.md §8)
+  auto a = P.a;
+  auto m = P.m;
+  auto rho = P.rho;
+  auto h = P.h;
+  auto p = P.p;
+  auto c = P.c;
+  auto S = P.S;
+  auto st = P.status;
+  auto de = P.de;
+  auto off = list_.offsets;
+  auto list = list_.list;
+  const double qa = opt_.linearViscosity, qb = opt_.quadraticViscosity;
+  Kokkos::parallel_for(
+      "shrike::sph_forces", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
+        double acc[3] = {0, 0, 0};
+        double dei = 0;
+        if (st(i) == kActive) {
+          // sigma_i / rho_i^2 with sigma = -p I + S.
+          const double ri2 = 1.0 / (rho(i) * rho(i));
+          const double Ai[6] = {(S(i, 0) - p(i)) * ri2, (S(i, 1) - p(i)) * ri2,
+                                (S(i, 2) - p(i)) * ri2, S(i, 3) * ri2,
+                                S(i, 4) * ri2,          S(i, 5) * ri2};
+          for (int s = off(i); s < off(i + 1); ++s) {
+            const int k = list(s);
+            if (st(k) != kActive) continue;
+            const double r[3] = {x(i, 0) - x(k, 0), x(i, 1) - x(k, 1), x(i, 2) - x(k, 2)};
+            const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+            const double rr = kmath::sqrt(r2);
+            const double hik = 0.5 * (h(i) + h(k));
+            if (rr >= CubicSpline::kSupport * hik || rr == 0) continue;
+            const double g = CubicSpline::dWdr(rr, hik) / rr;
+            const double grad[3] = {g * r[0], g * r[1], g * r[2]};
+            const double vik[3] = {v(i, 0) - v(k, 0), v(i, 1) - v(k, 1), v(i, 2) - v(k, 2)};
+            // theory.md eq. (17): Monaghan viscosity for approaching pairs.
+            const double vr = vik[0] * r[0] + vik[1] * r[1] + vik[2] * r[2];
+            double Pi = 0;
+            if (vr < 0) {
+              const double mu = hik * vr / (r2 + 0.01 * hik * hik);
+              Pi = (-qa * 0.5 * (c(i) + c(k)) * mu + qb * mu * mu) / (0.5 * (rho(i) + rho(k)));
+            }
+            const double rk2 = 1.0 / (rho(k) * rho(k));
+            const double T[6] = {Ai[0] + (S(k, 0) - p(k)) * rk2 - Pi,
+                                 Ai[1] + (S(k, 1) - p(k)) * rk2 - Pi,
+                                 Ai[2] + (S(k, 2) - p(k)) * rk2 - Pi,
+                                 Ai[3] + S(k, 3) * rk2,
+                                 Ai[4] + S(k, 4) * rk2,
+                                 Ai[5] + S(k, 5) * rk2};
+            // T . grad (T symmetric, Voigt xx yy zz xy yz zx).
+            const double f[3] = {T[0] * grad[0] + T[3] * grad[1] + T[5] * grad[2],
+                                 T[3] * grad[0] + T[1] * grad[1] + T[4] * grad[2],
+                                 T[5] * grad[0] + T[4] * grad[1] + T[2] * grad[2]};
+            // theory.md eqs. (13), (14).
+            for (int d = 0; d < 3; ++d) acc[d] += m(k) * f[d];
+            dei -= 0.5 * m(k) * (vik[0] * f[0] + vik[1] * f[1] + vik[2] * f[2]);
+          }
+        }
+        for (int d = 0; d < 3; ++d) a(i, d) = acc[d];
+        de(i) = dei;
+      });
+}
+
+void SphSolver::advanceEnergy(Model& model) {
+  auto& P = model.particles;
+  auto e = P.e;
+  auto de = P.de;
+  auto st = P.status;
+  const double dt = model.t.dt;
+  Kokkos::parallel_for(
+      "shrike::sph_advance_energy", RangePolicy(0, P.numOwned), KOKKOS_LAMBDA(int i) {
+        if (st(i) == kActive) e(i) += dt * de(i);
+      });
+}
+
+// ------------------------------------------------------------------------ time step ---
+
+double SphSolver::stableTimeStep(const Model& model) const {
+  const auto& P = model.particles;
+  auto h = P.h;
+  auto c = P.c;
+  auto st = P.status;
+  auto divv = divv_;
+  const bool haveDiv = int(divv_.extent(0)) >= P.numOwned;
+  const double qa = opt_.linearViscosity, qb = opt_.quadraticViscosity;
+  double dt = 1e300;
+  // theory.md eqs. (18)-(19).
+  Kokkos::parallel_reduce(
+      "shrike::sph_time_step", RangePolicy(0, P.numOwned),
+      KOKKOS_LAMBDA(int i, double& mn) {
+        if (st(i) != kActive) return;
+        const double dv = haveDiv ? divv(i) : 0.0;
+        const double Q = qa * c(i) + (dv < 0 ? qb * h(i) * (-dv) : 0.0);
+        const double t = h(i) / (Q + kmath::sqrt(Q * Q + c(i) * c(i)));
+        mn = t < mn ? t : mn;
+      },
+      Kokkos::Min<double>(dt));
+  return opt_.cfl * dt;
+}
+
+}  // namespace shrike

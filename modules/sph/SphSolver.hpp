@@ -1,0 +1,60 @@
+// The SPH solver: one component for all SPH parts (theory.md §2). It joins the phases
+//   neighbours -> rates (eqs. 12, 15, 16; rho and h advanced) -> materials (stress, EOS)
+//   -> forces (eqs. 13, 14) -> update (e advanced)
+// and bounds the time step by eqs. (18)-(19).
+#pragma once
+
+#include <vector>
+
+#include "core/Component.hpp"
+#include "modules/sph/NeighbourList.hpp"
+
+namespace shrike {
+
+struct SphOptions {
+  double linearViscosity = 1.0;     // a
+  double quadraticViscosity = 2.0;  // b
+  double cfl = 0.3;                 // C_sph
+  double skinFactor = 0.1;          // Verlet skin, as a fraction of the largest initial h
+  double hMargin = 0.05;            // growth of h tolerated before a rebuild
+  bool gradientCorrection = true;   // first-order consistent velocity gradient
+};
+
+class SphSolver : public Component {
+ public:
+  explicit SphSolver(const SphOptions& o) : opt_(o) {}
+  std::string name() const override { return "SPH"; }
+  std::vector<Phase> phases() const override {
+    return {Phase::Neighbours, Phase::Rates, Phase::Materials, Phase::Forces, Phase::Update};
+  }
+  void run(Phase phase, Model& model) override;
+  double stableTimeStep(const Model& model) const override;
+  bool needsRebuild(const Model& model) const override;
+  double interactionRange(const Model& model) const override;
+
+  // Per part: h bounds relative to h0.
+  void setPartLimits(int part, double hmin, double hmax);
+  const NeighbourList& neighbours() const { return list_; }
+  const SphOptions& options() const { return opt_; }
+
+  // The phases, callable one by one (tests).
+  void buildNeighbours(Model& model);
+  void computeRates(Model& model);
+  void updateMaterials(Model& model);
+  void computeForces(Model& model);
+  void advanceEnergy(Model& model);
+
+ private:
+  SphOptions opt_;
+  NeighbourList list_;
+  Vec3View xBuild_;
+  ScalarView hBuild_;
+  double skin_ = -1;
+  std::vector<double> hmin_, hmax_;
+  ScalarView divv_;
+};
+
+// The model's SPH solver, created on first use from the "SPH" input section.
+SphSolver& sphSolver(Model& model);
+
+}  // namespace shrike

@@ -1,0 +1,43 @@
+# One GoogleTest executable with an MPI + Kokkos main; ctest runs each suite at 1 and at 2 ranks.
+set(SHRIKE_MPIEXEC ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
+
+file(GLOB SHRIKE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(shrike_tests main.cpp ${SHRIKE_TEST_SOURCES})
+target_link_libraries(shrike_tests PRIVATE shrike_all GTest::gtest)
+target_compile_options(shrike_tests PRIVATE ${SHRIKE_WARNINGS})
+target_compile_definitions(shrike_tests PRIVATE
+  SHRIKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHRIKE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# shrike_gtest(<suite> [LABELS ...] [RANKS 1 2]): registers `<suite>.*` at each rank count.
+function(shrike_gtest suite)
+  cmake_parse_arguments(T "" "" "LABELS;RANKS" ${ARGN})
+  if(NOT T_RANKS)
+    set(T_RANKS 1 2)
+  endif()
+  foreach(np ${T_RANKS})
+    set(name "${suite}.np${np}")
+    add_test(NAME ${name}
+      COMMAND ${SHRIKE_MPIEXEC} -np ${np} $<TARGET_FILE:shrike_tests> --gtest_filter=${suite}.*
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set(labels ${T_LABELS})
+    if(np GREATER 1)
+      list(APPEND labels np2)
+    endif()
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}" PROCESSORS ${np} TIMEOUT 600)
+  endforeach()
+endfunction()
+
+# shrike_cli_test(<name> COMMAND ... [LABELS ...] [WILL_FAIL] [PASS_REGEX r]): a run of a program.
+function(shrike_cli_test name)
+  cmake_parse_arguments(T "WILL_FAIL" "PASS_REGEX;NP" "COMMAND;LABELS" ${ARGN})
+  add_test(NAME ${name} COMMAND ${T_COMMAND} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600)
+  if(T_PASS_REGEX)
+    set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${T_PASS_REGEX}")
+  endif()
+  if(T_WILL_FAIL)
+    set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
+  endif()
+endfunction()
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/Tests.cmake)
