@@ -7,6 +7,8 @@ shrike_library(shrike_core
   Parameters.cpp
   Registry.cpp
   Comm.cpp
+  comm/Rcb.cpp
+  comm/MpiExchange.cpp
   io/Exodus.cpp
   io/TimeHistory.cpp
   io/Results.cpp

@@ -430,7 +430,11 @@ struct Validator {
 
 Params validate(std::shared_ptr<Teuchos::ParameterList> list, const Spec& spec,
                 const std::string& file) {
-  const std::string root = list->name().empty() ? "Shrike" : list->name();
+  // Teuchos' XML reader drops the root list's name and calls it "ANONYMOUS": the root of an
+  // input is "Shrike" (the paths in messages, and the name in the resolved XML).
+  const std::string root =
+      list->name().empty() || list->name() == "ANONYMOUS" ? "Shrike" : list->name();
+  list->setName(root);
   Validator{file}.check(*list, spec, root);
   const Teuchos::ParameterList* raw = list.get();
   return Params(std::move(list), raw, root, file);

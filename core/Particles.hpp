@@ -12,6 +12,15 @@ namespace shrike {
 // Particle status: active particles interact; eroded (failed) ones stay in the output.
 enum ParticleStatus : int { kActive = 0, kEroded = 1 };
 
+// Groups of fields that move together when ghosts are refreshed (theory.md §6): each is sent
+// just before the phase that reads it on ghosts.
+enum class FieldGroup {
+  Kinematics,  // x, v, vs, h: before the neighbour search and the rates
+  State,       // rho, h: after the rates advanced them, before the materials and forces
+  Stress,      // p, c, S, status: after the materials, before the momentum sum
+  All,         // every field: when a ghost is created
+};
+
 struct ParticleSet {
   int numOwned = 0;
   int numGhost = 0;
@@ -46,6 +55,16 @@ struct ParticleSet {
   void forEachField(F&& f) {
     f(x), f(v), f(a), f(vs), f(x0), f(m), f(rho), f(e), f(h), f(h0), f(p), f(c), f(epsp), f(S);
     f(drho), f(de), f(D), f(W), f(gid), f(material), f(part), f(status), f(neighbours), f(sets);
+  }
+
+  template <class F>
+  void forEachFieldOf(FieldGroup g, F&& f) {
+    switch (g) {
+      case FieldGroup::Kinematics: f(x), f(v), f(vs), f(h); break;
+      case FieldGroup::State: f(rho), f(h); break;
+      case FieldGroup::Stress: f(p), f(c), f(S), f(status); break;
+      case FieldGroup::All: forEachField(f); break;
+    }
   }
 
   // Resizes every view to hold `n` items, keeping the first min(n, old) items.

@@ -14,9 +14,6 @@
 
 namespace shrike {
 
-// Groups of fields that move together when ghosts are refreshed (theory.md §6).
-enum class FieldGroup { Kinematics, State, Stress };
-
 // What the scheduler calls to communicate: core/comm implements it; physics never sees it.
 class ParticleExchange {
  public:

@@ -12,6 +12,7 @@
 #include "core/Error.hpp"
 #include "core/Progress.hpp"
 #include "core/Registry.hpp"
+#include "core/comm/MpiExchange.hpp"
 #include "core/io/Exodus.hpp"
 #include "core/io/Results.hpp"
 #include "core/io/TimeHistory.hpp"
@@ -73,6 +74,7 @@ Spec inputSpec() {
               "named boundary conditions, each selected by its Type");
   s.sublist("Time", timeSpec(), true);
   s.sublist("Output", outputSpec());
+  s.sublist("Parallel", MpiExchange::spec());
   for (const auto& name : Registry::instance().names(kSectionKind))
     s.sublist(name, Registry::instance().find(kSectionKind, name)->spec());
   return s;
@@ -152,6 +154,13 @@ void Simulation::setup() {
   if (parts.sublistNames().empty())
     in.fail("the input defines no parts: add a 'Parts' list with at least one part");
   for (const auto& name : parts.sublistNames()) Factory<Part>::create(parts.sublist(name))->build(model_);
+
+  // Parallel: every rank built every particle; RCB decides who owns which (theory.md §6).
+  if (comm.size() > 1) {
+    auto exchange = std::make_shared<MpiExchange>(MpiExchange::options(in.sublist("Parallel")));
+    exchange->distribute(model_);
+    scheduler_.setExchange(exchange);
+  }
 
   const Params bcs = in.sublist("Boundary Conditions");
   for (const auto& name : bcs.sublistNames()) {

@@ -18,6 +18,10 @@
 #include <set>
 #include <stdexcept>
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 namespace shrike {
 namespace {
 
@@ -228,6 +232,44 @@ ClassicHeader parseClassicHeader(const std::string& file) {
   return h;
 }
 
+// Exodus 6.02 reads some attributes into fixed-size fields without checking their length, so a
+// corrupt file could overwrite its stack; those are checked through netCDF before Exodus opens
+// the file.
+void vetAttributes(const std::string& file) {
+  int nc = -1;
+  // Failing here rather than in ex_open also keeps Exodus from printing its netCDF-4 complaint.
+  if (const int rc = nc_open(file.c_str(), NC_NOWRITE, &nc); rc != NC_NOERR)
+    throw InputError("Exodus file '" + file + "': not a readable Exodus II file: " +
+                     nc_strerror(rc));
+  struct Close {
+    int id;
+    ~Close() { nc_close(id); }
+  } close{nc};
+  auto bad = [&](const std::string& what) {
+    throw InputError("Exodus file '" + file + "': " + what + "; the file is corrupt");
+  };
+  // The scalars ex_open reads (with the blank-separated spellings of old files).
+  for (const char* att : {"api_version", "api version", "version", "floating_point_word_size",
+                          "floating point word size", "file_size", "maximum_name_length",
+                          "int64_status"}) {
+    size_t len = 0;
+    if (nc_inq_attlen(nc, NC_GLOBAL, att, &len) == NC_NOERR && len > 1)
+      bad("global attribute '" + std::string(att) + "' has " + std::to_string(len) +
+          " values where one is expected");
+  }
+  int nvars = 0;
+  if (nc_inq_nvars(nc, &nvars) != NC_NOERR) return;
+  for (int v = 0; v < nvars; ++v) {
+    size_t len = 0;
+    if (nc_inq_attlen(nc, v, "elem_type", &len) != NC_NOERR || len <= MAX_STR_LENGTH + 1)
+      continue;
+    char name[NC_MAX_NAME + 1] = {0};
+    nc_inq_varname(nc, v, name);
+    bad("the element type of variable '" + std::string(name) + "' is " + std::to_string(len) +
+        " characters long, Exodus allows " + std::to_string(MAX_STR_LENGTH));
+  }
+}
+
 // ------------------------------------------------------------------------------------------------
 // Reading
 
@@ -340,6 +382,7 @@ MeshData readMesh(const std::string& file) {
                        (header.required == UINT64_MAX ? std::string("far more")
                                                       : std::to_string(header.required)));
   }
+  vetAttributes(file);
   quietLibrary();
   int cpuWordSize = sizeof(double), ioWordSize = 0;
   float version = 0;
@@ -352,9 +395,11 @@ MeshData readMesh(const std::string& file) {
   FileCloser closer(id);
   Reader r(file, id);
 
-  // Names of any length the file allows, capped where our buffers end.
-  const int64_t used = ex_inquire_int(id, EX_INQ_DB_MAX_USED_NAME_LENGTH);
-  ex_set_max_name_length(id, int(std::min<int64_t>(std::max<int64_t>(used, 32), NC_MAX_NAME)));
+  // Names as long as the file's name width allows (its "used" attribute may understate them),
+  // capped where our buffers end.
+  const int64_t width = std::max(ex_inquire_int(id, EX_INQ_DB_MAX_USED_NAME_LENGTH),
+                                 ex_inquire_int(id, EX_INQ_DB_MAX_ALLOWED_NAME_LENGTH));
+  ex_set_max_name_length(id, int(std::min<int64_t>(std::max<int64_t>(width, 32), NC_MAX_NAME)));
 
   // ex_get_init_ext copies the title into a fixed 81-byte field; a longer one is truncated there.
   ex_init_params p;
@@ -791,9 +836,7 @@ int createFile(const std::string& file, const MeshData& m, const ExodusLayout* l
   return closer.release();
 }
 
-}  // namespace
-
-MeshData readExodus(const std::string& file) {
+MeshData readMeshOrInputError(const std::string& file) {
   try {
     return readMesh(file);
   } catch (const std::bad_alloc&) {
@@ -803,6 +846,75 @@ MeshData readExodus(const std::string& file) {
   } catch (const std::length_error&) {
     throw InputError("Exodus file '" + file + "': implausible sizes; the file is corrupt");
   }
+}
+
+bool isHdf5(const std::string& file) {
+  char magic[8] = {0};
+  std::ifstream in(file, std::ios::binary);
+  return in.read(magic, 8) && std::memcmp(magic, "\x89HDF\r\n\x1a\n", 8) == 0;
+}
+
+// Classic files are vetted before netCDF parses them, but netCDF-4 files are parsed by HDF5,
+// which crashes on some corrupt files. Such a file is therefore read once in a child process
+// first: a crash there becomes an InputError here, and any other error is passed on as is.
+// The child only reads the file and leaves with _exit, so MPI and Kokkos in the parent are
+// untouched. When no child can be started the file is simply read unguarded.
+void readInChild(const std::string& file) {
+  int fds[2];
+  if (pipe(fds) != 0) return;
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    return;
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    // The parent reports the outcome; glibc's and HDF5's own crash messages would only confuse.
+    const int devNull = open("/dev/null", O_WRONLY);
+    if (devNull >= 0) dup2(devNull, STDERR_FILENO);
+    int code = 0;
+    try {
+      readMeshOrInputError(file);
+    } catch (const std::exception& e) {
+      const std::string msg = e.what();
+      const ssize_t written = write(fds[1], msg.data(), msg.size());  // best effort
+      (void)written;
+      code = 1;
+    } catch (...) {
+      code = 1;
+    }
+    _exit(code);
+  }
+  close(fds[1]);
+  std::string msg;
+  char buf[1024];
+  for (;;) {
+    const ssize_t n = read(fds[0], buf, sizeof buf);
+    if (n > 0) {
+      msg.append(buf, size_t(n));
+    } else if (n == 0 || errno != EINTR) {
+      break;
+    }
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  if (WIFEXITED(status) && !msg.empty()) throw InputError(msg);
+  throw InputError("Exodus file '" + file + "': the netCDF-4 (HDF5) file is corrupt: reading it " +
+                   (WIFSIGNALED(status) ? "crashed the HDF5 library (signal " +
+                                              std::to_string(WTERMSIG(status)) + ")"
+                                        : std::string("failed")));
+}
+
+}  // namespace
+
+MeshData readExodus(const std::string& file) {
+  if (isHdf5(file)) readInChild(file);
+  return readMeshOrInputError(file);
 }
 
 void writeExodusMesh(const std::string& file, const MeshData& mesh) {

@@ -30,6 +30,7 @@ NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int num
   Kokkos::parallel_reduce(
       "shrike::neighbour_hmax", RangePolicy(0, numItems),
       KOKKOS_LAMBDA(int i, double& m) { m = h(i) > m ? h(i) : m; }, Kokkos::Max<double>(hmax));
+  hmax = hmax > 0 ? hmax : 0.0;
   const double f = CubicSpline::kSupport * (1 + hMargin);
   const CellBins bins = binItems(x, numItems, f * hmax + skin);
   const CellGrid g = bins.grid;

@@ -1,4 +1,5 @@
 // Part type "SPH": particles from an Exodus SPHERE block, or generated on a lattice.
+#include <algorithm>
 #include <cmath>
 
 #include "core/Component.hpp"
@@ -222,6 +223,9 @@ class SphPart : public Part {
     Kokkos::deep_copy(P.rho, hrho), Kokkos::deep_copy(P.e, he), Kokkos::deep_copy(P.h, hh);
     Kokkos::deep_copy(P.gid, hgid), Kokkos::deep_copy(P.material, hmat);
     Kokkos::deep_copy(P.part, hpart), Kokkos::deep_copy(P.sets, hsets);
+    double h0max = 0;
+    for (int e = 0; e < n; ++e) h0max = std::max(h0max, hh(first + e));
+    sphSolver(model).noteInitialH(h0max);
     Kokkos::deep_copy(Kokkos::subview(P.h0, std::make_pair(first, first + n)),
                       Kokkos::subview(P.h, std::make_pair(first, first + n)));
     Kokkos::deep_copy(Kokkos::subview(P.x0, std::make_pair(first, first + n), Kokkos::ALL),

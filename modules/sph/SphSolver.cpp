@@ -1,6 +1,8 @@
 #include "modules/sph/SphSolver.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/Registry.hpp"
 #include "core/Scheduler.hpp"
@@ -44,6 +46,11 @@ SphSolver& sphSolver(Model& model) {
   });
 }
 
+void SphSolver::noteInitialH(double h0max) {
+  // Set while every rank still holds every particle, so the skin is the same on all ranks.
+  skin_ = std::max(skin_, opt_.skinFactor * h0max);
+}
+
 void SphSolver::setPartLimits(int part, double hmin, double hmax) {
   if (int(hmin_.size()) <= part) hmin_.resize(size_t(part) + 1, 0), hmax_.resize(size_t(part) + 1, 1e30);
   hmin_[size_t(part)] = hmin, hmax_[size_t(part)] = hmax;
@@ -69,13 +76,14 @@ double SphSolver::interactionRange(const Model& model) const {
   Kokkos::parallel_reduce(
       "shrike::sph_hmax", RangePolicy(0, P.numOwned),
       KOKKOS_LAMBDA(int i, double& m) { m = h(i) > m ? h(i) : m; }, Kokkos::Max<double>(hmax));
+  hmax = std::max(hmax, 0.0);  // no particles on this rank
   const double skin = skin_ >= 0 ? skin_ : opt_.skinFactor * hmax;
   return CubicSpline::kSupport * (1 + opt_.hMargin) * hmax + skin;
 }
 
 bool SphSolver::needsRebuild(const Model& model) const {
   const auto& P = model.particles;
-  if (model.rebuild || int(hBuild_.extent(0)) != P.numOwned || skin_ < 0) return true;
+  if (int(hBuild_.extent(0)) != P.numOwned || skin_ < 0) return true;
   auto x = P.x;
   auto h = P.h;
   auto xb = xBuild_;
@@ -90,20 +98,13 @@ bool SphSolver::needsRebuild(const Model& model) const {
         if (dx * dx + dy * dy + dz * dz > half2 || h(i) > grow * hb(i)) s = 1;
       },
       Kokkos::Max<int>(stale));
-  return stale != 0;
+  return stale > 0;  // the Max reducer starts from INT_MIN
 }
 
 void SphSolver::buildNeighbours(Model& model) {
   auto& P = model.particles;
   if (!model.rebuild && int(hBuild_.extent(0)) == P.numOwned) return;
-  if (skin_ < 0) {
-    auto h0 = P.h0;
-    double hmax = 0;
-    Kokkos::parallel_reduce(
-        "shrike::sph_h0max", RangePolicy(0, P.numOwned),
-        KOKKOS_LAMBDA(int i, double& m) { m = h0(i) > m ? h0(i) : m; }, Kokkos::Max<double>(hmax));
-    skin_ = opt_.skinFactor * hmax;
-  }
+  if (skin_ < 0) throw std::logic_error("SPH solver: no part set the neighbour skin");
   list_ = buildNeighbourList(P.x, P.h, P.numOwned, P.size(), opt_.hMargin, skin_);
   xBuild_ = Vec3View("sph.xBuild", P.numOwned);
   hBuild_ = ScalarView("sph.hBuild", P.numOwned);

@@ -32,6 +32,8 @@ class SphSolver : public Component {
   bool needsRebuild(const Model& model) const override;
   double interactionRange(const Model& model) const override;
 
+  // The largest initial h of a part (sets the Verlet skin).
+  void noteInitialH(double h0max);
   // Per part: h bounds relative to h0.
   void setPartLimits(int part, double hmin, double hmax);
   const NeighbourList& neighbours() const { return list_; }

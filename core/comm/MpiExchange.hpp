@@ -1,0 +1,63 @@
+// The particle exchange on MPI ranks (theory.md §6): Zoltan2 RCB decomposition and dynamic
+// re-balancing, migration of owned particles to the rank owning their region, and the halo
+// plan that keeps ghost copies of the particles other ranks interact with. The plan is built
+// once per rebuild and applied to named field groups between phases.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/Parameters.hpp"
+#include "core/Scheduler.hpp"
+#include "core/comm/Rcb.hpp"
+
+namespace shrike {
+
+struct ExchangeOptions {
+  double imbalanceThreshold = 1.10;  // re-partition when max/mean work exceeds this
+  int checkInterval = 20;            // rebuilds between imbalance checks
+  int forceEvery = 0;                // re-partition every N rebuilds regardless (tests); 0: off
+  double tolerance = 1.02;           // Zoltan2's imbalance tolerance
+  bool log = true;
+};
+
+struct RebalanceRecord {
+  long long step;
+  double before, after;
+  long long moved;
+};
+
+class MpiExchange : public ParticleExchange {
+ public:
+  explicit MpiExchange(ExchangeOptions o) : opt_(o) {}
+  static Spec spec();  // the "Parallel" input section
+  static ExchangeOptions options(const Params& p);
+
+  // Every rank holds every particle after the parts are built: keep a share, partition by RCB.
+  void distribute(Model& model);
+  void migrate(Model& model) override;
+  void buildHalo(Model& model, double range) override;
+  void refresh(FieldGroup group, Model& model) override;
+
+  // Re-partitions now (Zoltan2 RCB, weighted by work) and migrates. Collective.
+  void rebalance(Model& model);
+  // max/mean over ranks of the owned particles' work (neighbours + 1).
+  double imbalance(const Model& model) const;
+  const std::vector<RebalanceRecord>& rebalances() const { return log_; }
+  int numGhostsSent() const;
+  // The owned indices sent to each rank by the current halo plan (tests).
+  std::vector<std::vector<int>> haloSendLists() const;
+
+ private:
+  void send(Model& model, const std::vector<int>& dest);  // moves owned particles to dest ranks
+  void updateRegions(const Model& model);
+
+  ExchangeOptions opt_;
+  RegionTree regions_;
+  int rebuilds_ = 0;
+  std::vector<RebalanceRecord> log_;
+  // Halo plan: owned indices to send, grouped by destination rank; receive counts by source.
+  std::vector<int> sendIdx_, sendCounts_, recvCounts_;
+};
+
+}  // namespace shrike

@@ -1,0 +1,106 @@
+#include "core/comm/Rcb.hpp"
+
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <Zoltan2_BasicVectorAdapter.hpp>
+#include <Zoltan2_PartitioningProblem.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <mpi.h>
+
+namespace shrike {
+
+std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<double>& weights,
+                              const std::vector<long long>& gids, double imbalanceTolerance) {
+  using Types = Zoltan2::BasicUserTypes<double, int, long long>;
+  using Adapter = Zoltan2::BasicVectorAdapter<Types>;
+  const int n = int(gids.size());
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size == 1) return std::vector<int>(size_t(n), 0);
+  // Zoltan2 reads x, y, z with a stride of 3 from one interleaved array.
+  static const double dummy[3] = {0, 0, 0};
+  const double* base = n > 0 ? xyz.data() : dummy;
+  Adapter adapter(n, gids.data(), base, base + 1, base + 2, 3, 3, 3, true,
+                  n > 0 ? weights.data() : dummy, 1);
+  Teuchos::ParameterList params("zoltan2");
+  params.set("algorithm", "rcb");
+  params.set("imbalance_tolerance", imbalanceTolerance);
+  params.set("num_global_parts", size);
+  params.sublist("zoltan_parameters").set("DEBUG_LEVEL", "0");
+  Teuchos::RCP<const Teuchos::Comm<int>> comm =
+      Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_WORLD));
+  Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, comm);
+  problem.solve();
+  const int* parts = problem.getSolution().getPartListView();
+  return std::vector<int>(parts, parts + n);
+}
+
+void RegionTree::build(const std::vector<Box>& boxes) {
+  nodes_.clear();
+  std::vector<int> parts;
+  for (int r = 0; r < int(boxes.size()); ++r) parts.push_back(r);
+  buildNode(parts, boxes);
+}
+
+int RegionTree::buildNode(std::vector<int> parts, const std::vector<Box>& boxes) {
+  const int id = int(nodes_.size());
+  nodes_.push_back({});
+  // Parts with no items own no region; the first part of the group takes their place.
+  std::vector<int> live;
+  for (int p : parts)
+    if (!boxes[size_t(p)].empty()) live.push_back(p);
+  if (live.size() <= 1) {
+    nodes_[size_t(id)].part = live.empty() ? parts.front() : live.front();
+    return id;
+  }
+  // Find the axis and plane separating the live parts into two non-empty groups, choosing the
+  // widest gap (the RCB cut lies in it).
+  int bestDim = -1;
+  double bestGap = -std::numeric_limits<double>::infinity(), bestCut = 0;
+  for (int d = 0; d < 3; ++d) {
+    std::vector<int> order = live;
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return boxes[size_t(a)].lo[size_t(d)] < boxes[size_t(b)].lo[size_t(d)];
+    });
+    double maxHi = -std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k + 1 < order.size(); ++k) {
+      maxHi = std::max(maxHi, boxes[size_t(order[k])].hi[size_t(d)]);
+      double minLo = std::numeric_limits<double>::infinity();
+      for (size_t j = k + 1; j < order.size(); ++j)
+        minLo = std::min(minLo, boxes[size_t(order[j])].lo[size_t(d)]);
+      const double gap = minLo - maxHi;
+      if (gap > bestGap) bestGap = gap, bestDim = d, bestCut = 0.5 * (minLo + maxHi);
+    }
+  }
+  // No separating plane (overlapping boxes: not an RCB result): split at the best overlap
+  // anyway; ownership stays well defined, only less tight.
+  std::vector<int> left, right;
+  for (int p : live)
+    (0.5 * (boxes[size_t(p)].lo[size_t(bestDim)] + boxes[size_t(p)].hi[size_t(bestDim)]) < bestCut
+         ? left
+         : right)
+        .push_back(p);
+  if (left.empty() || right.empty()) {
+    left.assign(live.begin(), live.begin() + long(live.size() / 2));
+    right.assign(live.begin() + long(live.size() / 2), live.end());
+  }
+  nodes_[size_t(id)].dim = bestDim;
+  nodes_[size_t(id)].cut = bestCut;
+  const int l = buildNode(left, boxes);
+  const int r = buildNode(right, boxes);
+  nodes_[size_t(id)].left = l;
+  nodes_[size_t(id)].right = r;
+  return id;
+}
+
+int RegionTree::owner(const double* x) const {
+  int n = 0;
+  while (nodes_[size_t(n)].dim >= 0) {
+    const Node& node = nodes_[size_t(n)];
+    n = x[node.dim] < node.cut ? node.left : node.right;
+  }
+  return nodes_[size_t(n)].part;
+}
+
+}  // namespace shrike
