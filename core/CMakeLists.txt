@@ -4,6 +4,7 @@ shrike_library(shrike_core
   Particles.cpp
   Model.cpp
   CellGrid.cpp
+  MirrorGhosts.cpp
   Parameters.cpp
   Registry.cpp
   Comm.cpp

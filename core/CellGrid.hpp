@@ -13,8 +13,9 @@ struct CellGrid {
   int n[3] = {1, 1, 1};
   long long numCells() const { return (long long)n[0] * n[1] * n[2]; }
   KOKKOS_INLINE_FUNCTION int coord(double x, int d) const {
-    int c = int((x - lo[d]) / cell);
-    return c < 0 ? 0 : (c >= n[d] ? n[d] - 1 : c);
+    const double f = (x - lo[d]) / cell;
+    if (!(f >= 0)) return 0;  // also NaN: binned somewhere; the fault checks report it
+    return f >= n[d] ? n[d] - 1 : int(f);
   }
   KOKKOS_INLINE_FUNCTION int code(int cx, int cy, int cz) const {
     return (cz * n[1] + cy) * n[0] + cx;

@@ -52,9 +52,10 @@ void Scheduler::runPhase(Phase p, Model& model) {
 }
 
 void Scheduler::refresh(FieldGroup g, Model& model) {
-  if (!exchange_) return;
+  if (!exchange_ && mirrors_.empty()) return;
   ScopedTimer t(timer("halo"));
-  exchange_->refresh(g, model);
+  if (exchange_) exchange_->refresh(g, model);
+  if (!mirrors_.empty()) mirrors_.refresh(g, model.particles);
 }
 
 // theory.md §6: migrate, sort the owned particles by cell code (the LPOCA order), rebuild the
@@ -72,6 +73,7 @@ void Scheduler::rebuild(Model& model) {
     P.permuteOwned(bins.items);
   }
   if (exchange_) exchange_->buildHalo(model, range);
+  if (!mirrors_.empty()) mirrors_.build(P, range);
   model.rebuild = true;
 }
 
@@ -104,6 +106,52 @@ void Scheduler::computeForces(Model& model) {
   refresh(FieldGroup::Stress, model);
   runPhase(Phase::Forces, model);
   runPhase(Phase::Contact, model);
+  checkFinite(model);
+}
+
+// A non-finite value in any particle's kinematics or state stops the run, naming the particle
+// (issue 8 extends this to every field and a last checkpoint).
+void Scheduler::checkFinite(const Model& model) const {
+  const auto& P = model.particles;
+  auto x = P.x;
+  auto v = P.v;
+  auto a = P.a;
+  auto rho = P.rho;
+  auto e = P.e;
+  auto p = P.p;
+  auto h = P.h;
+  int bad = -1;
+  Kokkos::parallel_reduce(
+      "shrike::check_finite", RangePolicy(0, P.numOwned),
+      KOKKOS_LAMBDA(int i, int& b) {
+        bool ok = kmath::isfinite(rho(i)) && kmath::isfinite(e(i)) && kmath::isfinite(p(i)) &&
+                  kmath::isfinite(h(i));
+        for (int d = 0; d < 3; ++d)
+          ok = ok && kmath::isfinite(x(i, d)) && kmath::isfinite(v(i, d)) && kmath::isfinite(a(i, d));
+        if (!ok && b < 0) b = i;
+      },
+      Kokkos::Max<int>(bad));
+  std::string msg;
+  if (bad >= 0) {
+    auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), P.x);
+    auto hg = Kokkos::create_mirror_view_and_copy(HostSpace(), P.gid);
+    auto hp = Kokkos::create_mirror_view_and_copy(HostSpace(), P.part);
+    auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), P.rho);
+    auto he = Kokkos::create_mirror_view_and_copy(HostSpace(), P.e);
+    auto hpr = Kokkos::create_mirror_view_and_copy(HostSpace(), P.p);
+    auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), P.v);
+    auto ha = Kokkos::create_mirror_view_and_copy(HostSpace(), P.a);
+    auto hh = Kokkos::create_mirror_view_and_copy(HostSpace(), P.h);
+    std::ostringstream s;
+    s << "non-finite value at particle " << hg(bad) << " of part '"
+      << model.partNames[size_t(hp(bad))] << "' at step " << model.t.step << ", time "
+      << model.t.time << ": x = (" << hx(bad, 0) << ", " << hx(bad, 1) << ", " << hx(bad, 2)
+      << "), v = (" << hv(bad, 0) << ", " << hv(bad, 1) << ", " << hv(bad, 2) << "), a = ("
+      << ha(bad, 0) << ", " << ha(bad, 1) << ", " << ha(bad, 2) << "), rho = " << hr(bad)
+      << ", e = " << he(bad) << ", p = " << hpr(bad) << ", h = " << hh(bad);
+    msg = s.str();
+  }
+  if (Comm::world().anyAll(!msg.empty())) throw RunError(msg.empty() ? "non-finite value on another rank" : msg);
 }
 
 void Scheduler::initialise(Model& model) {

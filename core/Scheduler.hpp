@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/Component.hpp"
+#include "core/MirrorGhosts.hpp"
 
 namespace shrike {
 
@@ -50,6 +51,8 @@ class Scheduler {
   const std::vector<std::shared_ptr<Component>>& components() const { return components_; }
   void setExchange(std::shared_ptr<ParticleExchange> x) { exchange_ = std::move(x); }
   ParticleExchange* exchange() const { return exchange_.get(); }
+  // Symmetry planes: mirror ghosts built after the halo at every rebuild.
+  void addMirrorPlane(const MirrorPlane& p) { mirrors_.addPlane(p); }
 
   // Time step limits (theory.md eq. 19): dt = min(components' steps, Max Time Step).
   void setTimeStepLimits(double maxStep, double minStep, double scale);
@@ -72,12 +75,14 @@ class Scheduler {
   void integrateVelocities(Model& model, double dtMid);
   void integratePositions(Model& model, double dt);
   void computeForces(Model& model);
+  void checkFinite(const Model& model) const;
   Timer& timer(const std::string& name);
 
   std::vector<std::shared_ptr<Component>> components_;
   std::vector<std::pair<std::type_index, std::shared_ptr<Component>>> unique_;
   std::array<std::vector<Component*>, kNumPhases> byPhase_;
   std::shared_ptr<ParticleExchange> exchange_;
+  MirrorGhosts mirrors_;
   std::vector<Timer> timers_;
   double maxStep_ = 1e30, minStep_ = 0, scale_ = 1;
 };

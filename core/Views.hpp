@@ -10,12 +10,20 @@ namespace shrike {
 // Device math: Kokkos 3.x keeps it in Kokkos::Experimental, 4.x in Kokkos.
 namespace kmath {
 #if KOKKOS_VERSION >= 40000
+using Kokkos::cbrt;
+using Kokkos::ceil;
+using Kokkos::exp;
 using Kokkos::fabs;
+using Kokkos::isfinite;
 using Kokkos::log;
 using Kokkos::pow;
 using Kokkos::sqrt;
 #else
+using Kokkos::Experimental::cbrt;
+using Kokkos::Experimental::ceil;
+using Kokkos::Experimental::exp;
 using Kokkos::Experimental::fabs;
+using Kokkos::Experimental::isfinite;
 using Kokkos::Experimental::log;
 using Kokkos::Experimental::pow;
 using Kokkos::Experimental::sqrt;

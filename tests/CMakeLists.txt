@@ -40,4 +40,38 @@ function(shrike_cli_test name)
   endif()
 endfunction()
 
+# shrike_expect_error(<name> [EXIT n] [NP n] [LABELS ...] [FIXTURES ...] MATCH regex... COMMAND ...):
+# a run that must fail cleanly (exit code != 0, or n; no crash, abort or stack trace) and print
+# a message matching every regex (grep -E); see expect_error.sh. EXIT 0 checks a successful run.
+function(shrike_expect_error name)
+  cmake_parse_arguments(T "" "EXIT;NP" "MATCH;COMMAND;LABELS;FIXTURES" ${ARGN})
+  set(exit)
+  if(DEFINED T_EXIT)
+    set(exit --exit ${T_EXIT})
+  endif()
+  set(launch)
+  set(np 1)
+  if(T_NP)
+    set(launch ${SHRIKE_MPIEXEC} -np ${T_NP})
+    set(np ${T_NP})
+  endif()
+  add_test(NAME ${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh ${exit} ${T_MATCH} -- ${launch} ${T_COMMAND}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set(labels ${T_LABELS})
+  if(np GREATER 1)
+    list(APPEND labels np2)
+  endif()
+  # A bad input must not hang (a rank waiting in a collective the others never reach).
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" PROCESSORS ${np} TIMEOUT 120)
+  if(T_FIXTURES)
+    set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED "${T_FIXTURES}")
+  endif()
+endfunction()
+
+# ParaView for the results checks (tests/paraview); part of the stack (scripts/setup installs it):
+# when missing, those tests fail rather than skip.
+find_program(SHRIKE_PVPYTHON pvpython)
+find_program(SHRIKE_XVFB_RUN xvfb-run)
+
 include(${CMAKE_CURRENT_SOURCE_DIR}/Tests.cmake)

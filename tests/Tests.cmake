@@ -2,3 +2,74 @@
 shrike_gtest(Errors LABELS unit RANKS 1)
 shrike_gtest(Exodus LABELS unit)
 shrike_gtest(MeshGen LABELS unit RANKS 1)
+# SPH verification (VERIFICATION.md cases 1-3, 5, 6); RANKS 1 until the halo exchange lands.
+shrike_gtest(Parameters LABELS unit)
+
+# --- Bad input and the command line: shrike must exit non-zero with a message naming the problem
+# (tests/inputs/bad; tests/expect_error.sh checks the exit code, the message, and that nothing
+# crashed). Input errors exit 1, a bad command line 64.
+set(shrike_bad ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad)
+set(shrike_exe $<TARGET_FILE:shrike>)
+shrike_expect_error(cli.bad.misspelled_key EXIT 1 LABELS unit COMMAND ${shrike_exe} ${shrike_bad}/misspelled_key.xml
+  MATCH "misspelled_key.xml: Shrike/Time: unknown parameter 'End Tme'[.] Did you mean 'End Time'[?]"
+        "Valid names here: 'End Time', 'Max Time Step'")
+shrike_expect_error(cli.bad.wrong_type EXIT 1 LABELS unit COMMAND ${shrike_exe} ${shrike_bad}/wrong_type.xml
+  MATCH "wrong_type.xml: Shrike/Parts/box: parameter 'Spacing' has type string [(]value fine[)], expected type=.double.")
+shrike_expect_error(cli.bad.unknown_type EXIT 1 LABELS unit COMMAND ${shrike_exe} ${shrike_bad}/unknown_type.xml
+  MATCH "unknown_type.xml: Shrike/Materials/aluminium: unknown Material Type 'Elastik'[.] Did you mean 'Elastic'[?]"
+        "Valid Material types: 'Elastic', 'Elastic-Plastic', 'Fluid'")
+shrike_expect_error(cli.bad.missing_mesh EXIT 1 LABELS unit COMMAND ${shrike_exe} ${shrike_bad}/missing_mesh.xml
+  MATCH "inputs/bad/no_such_mesh[.]e': cannot open it" "missing_mesh.xml: Shrike/Mesh/File")
+# A Block the mesh does not have: the mesh is generated next to a copy of the input.
+configure_file(${shrike_bad}/missing_block.xml ${CMAKE_CURRENT_BINARY_DIR}/inputs/bad/missing_block.xml COPYONLY)
+add_test(NAME cli.bad.missing_block.mesh
+  COMMAND $<TARGET_FILE:shrike-mesh> ${shrike_bad}/blocks_mesh.xml -o ${CMAKE_CURRENT_BINARY_DIR}/inputs/bad/blocks.e)
+set_tests_properties(cli.bad.missing_block.mesh PROPERTIES LABELS unit FIXTURES_SETUP shrike_bad_block_mesh)
+shrike_expect_error(cli.bad.missing_block EXIT 1 LABELS unit FIXTURES shrike_bad_block_mesh
+  COMMAND ${shrike_exe} ${CMAKE_CURRENT_BINARY_DIR}/inputs/bad/missing_block.xml
+  MATCH "missing_block.xml: Shrike/Parts/bird: parameter 'Block' = 'brid' is not a block of the mesh"
+        "Did you mean 'bird'" "Blocks: 'bird', 'target'")
+shrike_expect_error(cli.bad.truncated EXIT 1 LABELS unit COMMAND ${shrike_exe} ${shrike_bad}/truncated.xml
+  MATCH "truncated.xml: not a valid Teuchos XML parameter list: XML parse error")
+shrike_expect_error(cli.bad.empty EXIT 1 LABELS unit COMMAND ${shrike_exe} ${shrike_bad}/empty.xml
+  MATCH "empty.xml: the input file is empty")
+shrike_expect_error(cli.bad.no_such_file EXIT 1 LABELS unit COMMAND ${shrike_exe} ${shrike_bad}/does_not_exist.xml
+  MATCH "does_not_exist.xml: cannot open the input file")
+shrike_expect_error(cli.bad.directory EXIT 1 LABELS unit COMMAND ${shrike_exe} ${shrike_bad}
+  MATCH "inputs/bad: is a directory")
+# The same at 2 ranks: reported once, clean exit 1 on every rank, no hang (TIMEOUT), no MPI_ABORT.
+shrike_expect_error(cli.bad.misspelled_key.np2 EXIT 1 NP 2 LABELS unit COMMAND ${shrike_exe} ${shrike_bad}/misspelled_key.xml
+  MATCH "Shrike/Time: unknown parameter 'End Tme'[.] Did you mean 'End Time'[?]")
+shrike_expect_error(cli.bad.missing_block.np2 EXIT 1 NP 2 LABELS unit FIXTURES shrike_bad_block_mesh
+  COMMAND ${shrike_exe} ${CMAKE_CURRENT_BINARY_DIR}/inputs/bad/missing_block.xml
+  MATCH "Shrike/Parts/bird: parameter 'Block' = 'brid' is not a block of the mesh")
+# The command line.
+shrike_expect_error(cli.check EXIT 0 LABELS unit COMMAND ${shrike_exe} --check ${PROJECT_SOURCE_DIR}/input/sph_collision.xml
+  MATCH "sph_collision.xml: input and mesh are valid: 2 part[(]s[)], 2000 particle[(]s[)]")
+shrike_expect_error(cli.version EXIT 0 LABELS unit COMMAND ${shrike_exe} --version
+  MATCH "^shrike [0-9]+[.][0-9]+[.][0-9]+")
+shrike_expect_error(cli.parameters EXIT 0 LABELS unit COMMAND ${shrike_exe} --parameters
+  MATCH "Mie-Gruneisen" "Linear Viscosity" "Elastic-Plastic" "End Time")
+shrike_expect_error(cli.unknown_option EXIT 64 LABELS unit COMMAND ${shrike_exe} --bogus ${shrike_bad}/misspelled_key.xml
+  MATCH "shrike: unknown option '--bogus'" "usage: shrike INPUT.xml")
+shrike_expect_error(cli.no_input EXIT 64 LABELS unit COMMAND ${shrike_exe} MATCH "usage: shrike INPUT.xml")
+shrike_expect_error(cli.two_inputs EXIT 64 LABELS unit COMMAND ${shrike_exe} ${shrike_bad}/empty.xml ${shrike_bad}/truncated.xml
+  MATCH "more than one input file")
+
+# --- ParaView reads the results: run the collision case (fixture), check it with pvpython.
+set(pvout ${CMAKE_CURRENT_BINARY_DIR}/paraview/sph_collision)
+add_test(NAME paraview.sph_collision.run
+  COMMAND ${shrike_exe} ${PROJECT_SOURCE_DIR}/input/sph_collision.xml --output ${pvout} --quiet)
+set_tests_properties(paraview.sph_collision.run PROPERTIES LABELS unit TIMEOUT 600
+  FIXTURES_SETUP shrike_sph_collision_results)
+if(EXISTS "${SHRIKE_PVPYTHON}" AND EXISTS "${SHRIKE_XVFB_RUN}")
+  add_test(NAME paraview.sph_collision.check
+    COMMAND ${SHRIKE_XVFB_RUN} -a ${SHRIKE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paraview/check_results.py
+            ${pvout}/sph_collision.e --blocks left,right --points 2000 --min-steps 5 --end-time 0.01
+            --min-displacement 0.1)
+else()
+  add_test(NAME paraview.sph_collision.check
+    COMMAND sh -c "echo 'pvpython or xvfb-run not found (SHRIKE_PVPYTHON=${SHRIKE_PVPYTHON}, SHRIKE_XVFB_RUN=${SHRIKE_XVFB_RUN}): install paraview and xvfb (scripts/setup)' >&2; exit 1")
+endif()
+set_tests_properties(paraview.sph_collision.check PROPERTIES LABELS unit TIMEOUT 300
+  FIXTURES_REQUIRED shrike_sph_collision_results)

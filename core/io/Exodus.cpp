@@ -44,7 +44,9 @@ std::string libraryMessage() {
 }
 
 // Library messages go to ex_get_err only; EX_ABORT stays off so a bad file cannot exit() us.
-void quietLibrary() { ex_opts(EX_DEFAULT); }
+void quietLibrary() {
+  ex_opts(EX_DEFAULT);
+}
 
 std::string trimmed(const char* s) {
   std::string r(s);
@@ -78,10 +80,10 @@ class FileCloser {
 };
 
 // ------------------------------------------------------------------------------------------------
-// Truncation check. netCDF opens a classic file whose data part is cut off and then reads zeros
-// past its end, so a truncated mesh would load with zero coordinates. The classic header tells
-// where each variable's data lives; the file must reach the end of the last one (the library pads
-// files to that size on close, NC_calcsize, even in no-fill mode).
+// Classic netCDF header check. netCDF opens a classic file whose data part is cut off and then
+// reads zeros past its end, so a truncated mesh would load with zero coordinates. The header
+// tells where each variable's data lives; the file must reach the end of the last fixed-size one
+// (netCDF pads files to that size on close, even in no-fill mode).
 
 class HeaderReader {
  public:
@@ -114,22 +116,36 @@ class HeaderReader {
 
 uint64_t classicTypeSize(uint64_t t) {
   switch (t) {
-    case NC_BYTE: case NC_CHAR: case NC_UBYTE: return 1;
-    case NC_SHORT: case NC_USHORT: return 2;
-    case NC_INT: case NC_FLOAT: case NC_UINT: return 4;
-    case NC_DOUBLE: case NC_INT64: case NC_UINT64: return 8;
-    default: return 0;
+    case NC_BYTE:
+    case NC_CHAR:
+    case NC_UBYTE:
+      return 1;
+    case NC_SHORT:
+    case NC_USHORT:
+      return 2;
+    case NC_INT:
+    case NC_FLOAT:
+    case NC_UINT:
+      return 4;
+    case NC_DOUBLE:
+    case NC_INT64:
+    case NC_UINT64:
+      return 8;
+    default:
+      return 0;
   }
 }
 
 uint64_t mulSat(uint64_t a, uint64_t b) {
   return (a != 0 && b > UINT64_MAX / a) ? UINT64_MAX : a * b;
 }
-uint64_t addSat(uint64_t a, uint64_t b) { return b > UINT64_MAX - a ? UINT64_MAX : a + b; }
+uint64_t addSat(uint64_t a, uint64_t b) {
+  return b > UINT64_MAX - a ? UINT64_MAX : a + b;
+}
 
 struct ClassicHeader {
   enum Kind { NotClassic, Corrupt, Parsed } kind = NotClassic;
-  uint64_t required = 0;  // least file size holding all data (Parsed only)
+  uint64_t required = 0;  // least file size holding all fixed-size data (Parsed only)
 };
 
 // Parses a classic (CDF-1, -2 or -5) header with every count checked against the file size.
@@ -155,7 +171,6 @@ ClassicHeader parseClassicHeader(const std::string& file) {
 
   uint64_t numRecs = 0;
   if (!count(numRecs)) return h;
-  const bool streaming = version != 5 && numRecs == 0xFFFFFFFFull;  // record count unknown
 
   auto skipName = [&]() {
     uint64_t len;
@@ -208,24 +223,12 @@ ClassicHeader parseClassicHeader(const std::string& file) {
   const auto headerEnd = in.tellg();
   if (headerEnd < 0) return h;
 
-  uint64_t recSize = 0, numRecVars = 0, lastRecBytes = 0;
-  for (const auto& v : vars) {
-    if (v.begin < uint64_t(headerEnd)) return h;  // data never overlaps the header
-    if (v.record) {
-      recSize = addSat(recSize, mulSat((addSat(v.bytes, 3)) / 4, 4));
-      lastRecBytes = v.bytes;
-      ++numRecVars;
-    }
-  }
-  if (numRecVars == 1) recSize = lastRecBytes;  // netCDF does not pad a lone record variable
+  // Only fixed-size variables count: they hold the mesh, and they are all that is read. A results
+  // file whose last time step was cut short by a crash thus still reads as a mesh.
   uint64_t required = 0;
   for (const auto& v : vars) {
-    uint64_t e = addSat(v.begin, v.bytes);
-    if (v.record) {
-      if (streaming || numRecs == 0) continue;
-      e = addSat(e, mulSat(numRecs - 1, recSize));
-    }
-    required = std::max(required, e);
+    if (v.begin < uint64_t(headerEnd)) return h;  // data never overlaps the header
+    if (!v.record) required = std::max(required, addSat(v.begin, v.bytes));
   }
   h.kind = ClassicHeader::Parsed;
   h.required = required;
@@ -239,8 +242,8 @@ void vetAttributes(const std::string& file) {
   int nc = -1;
   // Failing here rather than in ex_open also keeps Exodus from printing its netCDF-4 complaint.
   if (const int rc = nc_open(file.c_str(), NC_NOWRITE, &nc); rc != NC_NOERR)
-    throw InputError("Exodus file '" + file + "': not a readable Exodus II file: " +
-                     nc_strerror(rc));
+    throw InputError("Exodus file '" + file +
+                     "': not a readable Exodus II file: " + nc_strerror(rc));
   struct Close {
     int id;
     ~Close() { nc_close(id); }
@@ -249,9 +252,9 @@ void vetAttributes(const std::string& file) {
     throw InputError("Exodus file '" + file + "': " + what + "; the file is corrupt");
   };
   // The scalars ex_open reads (with the blank-separated spellings of old files).
-  for (const char* att : {"api_version", "api version", "version", "floating_point_word_size",
-                          "floating point word size", "file_size", "maximum_name_length",
-                          "int64_status"}) {
+  for (const char* att :
+       {"api_version", "api version", "version", "floating_point_word_size",
+        "floating point word size", "file_size", "maximum_name_length", "int64_status"}) {
     size_t len = 0;
     if (nc_inq_attlen(nc, NC_GLOBAL, att, &len) == NC_NOERR && len > 1)
       bad("global attribute '" + std::string(att) + "' has " + std::to_string(len) +
@@ -261,8 +264,7 @@ void vetAttributes(const std::string& file) {
   if (nc_inq_nvars(nc, &nvars) != NC_NOERR) return;
   for (int v = 0; v < nvars; ++v) {
     size_t len = 0;
-    if (nc_inq_attlen(nc, v, "elem_type", &len) != NC_NOERR || len <= MAX_STR_LENGTH + 1)
-      continue;
+    if (nc_inq_attlen(nc, v, "elem_type", &len) != NC_NOERR || len <= MAX_STR_LENGTH + 1) continue;
     char name[NC_MAX_NAME + 1] = {0};
     nc_inq_varname(nc, v, name);
     bad("the element type of variable '" + std::string(name) + "' is " + std::to_string(len) +
@@ -305,6 +307,10 @@ class Reader {
     int dims[NC_MAX_VAR_DIMS];
     if (nc_inq_vardimid(id_, varid, dims) != NC_NOERR)
       fail("cannot inquire variable '" + var + "' (" + what + ")");
+    // Record variables are not covered by the truncation check, and no mesh data is one.
+    int unlimited = -1;
+    if (ndims > 0 && nc_inq_unlimdim(id_, &unlimited) == NC_NOERR && dims[0] == unlimited)
+      fail(what + ": variable '" + var + "' is a time-dependent one; the file is corrupt");
     uint64_t len = 1;
     for (int d = 0; d < ndims; ++d) {
       size_t l = 0;
@@ -329,9 +335,6 @@ class Reader {
     return trimmed(buf);
   }
 
-  const std::string& file() const { return file_; }
-  int id() const { return id_; }
-
  private:
   const std::string& file_;
   int id_;
@@ -352,7 +355,9 @@ bool elementType(const std::string& name, int64_t nodes, ElementType& type) {
 }
 
 // Exodus numbers the faces of a hex 1-6; a shell has its two faces 1-2 and its edges 3-6.
-int maxSide(ElementType t) { return t == ElementType::Sphere ? 1 : 6; }
+int maxSide(ElementType t) {
+  return t == ElementType::Sphere ? 1 : 6;
+}
 
 template <class T>
 void checkUniqueIds(const Reader& r, const std::vector<T>& ids, const std::string& what) {
@@ -387,11 +392,11 @@ MeshData readMesh(const std::string& file) {
   int cpuWordSize = sizeof(double), ioWordSize = 0;
   float version = 0;
   // 64-bit API integers: ids and counts of any file fit, whatever the file stores.
-  const int id = ex_open(file.c_str(), EX_READ | EX_ALL_INT64_API, &cpuWordSize, &ioWordSize,
-                         &version);
+  const int id =
+      ex_open(file.c_str(), EX_READ | EX_ALL_INT64_API, &cpuWordSize, &ioWordSize, &version);
   if (id < 0)
-    throw InputError("Exodus file '" + file + "': not a readable Exodus II file: " +
-                     libraryMessage());
+    throw InputError("Exodus file '" + file +
+                     "': not a readable Exodus II file: " + libraryMessage());
   FileCloser closer(id);
   Reader r(file, id);
 
@@ -477,8 +482,7 @@ MeshData readMesh(const std::string& file) {
       npe = nodesPerElement(block.type);
     }
     if (elementsSoFar + numEl > numElems)
-      r.fail("the element blocks hold more elements than the header's " +
-             std::to_string(numElems));
+      r.fail("the element blocks hold more elements than the header's " + std::to_string(numElems));
 
     const std::string index = std::to_string(b + 1);  // Exodus' internal variable numbering
     if (numEl > 0) {
@@ -637,8 +641,8 @@ void validateMesh(const std::string& file, const MeshData& m, const ExodusLayout
     const std::string where = "block " + std::to_string(b.id) + " '" + b.name + "'";
     if (!ids.insert(b.id).second) bad("block id " + std::to_string(b.id) + " appears twice");
     const int npe = nodesPerElement(b.type);
-    if (b.connectivity.size() % npe != 0) bad(where + " connectivity size is no multiple of " +
-                                              std::to_string(npe));
+    if (b.connectivity.size() % npe != 0)
+      bad(where + " connectivity size is no multiple of " + std::to_string(npe));
     for (auto c : b.connectivity)
       if (c < 0 || c >= nn) bad(where + " references node " + std::to_string(c));
     if (b.attributes.size() != size_t(b.numElements()) * b.attributeNames.size())
@@ -652,8 +656,8 @@ void validateMesh(const std::string& file, const MeshData& m, const ExodusLayout
   for (const auto& s : m.nodeSets) {
     if (!ids.insert(s.id).second) bad("node set id " + std::to_string(s.id) + " appears twice");
     for (auto n : s.nodes)
-      if (n < 0 || n >= nn) bad("node set " + std::to_string(s.id) + " references node " +
-                                std::to_string(n));
+      if (n < 0 || n >= nn)
+        bad("node set " + std::to_string(s.id) + " references node " + std::to_string(n));
   }
   ids.clear();
   for (const auto& s : m.sideSets) {
@@ -661,8 +665,8 @@ void validateMesh(const std::string& file, const MeshData& m, const ExodusLayout
     if (s.elements.size() != s.sides.size())
       bad("side set " + std::to_string(s.id) + " has different element and side counts");
     for (auto e : s.elements)
-      if (e < 0 || e >= ne) bad("side set " + std::to_string(s.id) + " references element " +
-                                std::to_string(e));
+      if (e < 0 || e >= ne)
+        bad("side set " + std::to_string(s.id) + " references element " + std::to_string(e));
   }
   if (layout && !layout->truth.empty()) {
     if (layout->truth.size() != m.blocks.size()) bad("the truth table needs one row per block");
@@ -705,7 +709,8 @@ int createFile(const std::string& file, const MeshData& m, const ExodusLayout* l
     for (const auto& n : layout->element) consider(n);
     for (const auto& n : layout->global) consider(n);
   }
-  if (longest > NC_MAX_NAME) writeFail(file, "a name is longer than " + std::to_string(NC_MAX_NAME));
+  if (longest > NC_MAX_NAME)
+    writeFail(file, "a name is longer than " + std::to_string(NC_MAX_NAME));
   if (longest > 32) check(ex_set_max_name_length(id, int(longest)), "setting the name length");
 
   const int nn = m.numNodes();
@@ -801,14 +806,16 @@ int createFile(const std::string& file, const MeshData& m, const ExodusLayout* l
     }
     // A block without its own ids continues the numbering by position.
     for (int e = 0; e < nel; ++e)
-      elementIds.push_back(b.elementIds.empty() ? int(elementIds.size()) + 1 : int(b.elementIds[e]));
+      elementIds.push_back(b.elementIds.empty() ? int(elementIds.size()) + 1
+                                                : int(b.elementIds[e]));
   }
   if (anyElementIds && ne > 0)
     check(ex_put_id_map(id, EX_ELEM_MAP, elementIds.data()), "writing the element id map");
 
   std::vector<std::string> names;
   for (const auto& b : m.blocks) names.push_back(b.name);
-  if (nb > 0) check(ex_put_names(id, EX_ELEM_BLOCK, charPointers(names).data()), "writing the block names");
+  if (nb > 0)
+    check(ex_put_names(id, EX_ELEM_BLOCK, charPointers(names).data()), "writing the block names");
 
   names.clear();
   for (const auto& s : m.nodeSets) {
@@ -819,7 +826,8 @@ int createFile(const std::string& file, const MeshData& m, const ExodusLayout* l
     check(ex_put_set(id, EX_NODE_SET, s.id, nodes.data(), nullptr),
           "writing node set " + std::to_string(s.id));
   }
-  if (!names.empty()) check(ex_put_names(id, EX_NODE_SET, charPointers(names).data()), "writing the node set names");
+  if (!names.empty())
+    check(ex_put_names(id, EX_NODE_SET, charPointers(names).data()), "writing the node set names");
 
   names.clear();
   for (const auto& s : m.sideSets) {
@@ -830,7 +838,8 @@ int createFile(const std::string& file, const MeshData& m, const ExodusLayout* l
     check(ex_put_set(id, EX_SIDE_SET, s.id, elems.data(), s.sides.data()),
           "writing side set " + std::to_string(s.id));
   }
-  if (!names.empty()) check(ex_put_names(id, EX_SIDE_SET, charPointers(names).data()), "writing the side set names");
+  if (!names.empty())
+    check(ex_put_names(id, EX_SIDE_SET, charPointers(names).data()), "writing the side set names");
 
   check(ex_update(id), "flushing the mesh (ex_update)");
   return closer.release();
@@ -841,7 +850,8 @@ MeshData readMeshOrInputError(const std::string& file) {
     return readMesh(file);
   } catch (const std::bad_alloc&) {
     // Sizes from a corrupt header can ask for more memory than there is.
-    throw InputError("Exodus file '" + file + "': out of memory reading it; the file is too "
+    throw InputError("Exodus file '" + file +
+                     "': out of memory reading it; the file is too "
                      "large or its header is corrupt");
   } catch (const std::length_error&) {
     throw InputError("Exodus file '" + file + "': implausible sizes; the file is corrupt");
@@ -964,9 +974,9 @@ void ExodusWriter::writeStep(double time, const std::vector<std::vector<double>>
           " element variables, the layout has " + std::to_string(numElement_));
     for (size_t v = 0; v < numElement_; ++v)
       if (truth_[b][v] && int(element[b][v].size()) != blockElements_[b])
-        bad("block " + std::to_string(blockIds_[b]) + " element variable " +
-            std::to_string(v + 1) + " has " + std::to_string(element[b][v].size()) +
-            " values for " + std::to_string(blockElements_[b]) + " elements");
+        bad("block " + std::to_string(blockIds_[b]) + " element variable " + std::to_string(v + 1) +
+            " has " + std::to_string(element[b][v].size()) + " values for " +
+            std::to_string(blockElements_[b]) + " elements");
   }
   if (global.size() != numGlobal_)
     bad(std::to_string(global.size()) + " global variables given, the layout has " +

@@ -1,4 +1,5 @@
-// Exodus II mesh input and results output (Exodus 6.02 C API, classic netCDF files).
+// Exodus II mesh input and results output through the Exodus 6.02 C API. Reads classic and
+// netCDF-4 files; writes classic (64-bit offset) files with 8-byte reals and 32-bit integers.
 // Everything Exodus-specific (1-based numbering, library handles, error codes) stays in
 // Exodus.cpp, so the rest of the code only sees MeshData and shrike errors.
 #pragma once
@@ -12,20 +13,22 @@ namespace shrike {
 
 // Reads a whole mesh: coordinates (z = 0 for 2D files), node and element id maps, element blocks
 // with names and attributes, node sets and side sets. Block types are matched case-insensitively:
-// HEX/HEX8/HEXAHEDRON -> Hex8, SHELL/SHELL4/QUAD/QUAD4 -> Shell4, SPHERE -> Sphere. Every problem
-// with the file (missing, not Exodus, truncated, inconsistent, unsupported element type) throws
-// InputError naming the file and the offending item; a bad file never crashes the reader.
+// HEX/HEX8/HEXAHEDRON -> Hex8, SHELL/SHELL4/QUAD/QUAD4 -> Shell4, SPHERE/SPHERE1 -> Sphere; an
+// empty block of another type is kept as an empty Hex8 block. Missing names read as
+// "block_<id>", "nodeset_<id>", "sideset_<id>", "attribute_<k>"; missing id maps as 1..n. Every
+// problem with the file (missing, not Exodus, truncated, inconsistent, unsupported element type)
+// throws InputError naming the file and the offending item; a bad file never crashes the reader.
 MeshData readExodus(const std::string& file);
 
 // Writes a mesh without results (the mesh generator's output). Throws RunError on any failure.
 void writeExodusMesh(const std::string& file, const MeshData& mesh);
 
 struct ExodusLayout {
-  std::vector<std::string> nodal;       // nodal variable names, e.g. DISPLX, DISPLY, DISPLZ, VELX ...
-  std::vector<std::string> element;     // element variable names (union over blocks)
-  std::vector<std::vector<int>> truth;  // [block][elemvar] 1 if that block has that variable;
-                                        // empty = all 1
-  std::vector<std::string> global;      // global variable names
+  std::vector<std::string> nodal;    // nodal variable names, e.g. DISPLX, DISPLY, DISPLZ, VELX ...
+  std::vector<std::string> element;  // element variable names (union over blocks)
+  // [block][elemvar] 1 if that block has that variable; empty = all 1. Empty blocks get none.
+  std::vector<std::vector<int>> truth;
+  std::vector<std::string> global;  // global variable names
 };
 
 // A results file: the mesh once, then one time step per writeStep. Created on construction

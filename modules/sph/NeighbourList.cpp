@@ -26,30 +26,63 @@ void allocate(NeighbourList& nl, const IntView& counts, int n) {
 
 NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
                                  int numItems, double hMargin, double skin) {
-  double hmax = 0;
+  double hmax = 0, hmin = 0;
   Kokkos::parallel_reduce(
-      "shrike::neighbour_hmax", RangePolicy(0, numItems),
-      KOKKOS_LAMBDA(int i, double& m) { m = h(i) > m ? h(i) : m; }, Kokkos::Max<double>(hmax));
+      "shrike::neighbour_hrange", RangePolicy(0, numItems),
+      KOKKOS_LAMBDA(int i, double& mx, double& mn) {
+        mx = h(i) > mx ? h(i) : mx;
+        mn = h(i) < mn ? h(i) : mn;
+      },
+      Kokkos::Max<double>(hmax), Kokkos::Min<double>(hmin));
   hmax = hmax > 0 ? hmax : 0.0;
+  hmin = hmin < hmax ? hmin : hmax;
   const double f = CubicSpline::kSupport * (1 + hMargin);
-  const CellBins bins = binItems(x, numItems, f * hmax + skin);
+  // Cells of the smallest pair range: with uniform h that is the paper's 2 h_max grid and the
+  // 27-cell stencil; with mixed h (a density jump) each particle widens its stencil to the
+  // largest h around it instead of every particle searching the largest range.
+  const CellBins bins = binItems(x, numItems, f * hmin + skin);
   const CellGrid g = bins.grid;
   auto start = bins.cellStart;
   auto items = bins.items;
   auto cellOf = bins.cellOf;
+  const int nc = int(g.numCells());
+  ScalarView hCell("neighbours.hcell", nc);
+  Kokkos::parallel_for(
+      "shrike::neighbour_cell_h", RangePolicy(0, nc), KOKKOS_LAMBDA(int c) {
+        double m = 0;
+        for (int s = start(c); s < start(c + 1); ++s) m = h(items(s)) > m ? h(items(s)) : m;
+        hCell(c) = m;
+      });
+  const double cell = g.cell;
 
-  // Two passes over the 27 cells around each centre: count, then fill.
   auto visit = [=] KOKKOS_FUNCTION(int i, auto&& emit) {
     const int c = cellOf(i);
     const int cx = c % g.n[0], cy = (c / g.n[0]) % g.n[1], cz = c / (g.n[0] * g.n[1]);
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int z = cz + dz;
+    // Stencil radius in cells: grown until it covers f max(h_i, h of every cell inside) + skin.
+    double H = h(i);
+    int r = 1;
+    for (int it = 0; it < 8; ++it) {
+      const int need = int(kmath::ceil((f * H + skin) / cell));
+      const int rr = need > 1 ? need : 1;
+      if (rr <= r && it > 0) break;
+      r = rr;
+      for (int z = cz - r; z <= cz + r; ++z) {
+        if (z < 0 || z >= g.n[2]) continue;
+        for (int y = cy - r; y <= cy + r; ++y) {
+          if (y < 0 || y >= g.n[1]) continue;
+          for (int xx = cx - r; xx <= cx + r; ++xx) {
+            if (xx < 0 || xx >= g.n[0]) continue;
+            const double hc = hCell(g.code(xx, y, z));
+            H = hc > H ? hc : H;
+          }
+        }
+      }
+    }
+    for (int z = cz - r; z <= cz + r; ++z) {
       if (z < 0 || z >= g.n[2]) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int y = cy + dy;
+      for (int y = cy - r; y <= cy + r; ++y) {
         if (y < 0 || y >= g.n[1]) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int xx = cx + dx;
+        for (int xx = cx - r; xx <= cx + r; ++xx) {
           if (xx < 0 || xx >= g.n[0]) continue;
           const int cc = g.code(xx, y, z);
           for (int s = start(cc); s < start(cc + 1); ++s) {

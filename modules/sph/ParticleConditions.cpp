@@ -5,6 +5,7 @@
 #include "core/Component.hpp"
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
+#include "core/Scheduler.hpp"
 
 namespace shrike {
 
@@ -172,6 +173,52 @@ class RigidWall : public BoundaryCondition {
 SHRIKE_REGISTER(BoundaryCondition, RigidWall, "Rigid Wall",
                 "A fixed planar rigid wall (stonewall) for particles; the normal reaction force "
                 "(kN) is written to the time history as wall_<name>_force.")
+
+// ---------------------------------------------------------------------- Symmetry Plane ---
+// Mirror ghosts behind the plane (built by the scheduler with the halo) give the particles
+// near it a full kernel support; a particle that would cross the plane in a step lands on it.
+class SymmetryPlane : public BoundaryCondition {
+ public:
+  static Spec spec() {
+    Spec s;
+    s.vec3Required("Point", "mm", "a point of the plane");
+    s.vec3Required("Normal", "", "normal of the plane, pointing into the material");
+    return s;
+  }
+  explicit SymmetryPlane(const Params& p) : name_(p.name()) {
+    plane_.point = p.vec3("Point");
+    auto n = p.vec3("Normal");
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!(l > 0)) p.fail("'Normal' must be a non-zero vector");
+    for (int d = 0; d < 3; ++d) plane_.normal[size_t(d)] = n[size_t(d)] / l;
+  }
+  void setup(Model& model) override { model.scheduler->addMirrorPlane(plane_); }
+  std::string name() const override { return "Symmetry Plane " + name_; }
+  std::vector<Phase> phases() const override { return {Phase::Constraints}; }
+  void run(Phase, Model& model) override {
+    auto& P = model.particles;
+    auto x = P.x;
+    auto v = P.v;
+    const double n[3] = {plane_.normal[0], plane_.normal[1], plane_.normal[2]};
+    const double q[3] = {plane_.point[0], plane_.point[1], plane_.point[2]};
+    const double dt = model.t.dt;
+    Kokkos::parallel_for(
+        "shrike::bc_symmetry_plane", RangePolicy(0, P.numOwned), KOKKOS_LAMBDA(int i) {
+          const double d = (x(i, 0) - q[0]) * n[0] + (x(i, 1) - q[1]) * n[1] + (x(i, 2) - q[2]) * n[2];
+          const double vn = v(i, 0) * n[0] + v(i, 1) * n[1] + v(i, 2) * n[2];
+          if (d + dt * vn >= 0) return;
+          const double dv = -(d > 0 ? d : 0.0) / dt - vn;
+          for (int k = 0; k < 3; ++k) v(i, k) += dv * n[k];
+        });
+  }
+
+ private:
+  std::string name_;
+  MirrorPlane plane_;
+};
+SHRIKE_REGISTER(BoundaryCondition, SymmetryPlane, "Symmetry Plane",
+                "A plane of mirror symmetry for particles: mirror ghosts behind it (theory.md "
+                "§2.8); particles cannot cross it.")
 
 }  // namespace
 }  // namespace shrike

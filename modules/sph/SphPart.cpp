@@ -41,6 +41,9 @@ class SphPart : public Part {
     s.real("HMIN", 0.2, "", "smallest h as a fraction of h0").positive();
     s.real("HMAX", 2.0, "", "largest h as a fraction of h0").positive();
     s.vec3("Initial Velocity", {0, 0, 0}, "mm/ms", "initial velocity of every particle");
+    s.real("Initial Specific Energy", -1, "J/kg",
+           "initial specific internal energy e (J/kg = mm^2/ms^2); -1: the EOS's E0")
+        .min(-1);
     return s;
   }
 
@@ -195,6 +198,9 @@ class SphPart : public Part {
     Kokkos::deep_copy(hpart, P.part), Kokkos::deep_copy(hsets, P.sets);
     const auto v0 = p.vec3("Initial Velocity");
     const double cslh = p.real("CSLH");
+    const double eIn = p.real("Initial Specific Energy");
+    if (eIn < 0 && eIn != -1) p.fail("'Initial Specific Energy' must be >= 0, or -1 for the EOS's E0");
+    const double e0 = eIn >= 0 ? eIn : material.eos().initialEnergy();
     for (int e = 0; e < n; ++e) {
       const int i = first + e;
       const int node = b.connectivity[size_t(e)];
@@ -209,7 +215,7 @@ class SphPart : public Part {
       for (int d = 0; d < 3; ++d) hv(i, d) = v0[size_t(d)];
       hrho(i) = material.density();
       hm(i) = material.density() * vol;
-      he(i) = material.eos().initialEnergy();
+      he(i) = e0;
       hh(i) = cslh * std::cbrt(vol);
       hgid(i) = firstGid + e;
       hmat(i) = mat;

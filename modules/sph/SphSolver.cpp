@@ -26,6 +26,12 @@ Spec sphSectionSpec() {
   s.real("Skin", 0.1, "",
          "Verlet skin of the neighbour list, as a fraction of the largest initial h")
       .nonNegative();
+  s.string("Form", "Standard",
+           "pair stress term of the momentum and energy sums: 'Standard' sigma_i/rho_i^2 + "
+           "sigma_k/rho_k^2 (theory.md eq. 13, LS-DYNA FORM=0); 'Fluid' (sigma_i + sigma_k)/"
+           "(rho_i rho_k), which keeps a contact discontinuity between densities in equilibrium "
+           "(theory.md eq. 13b)")
+      .oneOf({"Standard", "Fluid"});
   s.boolean("Gradient Correction", true,
             "normalise the velocity gradient so that linear fields are reproduced exactly");
   return s;
@@ -42,6 +48,7 @@ SphSolver& sphSolver(Model& model) {
     o.cfl = p.real("CFL");
     o.skinFactor = p.real("Skin");
     o.gradientCorrection = p.boolean("Gradient Correction");
+    o.fluidForm = p.string("Form") == "Fluid";
     return std::make_shared<SphSolver>(o);
   });
 }
@@ -132,6 +139,13 @@ void SphSolver::computeRates(Model& model) {
   const bool correct = opt_.gradientCorrection;
   if (int(divv_.extent(0)) < n) divv_ = ScalarView("sph.divv", n);
   auto divv = divv_;
+  // The rates of the step just taken, x^n -> x^{n+1} with v^{n+1/2}, are evaluated on the
+  // midpoint configuration x^{n+1/2} = x^{n+1} - dt/2 v^{n+1/2} (Hughes and Winget 1980): the
+  // density update is then second order, and a rigid rotation gives an exactly antisymmetric
+  // velocity gradient whose Hughes-Winget rotation is the body's own rotation over the step.
+  // On the end configuration x^{n+1} the same motion shows a spurious stretching of
+  // (omega^2 dt / 2) in the plane of rotation (VERIFICATION.md case 2).
+  const double half = 0.5 * model.t.dtPrev;
 
   Kokkos::parallel_for(
       "shrike::sph_rates", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
@@ -143,7 +157,9 @@ void SphSolver::computeRates(Model& model) {
           for (int s = off(i); s < off(i + 1); ++s) {
             const int k = list(s);
             if (st(k) != kActive) continue;
-            const double r[3] = {x(i, 0) - x(k, 0), x(i, 1) - x(k, 1), x(i, 2) - x(k, 2)};
+            const double r[3] = {x(i, 0) - x(k, 0) - half * (v(i, 0) - v(k, 0)),
+                                 x(i, 1) - x(k, 1) - half * (v(i, 1) - v(k, 1)),
+                                 x(i, 2) - x(k, 2) - half * (v(i, 2) - v(k, 2))};
             const double rr = kmath::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
             const double hik = 0.5 * (h(i) + h(k));
             if (rr >= CubicSpline::kSupport * hik || rr == 0) continue;
@@ -177,6 +193,12 @@ void SphSolver::computeRates(Model& model) {
             Bi[2][0] = (B[1][0] * B[2][1] - B[1][1] * B[2][0]) / det;
             Bi[2][1] = (B[0][1] * B[2][0] - B[0][0] * B[2][1]) / det;
             Bi[2][2] = (B[0][0] * B[1][1] - B[0][1] * B[1][0]) / det;
+            // Near free surfaces B is nearly singular: its inverse would amplify noise, so
+            // the correction is kept only where B^{-1} stays moderate (|B^{-1}|_F < 3 sqrt 3).
+            double nrm = 0;
+            for (int a = 0; a < 3; ++a)
+              for (int b = 0; b < 3; ++b) nrm += Bi[a][b] * Bi[a][b];
+            if (nrm < 27.0) {
             double C[3][3];
             for (int a = 0; a < 3; ++a)
               for (int b = 0; b < 3; ++b) {
@@ -185,6 +207,7 @@ void SphSolver::computeRates(Model& model) {
               }
             for (int a = 0; a < 3; ++a)
               for (int b = 0; b < 3; ++b) L[a][b] = C[a][b];
+            }
           }
         }
         drho(i) = dr;
@@ -213,10 +236,12 @@ void SphSolver::computeRates(Model& model) {
   Kokkos::parallel_for(
       "shrike::sph_advance_density", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
         if (st(i) != kActive) return;
-        const double r0 = rho(i);
-        rho(i) = r0 + dt * drho(i);
-        // dh/dt = -h/(3 rho) drho/dt, bounded by [HMIN, HMAX] h0.
-        double hn = h(i) * (1 - dt * drho(i) / (3 * r0));
+        // drho/dt = -rho div v integrated exactly over the step (rho stays positive in a
+        // free expansion, where a forward-Euler step can drive it below zero), and h with it:
+        // dh/dt = -h/(3 rho) drho/dt gives h ~ rho^(-1/3).
+        const double ratio = kmath::exp(dt * drho(i) / rho(i));
+        rho(i) *= ratio;
+        const double hn = h(i) / kmath::cbrt(ratio);
         const double lo = lim(part(i), 0) * h0(i), hi = lim(part(i), 1) * h0(i);
         h(i) = hn < lo ? lo : (hn > hi ? hi : hn);
       });
@@ -253,13 +278,15 @@ void SphSolver::computeForces(Model& model) {
   auto off = list_.offsets;
   auto list = list_.list;
   const double qa = opt_.linearViscosity, qb = opt_.quadraticViscosity;
+  const bool fluid = opt_.fluidForm;
   Kokkos::parallel_for(
       "shrike::sph_forces", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
         double acc[3] = {0, 0, 0};
         double dei = 0;
         if (st(i) == kActive) {
-          // sigma_i / rho_i^2 with sigma = -p I + S.
-          const double ri2 = 1.0 / (rho(i) * rho(i));
+          // sigma_i / rho_i^2 (standard form) or sigma_i / rho_i (fluid form, divided by
+          // rho_k per pair), with sigma = -p I + S.
+          const double ri2 = fluid ? 1.0 / rho(i) : 1.0 / (rho(i) * rho(i));
           const double Ai[6] = {(S(i, 0) - p(i)) * ri2, (S(i, 1) - p(i)) * ri2,
                                 (S(i, 2) - p(i)) * ri2, S(i, 3) * ri2,
                                 S(i, 4) * ri2,          S(i, 5) * ri2};
@@ -281,13 +308,26 @@ void SphSolver::computeForces(Model& model) {
               const double mu = hik * vr / (r2 + 0.01 * hik * hik);
               Pi = (-qa * 0.5 * (c(i) + c(k)) * mu + qb * mu * mu) / (0.5 * (rho(i) + rho(k)));
             }
-            const double rk2 = 1.0 / (rho(k) * rho(k));
-            const double T[6] = {Ai[0] + (S(k, 0) - p(k)) * rk2 - Pi,
-                                 Ai[1] + (S(k, 1) - p(k)) * rk2 - Pi,
-                                 Ai[2] + (S(k, 2) - p(k)) * rk2 - Pi,
-                                 Ai[3] + S(k, 3) * rk2,
-                                 Ai[4] + S(k, 4) * rk2,
-                                 Ai[5] + S(k, 5) * rk2};
+            // theory.md eq. (13) / (13b): T = A_i + A_k - Pi I.
+            double T[6];
+            if (fluid) {
+              // (sigma_i + sigma_k) / (rho_i rho_k) = (A_i + sigma_k / rho_i) / rho_k.
+              const double ri = ri2, rk = 1.0 / rho(k);
+              T[0] = (Ai[0] + (S(k, 0) - p(k)) * ri) * rk - Pi;
+              T[1] = (Ai[1] + (S(k, 1) - p(k)) * ri) * rk - Pi;
+              T[2] = (Ai[2] + (S(k, 2) - p(k)) * ri) * rk - Pi;
+              T[3] = (Ai[3] + S(k, 3) * ri) * rk;
+              T[4] = (Ai[4] + S(k, 4) * ri) * rk;
+              T[5] = (Ai[5] + S(k, 5) * ri) * rk;
+            } else {
+              const double rk2 = 1.0 / (rho(k) * rho(k));
+              T[0] = Ai[0] + (S(k, 0) - p(k)) * rk2 - Pi;
+              T[1] = Ai[1] + (S(k, 1) - p(k)) * rk2 - Pi;
+              T[2] = Ai[2] + (S(k, 2) - p(k)) * rk2 - Pi;
+              T[3] = Ai[3] + S(k, 3) * rk2;
+              T[4] = Ai[4] + S(k, 4) * rk2;
+              T[5] = Ai[5] + S(k, 5) * rk2;
+            }
             // T . grad (T symmetric, Voigt xx yy zz xy yz zx).
             const double f[3] = {T[0] * grad[0] + T[3] * grad[1] + T[5] * grad[2],
                                  T[3] * grad[0] + T[1] * grad[1] + T[4] * grad[2],

@@ -18,6 +18,7 @@ struct SphOptions {
   double skinFactor = 0.1;          // Verlet skin, as a fraction of the largest initial h
   double hMargin = 0.05;            // growth of h tolerated before a rebuild
   bool gradientCorrection = true;   // first-order consistent velocity gradient
+  bool fluidForm = false;           // (sigma_i + sigma_k)/(rho_i rho_k) instead of /rho^2
 };
 
 class SphSolver : public Component {

@@ -140,7 +140,8 @@ void expectThrowWith(const std::function<void()>& f, const std::vector<std::stri
     ADD_FAILURE() << "no exception thrown";
   } catch (const E& e) {
     const std::string msg = e.what();
-    for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << msg << "\n  lacks: " << p;
+    for (const auto& p : parts)
+      EXPECT_NE(msg.find(p), std::string::npos) << msg << "\n  lacks: " << p;
   } catch (const std::exception& e) {
     ADD_FAILURE() << "wrong exception type: " << e.what();
   }
@@ -185,6 +186,38 @@ TEST(Exodus, RoundTripWithoutIdMapsAndNames) {
   EXPECT_EQ(back.nodeSets[0].name, "nodeset_3");
 }
 
+TEST(Exodus, EmptyBlocksAndSets) {
+  TempFile f("empty_parts.e"), r("empty_parts_results.e");
+  MeshData mesh = sampleMesh();
+  MeshBlock empty;
+  empty.id = 15;
+  empty.name = "nothing_yet";
+  mesh.blocks.insert(mesh.blocks.begin() + 1, empty);
+  NodeSetData ns;
+  ns.id = 9;
+  ns.name = "no_nodes";
+  mesh.nodeSets.push_back(ns);
+  SideSetData ss;
+  ss.id = 8;
+  ss.name = "no_sides";
+  mesh.sideSets.insert(mesh.sideSets.begin(), ss);
+  writeExodusMesh(f.path, mesh);
+  expectSameMesh(mesh, readExodus(f.path));
+
+  ExodusLayout layout;
+  layout.element = {"EQPS"};
+  {
+    ExodusWriter w(r.path, mesh, layout);
+    std::vector<std::vector<std::vector<double>>> e;
+    for (const auto& b : mesh.blocks) e.push_back({std::vector<double>(b.numElements(), 0.5)});
+    w.writeStep(0.0, {}, e, {});
+    e[1].clear();  // the empty block may also pass no variables at all
+    w.writeStep(1.0, {}, e, {});
+    EXPECT_EQ(w.stepsWritten(), 2);
+  }
+  expectSameMesh(mesh, readExodus(r.path));
+}
+
 // --- A file written with plain netCDF, laid out the way Exodus 6.02 lays out its files, so that
 // the reader is tested against the format and not only against our own writer.
 
@@ -223,9 +256,9 @@ void putStrings(Nc& nc, int var, const std::vector<std::string>& s, size_t width
 
 // 12 nodes: a HEX8 (nodes 1-8), a SHELL4 on its top (5-8), two SPHEREs (nodes 9, 10); nodes 11
 // and 12 are unused. Node set 40 {1,2,3,4}, side set 50 {hex side 5, shell side 1}.
-void writeForeignFile(const std::string& path, bool withNames) {
+void writeForeignFile(const std::string& path, bool withNames, size_t nameLen = 33,
+                      const std::string& longName = "") {
   Nc nc(path);
-  const size_t nameLen = 33;
   const int dString = nc.dim("len_string", 33);
   (void)dString;
   const int dLine = nc.dim("len_line", 81);
@@ -312,7 +345,7 @@ void writeForeignFile(const std::string& path, bool withNames) {
   nc.ok(nc_put_var_double(nc.id, cy, y.data()), "coordy");
   nc.ok(nc_put_var_double(nc.id, cz, z.data()), "coordz");
   if (withNames) {
-    putStrings(nc, ebNames, {"brick", "plate", "balls"}, nameLen);
+    putStrings(nc, ebNames, {"brick", "plate", longName.empty() ? "balls" : longName}, nameLen);
     putStrings(nc, nsNames, {"bottom"}, nameLen);
     putStrings(nc, ssNames, {"top_load"}, nameLen);
   }
@@ -327,7 +360,7 @@ void writeForeignFile(const std::string& path, bool withNames) {
   nc.ok(nc_put_var_int(nc.id, conn3, c3), "connect3");
   const double a3[4] = {0.1, 0.2, 0.3, 0.4};  // element-major: (r1, v1), (r2, v2)
   nc.ok(nc_put_var_double(nc.id, attr3, a3), "attrib3");
-  putStrings(nc, attrName3, {"radius", "volume"}, nameLen);
+  putStrings(nc, attrName3, {"radius", longName.empty() ? "volume" : longName}, nameLen);
   const int ns[4] = {1, 2, 3, 4}, ssE[2] = {1, 2}, ssS[2] = {5, 1};
   nc.ok(nc_put_var_int(nc.id, nodeNs, ns), "node_ns1");
   nc.ok(nc_put_var_int(nc.id, elemSs, ssE), "elem_ss1");
@@ -411,9 +444,9 @@ void writeWithTypes(const std::string& path, int numDim, const std::vector<RawBl
   for (size_t b = 0; b < blocks.size(); ++b) {
     const int npe = blocks[b].nodesPerElement;
     const int nel = int(blocks[b].connectivity.size()) / npe;
-    ASSERT_EQ(ex_put_block(id, EX_ELEM_BLOCK, int64_t(b + 1), blocks[b].type.c_str(), nel, npe, 0,
-                           0, 0),
-              0);
+    ASSERT_EQ(
+        ex_put_block(id, EX_ELEM_BLOCK, int64_t(b + 1), blocks[b].type.c_str(), nel, npe, 0, 0, 0),
+        0);
   }
   for (size_t b = 0; b < blocks.size(); ++b)
     ASSERT_EQ(ex_put_conn(id, EX_ELEM_BLOCK, int64_t(b + 1), blocks[b].connectivity.data(), nullptr,
@@ -495,9 +528,8 @@ TEST(Exodus, EmptyFile) {
 
 TEST(Exodus, UnsupportedElementType) {
   TempFile f("tetra.e");
-  ASSERT_NO_FATAL_FAILURE(writeWithTypes(f.path, 3, {{"HEX8", 8, {1, 2, 3, 4, 5, 6, 7, 8}},
-                                                     {"TETRA4", 4, {1, 2, 3, 4}}},
-                                         8));
+  ASSERT_NO_FATAL_FAILURE(writeWithTypes(
+      f.path, 3, {{"HEX8", 8, {1, 2, 3, 4, 5, 6, 7, 8}}, {"TETRA4", 4, {1, 2, 3, 4}}}, 8));
   expectThrowWith<InputError>([&] { readExodus(f.path); },
                               {f.path, "block 2", "block_2", "TETRA4", "HEX8", "SHELL4", "SPHERE"});
 }
@@ -530,6 +562,79 @@ TEST(Exodus, CorruptBytesNeverCrash) {
     }
   }
   EXPECT_GT(rejected, 0);
+}
+
+// Attributes Exodus 6.02 would copy into fixed-size fields, overrunning them.
+TEST(Exodus, OversizedAttributesAreRejected) {
+  TempFile good("attr_src.e"), bad("attr.e");
+  writeExodusMesh(good.path, sampleMesh());
+  const std::vector<char> bytes = readBytes(good.path);
+  auto edit = [&](const std::function<void(int)>& change) {
+    writeBytes(bad.path, bytes.data(), bytes.size());
+    int nc = -1;
+    ASSERT_EQ(nc_open(bad.path.c_str(), NC_WRITE, &nc), NC_NOERR);
+    ASSERT_EQ(nc_redef(nc), NC_NOERR);
+    change(nc);
+    ASSERT_EQ(nc_close(nc), NC_NOERR);
+  };
+  const std::vector<int> many(100, 8);
+  ASSERT_NO_FATAL_FAILURE(edit([&](int nc) {
+    nc_put_att_int(nc, NC_GLOBAL, "file_size", NC_INT, many.size(), many.data());
+  }));
+  expectThrowWith<InputError>([&] { readExodus(bad.path); }, {bad.path, "file_size"});
+  ASSERT_NO_FATAL_FAILURE(edit([&](int nc) {
+    int var = -1;
+    nc_inq_varid(nc, "connect1", &var);
+    const std::string type(500, 'H');
+    nc_put_att_text(nc, var, "elem_type", type.size(), type.c_str());
+  }));
+  expectThrowWith<InputError>([&] { readExodus(bad.path); }, {bad.path, "connect1"});
+  // A long title is merely cut to Exodus' 80 characters.
+  ASSERT_NO_FATAL_FAILURE(edit([&](int nc) {
+    const std::string title(300, 'T');
+    nc_put_att_text(nc, NC_GLOBAL, "title", title.size(), title.c_str());
+  }));
+  EXPECT_EQ(readExodus(bad.path).title, std::string(80, 'T'));
+}
+
+// netCDF-4 files go through HDF5, which is read in a child process first because it can crash
+// on corrupt input; a valid one must read as usual and a damaged one give an InputError.
+TEST(Exodus, NetCdf4Files) {
+  TempFile good("nc4.e"), bad("nc4_bad.e");
+  {
+    int cpu = 8, io = 8;
+    const int id = ex_create(good.path.c_str(), EX_CLOBBER | EX_NETCDF4, &cpu, &io);
+    ASSERT_GE(id, 0);
+    ASSERT_EQ(ex_put_init(id, "netcdf4", 3, 8, 1, 1, 0, 0), 0);
+    const double x[8] = {0, 1, 1, 0, 0, 1, 1, 0}, y[8] = {0, 0, 1, 1, 0, 0, 1, 1},
+                 z[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    ASSERT_EQ(ex_put_coord(id, x, y, z), 0);
+    ASSERT_EQ(ex_put_block(id, EX_ELEM_BLOCK, 5, "HEX8", 1, 8, 0, 0, 0), 0);
+    const int conn[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+    ASSERT_EQ(ex_put_conn(id, EX_ELEM_BLOCK, 5, conn, nullptr, nullptr), 0);
+    ex_close(id);
+  }
+  const MeshData m = readExodus(good.path);
+  EXPECT_EQ(m.title, "netcdf4");
+  ASSERT_EQ(m.blocks.size(), 1u);
+  EXPECT_EQ(m.blocks[0].connectivity, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(m.z[7], 1.0);
+
+  const std::vector<char> bytes = readBytes(good.path);
+  writeBytes(bad.path, bytes.data(), bytes.size() / 2);
+  expectThrowWith<InputError>([&] { readExodus(bad.path); }, {bad.path});
+  unsigned seed = 777;
+  auto next = [&] { return seed = seed * 1103515245u + 12345u, (seed >> 8) & 0xffffff; };
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<char> copy = bytes;
+    for (int k = 0; k < 3; ++k) copy[next() % copy.size()] = char(next());
+    writeBytes(bad.path, copy.data(), copy.size());
+    try {
+      readExodus(bad.path);
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(bad.path), std::string::npos) << e.what();
+    }
+  }
 }
 
 // --- Results
@@ -567,7 +672,9 @@ std::vector<std::string> variableNames(int id, ex_entity_type type) {
   std::vector<std::vector<char>> buf(n, std::vector<char>(MAX_NAME_LENGTH + 1, '\0'));
   std::vector<char*> p;
   for (auto& b : buf) p.push_back(b.data());
-  if (n > 0) EXPECT_EQ(ex_get_variable_names(id, type, n, p.data()), 0);
+  if (n > 0) {
+    EXPECT_EQ(ex_get_variable_names(id, type, n, p.data()), 0);
+  }
   std::vector<std::string> names;
   for (auto& b : buf) names.push_back(b.data());
   return names;

@@ -1,0 +1,24 @@
+<ParameterList name="Shrike">
+  <!-- Bad input: the part names block "brid"; the mesh (blocks_mesh.xml, generated next to this file by a ctest fixture) has "bird" and "target". -->
+  <ParameterList name="Mesh">
+    <Parameter name="File" type="string" value="blocks.e"/>
+  </ParameterList>
+  <ParameterList name="Materials">
+    <ParameterList name="aluminium">
+      <Parameter name="Type" type="string" value="Elastic"/>
+      <Parameter name="Density" type="double" value="2.7e-6"/>
+      <Parameter name="Young's Modulus" type="double" value="70"/>
+      <Parameter name="Poisson's Ratio" type="double" value="0.3"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Parts">
+    <ParameterList name="bird">
+      <Parameter name="Type" type="string" value="SPH"/>
+      <Parameter name="Material" type="string" value="aluminium"/>
+      <Parameter name="Block" type="string" value="brid"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Time">
+    <Parameter name="End Time" type="double" value="0.01"/>
+  </ParameterList>
+</ParameterList>

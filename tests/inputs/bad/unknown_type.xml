@@ -1,0 +1,24 @@
+<ParameterList name="Shrike">
+  <!-- Bad input: material Type 'Elastik' is not registered (shrike must suggest 'Elastic'). -->
+  <ParameterList name="Materials">
+    <ParameterList name="aluminium">
+      <Parameter name="Type" type="string" value="Elastik"/>
+      <Parameter name="Density" type="double" value="2.7e-6"/>
+      <Parameter name="Young's Modulus" type="double" value="70"/>
+      <Parameter name="Poisson's Ratio" type="double" value="0.3"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Parts">
+    <ParameterList name="box">
+      <Parameter name="Type" type="string" value="SPH"/>
+      <Parameter name="Material" type="string" value="aluminium"/>
+      <Parameter name="Generate" type="string" value="Box"/>
+      <Parameter name="Lower Corner" type="Array(double)" value="{0, 0, 0}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{4, 4, 4}"/>
+      <Parameter name="Spacing" type="double" value="1.0"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Time">
+    <Parameter name="End Time" type="double" value="0.01"/>
+  </ParameterList>
+</ParameterList>
