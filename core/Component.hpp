@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/Model.hpp"
@@ -30,6 +31,9 @@ class Component {
   virtual std::string name() const = 0;
   virtual std::vector<Phase> phases() const = 0;
   virtual void run(Phase phase, Model& model) = 0;
+  // The field groups this component reads on ghost particles in a phase: the scheduler
+  // refreshes them just before that phase (theory.md §6).
+  virtual std::vector<std::pair<Phase, FieldGroup>> ghostFields() const { return {}; }
   // The largest stable step this component allows at the current state.
   virtual double stableTimeStep(const Model&) const {
     return std::numeric_limits<double>::infinity();

@@ -39,6 +39,11 @@ Timer& Scheduler::timer(const std::string& name) {
 
 void Scheduler::add(std::shared_ptr<Component> c) {
   for (Phase p : c->phases()) byPhase_[int(p)].push_back(c.get());
+  for (const auto& [p, g] : c->ghostFields()) {
+    auto& needs = ghostNeeds_[int(p)];
+    if (std::find(needs.begin(), needs.end(), g) == needs.end()) needs.push_back(g);
+    std::sort(needs.begin(), needs.end());
+  }
   components_.push_back(std::move(c));
 }
 
@@ -56,6 +61,10 @@ void Scheduler::refresh(FieldGroup g, Model& model) {
   ScopedTimer t(timer("halo"));
   if (exchange_) exchange_->refresh(g, model);
   if (!mirrors_.empty()) mirrors_.refresh(g, model.particles);
+}
+
+void Scheduler::refreshFor(Phase p, Model& model) {
+  for (FieldGroup g : ghostNeeds_[int(p)]) refresh(g, model);
 }
 
 // theory.md §6: migrate, sort the owned particles by cell code (the LPOCA order), rebuild the
@@ -96,16 +105,14 @@ void Scheduler::computeForces(Model& model) {
   for (const auto& c : components_) stale = stale || c->needsRebuild(model);
   model.rebuild = false;
   if (Comm::world().anyAll(stale))
-    rebuild(model);
+    rebuild(model);  // fills every field of the new ghosts
   else
-    refresh(FieldGroup::Kinematics, model);
+    refreshFor(Phase::Neighbours, model);
   runPhase(Phase::Neighbours, model);
-  runPhase(Phase::Rates, model);
-  refresh(FieldGroup::State, model);
-  runPhase(Phase::Materials, model);
-  refresh(FieldGroup::Stress, model);
-  runPhase(Phase::Forces, model);
-  runPhase(Phase::Contact, model);
+  for (Phase p : {Phase::Rates, Phase::Materials, Phase::Forces, Phase::Contact}) {
+    refreshFor(p, model);
+    runPhase(p, model);
+  }
   checkFinite(model);
 }
 

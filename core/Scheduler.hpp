@@ -71,6 +71,7 @@ class Scheduler {
  private:
   void runPhase(Phase p, Model& model);
   void refresh(FieldGroup g, Model& model);
+  void refreshFor(Phase p, Model& model);  // the groups components declared for phase p
   void rebuild(Model& model);
   void integrateVelocities(Model& model, double dtMid);
   void integratePositions(Model& model, double dt);
@@ -81,6 +82,7 @@ class Scheduler {
   std::vector<std::shared_ptr<Component>> components_;
   std::vector<std::pair<std::type_index, std::shared_ptr<Component>>> unique_;
   std::array<std::vector<Component*>, kNumPhases> byPhase_;
+  std::array<std::vector<FieldGroup>, kNumPhases> ghostNeeds_;
   std::shared_ptr<ParticleExchange> exchange_;
   MirrorGhosts mirrors_;
   std::vector<Timer> timers_;

@@ -132,7 +132,7 @@ SHRIKE_REGISTER(Material, Fluid, "Fluid",
                 "No shear strength (the paper's gas-dynamic model): sigma = -p I, p from the EOS.")
 
 // Deviator update of a model with yield function sy(epsp, rate): trial by the Jaumann rate,
-// then radial return to the yield surface (theory.md eqs. 17, 25).
+// then radial return to the yield surface (theory.md eqs. 27, 25).
 template <class Yield>
 void returnMapping(const MaterialPoints& pts, int id, double dt, double G, const Yield& yield,
                    const char* label) {

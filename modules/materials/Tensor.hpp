@@ -16,7 +16,7 @@ KOKKOS_INLINE_FUNCTION double vonMises(const double s[6]) {
 }
 
 // S <- Q S Q^T with Q = (I - dt/2 R)^{-1} (I + dt/2 R) (Hughes-Winget): an exact rotation, so
-// a rigid spin leaves |S| unchanged to round-off (theory.md eq. 17).
+// a rigid spin leaves |S| unchanged to round-off (theory.md eq. 27).
 KOKKOS_INLINE_FUNCTION void rotateHughesWinget(double s[6], const double w[3], double dt) {
   // R = [[0, Rxy, -Rzx], [-Rxy, 0, Ryz], [Rzx, -Ryz, 0]], with R_ab = (L_ab - L_ba)/2.
   const double ryz = w[0], rzx = w[1], rxy = w[2];
@@ -64,7 +64,7 @@ KOKKOS_INLINE_FUNCTION void rotateHughesWinget(double s[6], const double w[3], d
   s[5] = 0.5 * (U[2][0] + U[0][2]);
 }
 
-// S <- rotated S + dt 2G dev(D): the Jaumann-rate elastic trial deviator (theory.md eq. 17).
+// S <- rotated S + dt 2G dev(D): the Jaumann-rate elastic trial deviator (theory.md eq. 27).
 KOKKOS_INLINE_FUNCTION void elasticTrial(double s[6], const double d[6], const double w[3],
                                          double G, double dt) {
   rotateHughesWinget(s, w, dt);

@@ -20,7 +20,7 @@ Spec sphSectionSpec() {
   s.real("Quadratic Viscosity", 2.0, "",
          "Monaghan artificial viscosity, quadratic coefficient b")
       .nonNegative();
-  s.real("CFL", 0.3, "", "Courant number C_sph of the SPH time step (theory.md eq. 19)")
+  s.real("CFL", 0.3, "", "Courant number C_sph of the SPH time step (theory.md eq. 18)")
       .positive()
       .max(1);
   s.real("Skin", 0.1, "",
@@ -223,7 +223,7 @@ void SphSolver::computeRates(Model& model) {
         divv(i) = L[0][0] + L[1][1] + L[2][2];
       });
 
-  // Density and smoothing length to time n with the rates at n-1/2 (theory.md eqs. 12, 18).
+  // Density and smoothing length to time n with the rates at n-1/2 (theory.md eqs. 12, 28).
   const double dt = model.t.dtPrev;
   if (dt <= 0) return;
   const int np = int(hmin_.size());

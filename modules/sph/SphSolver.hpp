@@ -29,6 +29,13 @@ class SphSolver : public Component {
     return {Phase::Neighbours, Phase::Rates, Phase::Materials, Phase::Forces, Phase::Update};
   }
   void run(Phase phase, Model& model) override;
+  // Ghosts need positions and velocities for the search and the rates, the density and h
+  // that the rates advanced, and the stress, for the momentum sum.
+  std::vector<std::pair<Phase, FieldGroup>> ghostFields() const override {
+    return {{Phase::Neighbours, FieldGroup::Kinematics},
+            {Phase::Forces, FieldGroup::State},
+            {Phase::Forces, FieldGroup::Stress}};
+  }
   double stableTimeStep(const Model& model) const override;
   bool needsRebuild(const Model& model) const override;
   double interactionRange(const Model& model) const override;
