@@ -11,6 +11,7 @@
 #include <typeindex>
 #include <vector>
 
+#include "core/FeData.hpp"
 #include "core/MeshData.hpp"
 #include "core/Parameters.hpp"
 #include "core/Particles.hpp"
@@ -42,6 +43,8 @@ struct Model {
   std::string inputFile;
   MeshData mesh;  // as read (on every rank; the decomposition picks what each rank owns)
   ParticleSet particles;
+  NodeData nodes;                          // FE nodes (filled by FE parts)
+  std::vector<ElementBlockData> elements;  // FE element blocks
   std::vector<std::string> partNames;  // part id -> part name
   std::vector<std::string> particleSets;  // particle set bit -> name (from node sets)
   TimeState t;
