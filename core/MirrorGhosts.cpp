@@ -73,6 +73,8 @@ void MirrorGhosts::refresh(FieldGroup g, ParticleSet& P) const {
     // ...then the geometric fields reflected: positions, velocities, the deviatoric stress.
     const bool kin = g == FieldGroup::Kinematics || g == FieldGroup::All;
     const bool stress = g == FieldGroup::Stress || g == FieldGroup::All;
+    const bool state = g == FieldGroup::State || g == FieldGroup::All;
+    auto Bv = P.Binv;
     auto x = P.x;
     auto v = P.v;
     auto vs = P.vs;
@@ -87,6 +89,23 @@ void MirrorGhosts::refresh(FieldGroup g, ParticleSet& P) const {
             double a[3] = {v(i, 0), v(i, 1), v(i, 2)}, b[3] = {vs(i, 0), vs(i, 1), vs(i, 2)};
             reflect(a, n), reflect(b, n);
             for (int c = 0; c < 3; ++c) v(i, c) = a[c], vs(i, c) = b[c];
+          }
+          if (state) {
+            // B' = M B M (B^{-1} transforms the same way).
+            double b[3][3], M[3][3], T[3][3];
+            for (int r = 0; r < 3; ++r)
+              for (int c = 0; c < 3; ++c) b[r][c] = Bv(i, 3 * r + c), M[r][c] = (r == c) - 2 * n[r] * n[c];
+            for (int r = 0; r < 3; ++r)
+              for (int c = 0; c < 3; ++c) {
+                T[r][c] = 0;
+                for (int j = 0; j < 3; ++j) T[r][c] += M[r][j] * b[j][c];
+              }
+            for (int r = 0; r < 3; ++r)
+              for (int c = 0; c < 3; ++c) {
+                double u = 0;
+                for (int j = 0; j < 3; ++j) u += T[r][j] * M[j][c];
+                Bv(i, 3 * r + c) = u;
+              }
           }
           if (stress) {
             // S' = M S M.

@@ -16,7 +16,7 @@ enum ParticleStatus : int { kActive = 0, kEroded = 1 };
 // just before the phase that reads it on ghosts.
 enum class FieldGroup {
   Kinematics,  // x, v, vs, h: before the neighbour search and the rates
-  State,       // rho, h: after the rates advanced them, before the materials and forces
+  State,       // rho, h, Binv: after the rates advanced them, before the forces
   Stress,      // p, c, S, status: after the materials, before the momentum sum
   All,         // every field: when a ghost is created
 };
@@ -44,6 +44,7 @@ struct ParticleSet {
   ScalarView drho, de;
   SymTensorView D;  // strain rate
   Vec3View W;       // spin (the three independent components of R: yz, zx, xy)
+  TensorView Binv;  // kernel-gradient renormalisation B^{-1} (theory.md eq. 15a; I if unused)
   // Identity and bookkeeping.
   GidView gid;
   IntView material, part, status, neighbours;
@@ -54,14 +55,14 @@ struct ParticleSet {
   template <class F>
   void forEachField(F&& f) {
     f(x), f(v), f(a), f(vs), f(x0), f(m), f(rho), f(e), f(h), f(h0), f(p), f(c), f(epsp), f(S);
-    f(drho), f(de), f(D), f(W), f(gid), f(material), f(part), f(status), f(neighbours), f(sets);
+    f(drho), f(de), f(D), f(W), f(Binv), f(gid), f(material), f(part), f(status), f(neighbours), f(sets);
   }
 
   template <class F>
   void forEachFieldOf(FieldGroup g, F&& f) {
     switch (g) {
       case FieldGroup::Kinematics: f(x), f(v), f(vs), f(h); break;
-      case FieldGroup::State: f(rho), f(h); break;
+      case FieldGroup::State: f(rho), f(h), f(Binv); break;
       case FieldGroup::Stress: f(p), f(c), f(S), f(status); break;
       case FieldGroup::All: forEachField(f); break;
     }

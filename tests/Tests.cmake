@@ -2,9 +2,12 @@
 shrike_gtest(Errors LABELS unit RANKS 1)
 shrike_gtest(Exodus LABELS unit)
 shrike_gtest(MeshGen LABELS unit RANKS 1)
-# SPH verification (VERIFICATION.md cases 1-3, 5, 6). RANKS 1 for now; the suites reduce over
-# ranks (Comm sums and maxima) so that they can run at 2 ranks once that is supported.
-# SphWaveSpeed fails with the current momentum sum (-14.6 %, see its header).
+# SPH verification cases 1-6 of VERIFICATION.md (Sod, case 4, is not yet passing: see docs/status.md).
+shrike_gtest(SphKernel LABELS verification)
+shrike_gtest(SphObjectivity LABELS verification)
+shrike_gtest(SphConservation LABELS verification)
+shrike_gtest(SphWaveSpeed LABELS verification)
+shrike_gtest(SphHugoniot LABELS verification)
 shrike_gtest(Parameters LABELS unit)
 
 # --- Bad input and the command line: shrike must exit non-zero with a message naming the problem
@@ -80,3 +83,22 @@ set_tests_properties(paraview.sph_collision.check PROPERTIES LABELS unit TIMEOUT
 shrike_expect_error(cli.mesh_input EXIT 0 LABELS unit
   MATCH "input and mesh are valid: 1 part\\(s\\), 4224 particle\\(s\\)"
   COMMAND $<TARGET_FILE:shrike> ${PROJECT_SOURCE_DIR}/input/ball_wall.xml --check)
+
+# Rank independence (VERIFICATION.md case 11): the same inputs on 1 and 2 ranks; histories
+# compared row by row (energies, momentum to 1e-8; particle count and mass exactly).
+foreach(case sph_collision ball_wall)
+  foreach(np 1 2)
+    add_test(NAME ranks.${case}.run.np${np}
+      COMMAND ${SHRIKE_MPIEXEC} -np ${np} $<TARGET_FILE:shrike> ${PROJECT_SOURCE_DIR}/input/${case}.xml
+              --output ${CMAKE_CURRENT_BINARY_DIR}/ranks/${case}.np${np} --quiet)
+    set_tests_properties(ranks.${case}.run.np${np} PROPERTIES FIXTURES_SETUP ranks.${case}.np${np}
+      PROCESSORS ${np} LABELS "verification" TIMEOUT 600)
+  endforeach()
+  set_tests_properties(ranks.${case}.run.np2 PROPERTIES LABELS "verification;np2")
+  add_test(NAME ranks.${case}.compare
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_histories.py
+            ${CMAKE_CURRENT_BINARY_DIR}/ranks/${case}.np1/${case}.csv
+            ${CMAKE_CURRENT_BINARY_DIR}/ranks/${case}.np2/${case}.csv --rtol 1e-8)
+  set_tests_properties(ranks.${case}.compare PROPERTIES
+    FIXTURES_REQUIRED "ranks.${case}.np1;ranks.${case}.np2" LABELS "verification;np2")
+endforeach()

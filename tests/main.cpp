@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <cstdio>
+
 #include <Kokkos_Core.hpp>
 
 int main(int argc, char** argv) {
@@ -17,6 +19,11 @@ int main(int argc, char** argv) {
       delete listeners.Release(listeners.default_result_printer());
     }
     result = RUN_ALL_TESTS();
+    // A filter that selects nothing is a registration error, not a pass.
+    if (::testing::UnitTest::GetInstance()->test_to_run_count() == 0) {
+      if (rank == 0) std::fprintf(stderr, "no test matches the filter: failing\n");
+      result = 1;
+    }
     // A test failing on any rank fails the run on every rank.
     MPI_Allreduce(MPI_IN_PLACE, &result, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
   }

@@ -40,6 +40,13 @@
       <Parameter name="Z" type="bool" value="false"/>
     </ParameterList>
   </ParameterList>
+  <ParameterList name="SPH">
+    <!-- A bar 3 particles across is all surface: every particle's kernel is cut by the free
+         sides, and the uncorrected momentum sum makes the bar about 27 % too soft (-14.6 % in
+         wave speed). The renormalized form (LS-DYNA FORM=1, theory.md eq. 13c) corrects each
+         kernel gradient by B^{-1} and recovers sqrt(E/rho). -->
+    <Parameter name="Form" type="string" value="Renormalized"/>
+  </ParameterList>
   <ParameterList name="Time">
     <!-- The front reaches the last station (120 mm) at 0.0236 ms; the reflection from the free
          end (160 mm) returns there at 0.039 ms. -->

@@ -30,8 +30,10 @@ Spec sphSectionSpec() {
            "pair stress term of the momentum and energy sums: 'Standard' sigma_i/rho_i^2 + "
            "sigma_k/rho_k^2 (theory.md eq. 13, LS-DYNA FORM=0); 'Fluid' (sigma_i + sigma_k)/"
            "(rho_i rho_k), which keeps a contact discontinuity between densities in equilibrium "
-           "(theory.md eq. 13b)")
-      .oneOf({"Standard", "Fluid"});
+           "(theory.md eq. 13b); 'Renormalized' the standard form with each particle's kernel "
+           "gradient corrected by B^{-1} (LS-DYNA FORM=1; theory.md eq. 13c), exact for linear "
+           "fields also near free surfaces")
+      .oneOf({"Standard", "Fluid", "Renormalized"});
   s.boolean("Gradient Correction", true,
             "normalise the velocity gradient so that linear fields are reproduced exactly");
   return s;
@@ -49,6 +51,9 @@ SphSolver& sphSolver(Model& model) {
     o.skinFactor = p.real("Skin");
     o.gradientCorrection = p.boolean("Gradient Correction");
     o.fluidForm = p.string("Form") == "Fluid";
+    o.renormalized = p.string("Form") == "Renormalized";
+    if (o.renormalized && !o.gradientCorrection)
+      p.fail("Form = 'Renormalized' needs 'Gradient Correction' = true");
     return std::make_shared<SphSolver>(o);
   });
 }
@@ -137,6 +142,8 @@ void SphSolver::computeRates(Model& model) {
   auto off = list_.offsets;
   auto list = list_.list;
   const bool correct = opt_.gradientCorrection;
+  const bool renorm = opt_.renormalized;
+  auto Bv = P.Binv;
   if (int(divv_.extent(0)) < n) divv_ = ScalarView("sph.divv", n);
   auto divv = divv_;
   // The rates of the step just taken, x^n -> x^{n+1} with v^{n+1/2}, are evaluated on the
@@ -153,6 +160,8 @@ void SphSolver::computeRates(Model& model) {
         double L[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
         double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
         int count = 0;
+        bool corrected = false;
+        for (int q = 0; q < 9; ++q) Bv(i, q) = (q % 4 == 0) ? 1.0 : 0.0;
         if (st(i) == kActive)
           for (int s = off(i); s < off(i + 1); ++s) {
             const int k = list(s);
@@ -193,12 +202,16 @@ void SphSolver::computeRates(Model& model) {
             Bi[2][0] = (B[1][0] * B[2][1] - B[1][1] * B[2][0]) / det;
             Bi[2][1] = (B[0][1] * B[2][0] - B[0][0] * B[2][1]) / det;
             Bi[2][2] = (B[0][0] * B[1][1] - B[0][1] * B[1][0]) / det;
-            // Near free surfaces B is nearly singular: its inverse would amplify noise, so
-            // the correction is kept only where B^{-1} stays moderate (|B^{-1}|_F < 3 sqrt 3).
+            // Where B is nearly singular (particles nearly in a plane or a line) its inverse
+            // would amplify noise: the correction is kept while |B^{-1}|_F^2 < 300, which
+            // admits the corners of a lattice block (B ~ I/8 there).
             double nrm = 0;
             for (int a = 0; a < 3; ++a)
               for (int b = 0; b < 3; ++b) nrm += Bi[a][b] * Bi[a][b];
-            if (nrm < 27.0) {
+            if (nrm < 300.0) {
+            corrected = true;
+            for (int a = 0; a < 3; ++a)
+              for (int b = 0; b < 3; ++b) Bv(i, 3 * a + b) = Bi[a][b];
             double C[3][3];
             for (int a = 0; a < 3; ++a)
               for (int b = 0; b < 3; ++b) {
@@ -210,6 +223,8 @@ void SphSolver::computeRates(Model& model) {
             }
           }
         }
+        // Renormalized form: the continuity rate from the corrected divergence (eq. 12c).
+        if (renorm && corrected) dr = -rho(i) * (L[0][0] + L[1][1] + L[2][2]);
         drho(i) = dr;
         nb(i) = count;
         // theory.md eqs. (16): strain rate and spin.
@@ -279,6 +294,8 @@ void SphSolver::computeForces(Model& model) {
   auto list = list_.list;
   const double qa = opt_.linearViscosity, qb = opt_.quadraticViscosity;
   const bool fluid = opt_.fluidForm;
+  const bool renorm = opt_.renormalized;
+  auto Bv = P.Binv;
   Kokkos::parallel_for(
       "shrike::sph_forces", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
         double acc[3] = {0, 0, 0};
@@ -329,9 +346,28 @@ void SphSolver::computeForces(Model& model) {
               T[5] = Ai[5] + S(k, 5) * rk2;
             }
             // T . grad (T symmetric, Voigt xx yy zz xy yz zx).
-            const double f[3] = {T[0] * grad[0] + T[3] * grad[1] + T[5] * grad[2],
-                                 T[3] * grad[0] + T[1] * grad[1] + T[4] * grad[2],
-                                 T[5] * grad[0] + T[4] * grad[1] + T[2] * grad[2]};
+            double f[3] = {T[0] * grad[0] + T[3] * grad[1] + T[5] * grad[2],
+                           T[3] * grad[0] + T[1] * grad[1] + T[4] * grad[2],
+                           T[5] * grad[0] + T[4] * grad[1] + T[2] * grad[2]};
+            if (renorm) {
+              // theory.md eq. (13c): (A_i B_i^{-1} + A_k B_k^{-1} - Pi I) grad_i W_ik, still
+              // antisymmetric in (i, k): momentum and, with eq. (14), energy are conserved.
+              const double rk2 = 1.0 / (rho(k) * rho(k));
+              const double Ak[6] = {(S(k, 0) - p(k)) * rk2, (S(k, 1) - p(k)) * rk2,
+                                    (S(k, 2) - p(k)) * rk2, S(k, 3) * rk2,
+                                    S(k, 4) * rk2,          S(k, 5) * rk2};
+              double gi[3], gk[3];
+              for (int a = 0; a < 3; ++a) {
+                gi[a] = Bv(i, 3 * a) * grad[0] + Bv(i, 3 * a + 1) * grad[1] + Bv(i, 3 * a + 2) * grad[2];
+                gk[a] = Bv(k, 3 * a) * grad[0] + Bv(k, 3 * a + 1) * grad[1] + Bv(k, 3 * a + 2) * grad[2];
+              }
+              f[0] = Ai[0] * gi[0] + Ai[3] * gi[1] + Ai[5] * gi[2] + Ak[0] * gk[0] + Ak[3] * gk[1] +
+                     Ak[5] * gk[2] - Pi * grad[0];
+              f[1] = Ai[3] * gi[0] + Ai[1] * gi[1] + Ai[4] * gi[2] + Ak[3] * gk[0] + Ak[1] * gk[1] +
+                     Ak[4] * gk[2] - Pi * grad[1];
+              f[2] = Ai[5] * gi[0] + Ai[4] * gi[1] + Ai[2] * gi[2] + Ak[5] * gk[0] + Ak[4] * gk[1] +
+                     Ak[2] * gk[2] - Pi * grad[2];
+            }
             // theory.md eqs. (13), (14).
             for (int d = 0; d < 3; ++d) acc[d] += m(k) * f[d];
             dei -= 0.5 * m(k) * (vik[0] * f[0] + vik[1] * f[1] + vik[2] * f[2]);

@@ -19,6 +19,7 @@ struct SphOptions {
   double hMargin = 0.05;            // growth of h tolerated before a rebuild
   bool gradientCorrection = true;   // first-order consistent velocity gradient
   bool fluidForm = false;           // (sigma_i + sigma_k)/(rho_i rho_k) instead of /rho^2
+  bool renormalized = false;        // B^{-1}-corrected kernel gradients in every sum
 };
 
 class SphSolver : public Component {

@@ -1,0 +1,87 @@
+// Helpers shared by the SPH verification tests (VERIFICATION.md cases 1-6): where the inputs
+// are, a scratch output directory, and reductions over the particles of every rank.
+#pragma once
+
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "core/Comm.hpp"
+#include "core/Particles.hpp"
+#include "core/Simulation.hpp"
+
+namespace shrike::verification {
+
+// input/verification/<name> in the source tree.
+inline std::string inputFile(const std::string& name) {
+  return (std::filesystem::path(SHRIKE_SOURCE_DIR) / "input" / "verification" / name).string();
+}
+
+// A fresh scratch directory for a run's outputs, the same on every rank (rank 0's pid),
+// removed when the object goes out of scope (also when an assertion ends the test early).
+class ScratchDirectory {
+ public:
+  explicit ScratchDirectory(const std::string& test) {
+    if (Comm::world().root())
+      path_ = (std::filesystem::temp_directory_path() /
+               ("shrike-" + test + "-" + std::to_string(::getpid())))
+                  .string();
+    path_ = Comm::world().broadcast(path_);
+    remove();
+    Comm::world().barrier();
+  }
+  ~ScratchDirectory() {
+    Comm::world().barrier();
+    remove();
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+  operator const std::string&() const { return path_; }
+
+ private:
+  void remove() const {
+    if (!Comm::world().root()) return;
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  std::string path_;
+};
+
+inline RunOptions quietRun(const std::string& dir) {
+  RunOptions o;
+  o.outputDirectory = dir;
+  o.quiet = true;
+  return o;
+}
+
+// Rotation matrix about the unit axis n by angle t (Rodrigues).
+inline std::array<std::array<double, 3>, 3> rotation(const std::array<double, 3>& n, double t) {
+  const double c = std::cos(t), s = std::sin(t), C = 1 - c;
+  return {{{c + n[0] * n[0] * C, n[0] * n[1] * C - n[2] * s, n[0] * n[2] * C + n[1] * s},
+           {n[1] * n[0] * C + n[2] * s, c + n[1] * n[1] * C, n[1] * n[2] * C - n[0] * s},
+           {n[2] * n[0] * C - n[1] * s, n[2] * n[1] * C + n[0] * s, c + n[2] * n[2] * C}}};
+}
+
+// Q S Q^T for a Voigt deviator (xx yy zz xy yz zx).
+inline std::array<double, 6> rotateVoigt(const std::array<std::array<double, 3>, 3>& Q,
+                                         const std::array<double, 6>& s) {
+  const double S[3][3] = {{s[0], s[3], s[5]}, {s[3], s[1], s[4]}, {s[5], s[4], s[2]}};
+  double U[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      U[i][j] = 0;
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) U[i][j] += Q[size_t(i)][size_t(k)] * S[k][l] * Q[size_t(j)][size_t(l)];
+    }
+  return {U[0][0], U[1][1], U[2][2], U[0][1], U[1][2], U[2][0]};
+}
+
+inline double vonMises(const std::array<double, 6>& s) {
+  return std::sqrt(1.5 * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2] +
+                          2 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5])));
+}
+
+}  // namespace shrike::verification
