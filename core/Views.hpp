@@ -33,7 +33,7 @@ using Kokkos::Experimental::sqrt;
 using ExecSpace = Kokkos::DefaultExecutionSpace;
 using MemSpace = ExecSpace::memory_space;
 using HostSpace = Kokkos::HostSpace;
-using Layout = Kokkos::LayoutLeft;  // structure of arrays: component-major for vectors
+using Layout = Kokkos::LayoutRight;  // a particle's components side by side (x, y, z in one line)
 
 using Real = double;
 using GlobalId = long long;  // global ids of particles, nodes and elements (Exodus uses 64-bit)

@@ -25,7 +25,7 @@ void allocate(NeighbourList& nl, const IntView& counts, int n) {
 }  // namespace
 
 NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
-                                 int numItems, double hMargin, double skin) {
+                                 int numItems, double hMargin, double skin, bool half) {
   double hmax = 0, hmin = 0;
   Kokkos::parallel_reduce(
       "shrike::neighbour_hrange", RangePolicy(0, numItems),
@@ -87,7 +87,7 @@ NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int num
           const int cc = g.code(xx, y, z);
           for (int s = start(cc); s < start(cc + 1); ++s) {
             const int k = items(s);
-            if (k == i) continue;
+            if (k == i || (half && k < i)) continue;
             const double rx = x(i, 0) - x(k, 0), ry = x(i, 1) - x(k, 1), rz = x(i, 2) - x(k, 2);
             const double cut = f * (h(i) > h(k) ? h(i) : h(k)) + skin;
             if (rx * rx + ry * ry + rz * rz < cut * cut) emit(k);
@@ -116,11 +116,11 @@ NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int num
 }
 
 NeighbourList bruteForceNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
-                                      int numItems, double hMargin, double skin) {
+                                      int numItems, double hMargin, double skin, bool half) {
   const double f = CubicSpline::kSupport * (1 + hMargin);
   auto visit = [=] KOKKOS_FUNCTION(int i, auto&& emit) {
     for (int k = 0; k < numItems; ++k) {
-      if (k == i) continue;
+      if (k == i || (half && k < i)) continue;
       const double rx = x(i, 0) - x(k, 0), ry = x(i, 1) - x(k, 1), rz = x(i, 2) - x(k, 2);
       const double cut = f * (h(i) > h(k) ? h(i) : h(k)) + skin;
       if (rx * rx + ry * ry + rz * rz < cut * cut) emit(k);

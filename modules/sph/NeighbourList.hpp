@@ -18,11 +18,14 @@ struct NeighbourList {
 
 // Pairs (i, k), i in [0, numCentres), k in [0, numItems), k != i, with
 // |x_i - x_k| < 2 max(h_i, h_k) (1 + hMargin) + skin.
+// With `half`, a pair of two centres is listed once (at the smaller index); pairs of a centre
+// and a non-centre (a ghost) are always listed, at the centre.
 NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
-                                 int numItems, double hMargin, double skin);
+                                 int numItems, double hMargin, double skin, bool half = false);
 
 // The same pairs by testing every pair: the reference for tests.
 NeighbourList bruteForceNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
-                                      int numItems, double hMargin, double skin);
+                                      int numItems, double hMargin, double skin,
+                                      bool half = false);
 
 }  // namespace shrike

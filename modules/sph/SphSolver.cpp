@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Kokkos_ScatterView.hpp>
+
 #include "core/Registry.hpp"
 #include "core/Scheduler.hpp"
 #include "core/Simulation.hpp"
@@ -117,7 +119,7 @@ void SphSolver::buildNeighbours(Model& model) {
   auto& P = model.particles;
   if (!model.rebuild && int(hBuild_.extent(0)) == P.numOwned) return;
   if (skin_ < 0) throw std::logic_error("SPH solver: no part set the neighbour skin");
-  list_ = buildNeighbourList(P.x, P.h, P.numOwned, P.size(), opt_.hMargin, skin_);
+  list_ = buildNeighbourList(P.x, P.h, P.numOwned, P.size(), opt_.hMargin, skin_, /*half=*/true);
   xBuild_ = Vec3View("sph.xBuild", P.numOwned);
   hBuild_ = ScalarView("sph.hBuild", P.numOwned);
   Kokkos::deep_copy(xBuild_, Kokkos::subview(P.x, std::make_pair(0, P.numOwned), Kokkos::ALL));
@@ -154,38 +156,72 @@ void SphSolver::computeRates(Model& model) {
   // (omega^2 dt / 2) in the plane of rotation (VERIFICATION.md case 2).
   const double half = 0.5 * model.t.dtPrev;
 
+  // Pair sums over the half list (each owned pair once, applied to both particles; a pair with
+  // a ghost applied to the owned particle only). Accumulators per particle: drho, L (9), the
+  // symmetric B (6: r_ik and grad_i W_ik are parallel), neighbour count.
+  const int nTot = P.size();
+  Kokkos::View<double* [17], Kokkos::LayoutRight, MemSpace> acc("sph.rates.acc", n);
+  auto sacc = Kokkos::Experimental::create_scatter_view(acc);
+  Kokkos::parallel_for(
+      "shrike::sph_rates_pairs", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
+        if (st(i) != kActive) return;
+        auto A = sacc.access();
+        const double Vi = m(i) / rho(i);
+        double sum[17] = {0};  // particle i's sums, kept in registers; k's are scattered
+        for (int s = off(i); s < off(i + 1); ++s) {
+          const int k = list(s);
+          if (st(k) != kActive) continue;
+          const double r[3] = {x(i, 0) - x(k, 0) - half * (v(i, 0) - v(k, 0)),
+                               x(i, 1) - x(k, 1) - half * (v(i, 1) - v(k, 1)),
+                               x(i, 2) - x(k, 2) - half * (v(i, 2) - v(k, 2))};
+          const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+          const double hik = 0.5 * (h(i) + h(k));
+          const double sup = CubicSpline::kSupport * hik;
+          if (r2 >= sup * sup || r2 == 0) continue;
+          const double rr = kmath::sqrt(r2);
+          const double g = CubicSpline::dWdr(rr, hik) / rr;
+          const double grad[3] = {g * r[0], g * r[1], g * r[2]};  // grad_i W_ik
+          const double dv[3] = {v(k, 0) - v(i, 0), v(k, 1) - v(i, 1), v(k, 2) - v(i, 2)};
+          const double dvg = dv[0] * grad[0] + dv[1] * grad[1] + dv[2] * grad[2];
+          const double Vk = m(k) / rho(k);
+          // B's pair term -r (x) grad = -g r (x) r, in Voigt order xx yy zz xy yz zx.
+          const double rb[6] = {-g * r[0] * r[0], -g * r[1] * r[1], -g * r[2] * r[2],
+                                -g * r[0] * r[1], -g * r[1] * r[2], -g * r[2] * r[0]};
+          // theory.md eq. (12): drho_i/dt = sum_k m_k v_ik . grad_i W_ik (v_ik = -dv); the
+          // same pair gives particle k the same expression with m_i (both factors flip).
+          // eq. (15): L_i += V_k (v_k - v_i) (x) grad_i W_ik and L_k += V_i (same tensor);
+          // B likewise with r_ik (x) grad_i W_ik.
+          sum[0] -= m(k) * dvg;
+          for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) sum[1 + 3 * a + b] += Vk * dv[a] * grad[b];
+          for (int q = 0; q < 6; ++q) sum[10 + q] += Vk * rb[q];
+          sum[16] += 1;
+          if (k < n) {
+            A(k, 0) -= m(i) * dvg;
+            for (int a = 0; a < 3; ++a)
+              for (int b = 0; b < 3; ++b) A(k, 1 + 3 * a + b) += Vi * dv[a] * grad[b];
+            for (int q = 0; q < 6; ++q) A(k, 10 + q) += Vi * rb[q];
+            A(k, 16) += 1;
+          }
+        }
+        for (int q = 0; q < 17; ++q) A(i, q) += sum[q];
+      });
+  Kokkos::Experimental::contribute(acc, sacc);
+  (void)nTot;
+
   Kokkos::parallel_for(
       "shrike::sph_rates", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
-        double dr = 0;
-        double L[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-        double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-        int count = 0;
+        double dr = acc(i, 0);
+        double L[3][3], B[3][3];
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) L[a][b] = acc(i, 1 + 3 * a + b);
+        B[0][0] = acc(i, 10), B[1][1] = acc(i, 11), B[2][2] = acc(i, 12);
+        B[0][1] = B[1][0] = acc(i, 13);
+        B[1][2] = B[2][1] = acc(i, 14);
+        B[2][0] = B[0][2] = acc(i, 15);
+        const int count = int(acc(i, 16));
         bool corrected = false;
         for (int q = 0; q < 9; ++q) Bv(i, q) = (q % 4 == 0) ? 1.0 : 0.0;
-        if (st(i) == kActive)
-          for (int s = off(i); s < off(i + 1); ++s) {
-            const int k = list(s);
-            if (st(k) != kActive) continue;
-            const double r[3] = {x(i, 0) - x(k, 0) - half * (v(i, 0) - v(k, 0)),
-                                 x(i, 1) - x(k, 1) - half * (v(i, 1) - v(k, 1)),
-                                 x(i, 2) - x(k, 2) - half * (v(i, 2) - v(k, 2))};
-            const double rr = kmath::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-            const double hik = 0.5 * (h(i) + h(k));
-            if (rr >= CubicSpline::kSupport * hik || rr == 0) continue;
-            ++count;
-            const double g = CubicSpline::dWdr(rr, hik) / rr;
-            const double grad[3] = {g * r[0], g * r[1], g * r[2]};  // grad_i W_ik
-            const double vki[3] = {v(k, 0) - v(i, 0), v(k, 1) - v(i, 1), v(k, 2) - v(i, 2)};
-            // theory.md eq. (12): drho_i/dt = sum_k m_k v_ik . grad_i W_ik
-            dr -= m(k) * (vki[0] * grad[0] + vki[1] * grad[1] + vki[2] * grad[2]);
-            // theory.md eq. (15): L_i = sum_k V_k (v_k - v_i) (x) grad_i W_ik
-            const double Vk = m(k) / rho(k);
-            for (int a = 0; a < 3; ++a)
-              for (int b = 0; b < 3; ++b) {
-                L[a][b] += Vk * vki[a] * grad[b];
-                B[a][b] -= Vk * r[a] * grad[b];  // sum_k V_k (x_k - x_i) (x) grad_i W_ik
-              }
-          }
         if (correct && count >= 4) {
           // L <- L B^{-1} (theory.md eq. 15a) when B is well conditioned.
           const double det = B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
@@ -209,17 +245,17 @@ void SphSolver::computeRates(Model& model) {
             for (int a = 0; a < 3; ++a)
               for (int b = 0; b < 3; ++b) nrm += Bi[a][b] * Bi[a][b];
             if (nrm < 300.0) {
-            corrected = true;
-            for (int a = 0; a < 3; ++a)
-              for (int b = 0; b < 3; ++b) Bv(i, 3 * a + b) = Bi[a][b];
-            double C[3][3];
-            for (int a = 0; a < 3; ++a)
-              for (int b = 0; b < 3; ++b) {
-                C[a][b] = 0;
-                for (int c = 0; c < 3; ++c) C[a][b] += L[a][c] * Bi[c][b];
-              }
-            for (int a = 0; a < 3; ++a)
-              for (int b = 0; b < 3; ++b) L[a][b] = C[a][b];
+              corrected = true;
+              for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b) Bv(i, 3 * a + b) = Bi[a][b];
+              double C[3][3];
+              for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b) {
+                  C[a][b] = 0;
+                  for (int c = 0; c < 3; ++c) C[a][b] += L[a][c] * Bi[c][b];
+                }
+              for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b) L[a][b] = C[a][b];
             }
           }
         }
@@ -296,36 +332,60 @@ void SphSolver::computeForces(Model& model) {
   const bool fluid = opt_.fluidForm;
   const bool renorm = opt_.renormalized;
   auto Bv = P.Binv;
+  // Pair forces over the half list: f_ki = -f_ik, so a pair is evaluated once and applied to
+  // both particles (momentum conserved pair by pair); with a ghost, to the owned one only.
+  Kokkos::View<double* [4], Kokkos::LayoutRight, MemSpace> acc("sph.forces.acc", n);
+  auto sacc = Kokkos::Experimental::create_scatter_view(acc);
   Kokkos::parallel_for(
-      "shrike::sph_forces", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
-        double acc[3] = {0, 0, 0};
-        double dei = 0;
-        if (st(i) == kActive) {
-          // sigma_i / rho_i^2 (standard form) or sigma_i / rho_i (fluid form, divided by
-          // rho_k per pair), with sigma = -p I + S.
-          const double ri2 = fluid ? 1.0 / rho(i) : 1.0 / (rho(i) * rho(i));
-          const double Ai[6] = {(S(i, 0) - p(i)) * ri2, (S(i, 1) - p(i)) * ri2,
-                                (S(i, 2) - p(i)) * ri2, S(i, 3) * ri2,
-                                S(i, 4) * ri2,          S(i, 5) * ri2};
-          for (int s = off(i); s < off(i + 1); ++s) {
-            const int k = list(s);
-            if (st(k) != kActive) continue;
-            const double r[3] = {x(i, 0) - x(k, 0), x(i, 1) - x(k, 1), x(i, 2) - x(k, 2)};
-            const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-            const double rr = kmath::sqrt(r2);
-            const double hik = 0.5 * (h(i) + h(k));
-            if (rr >= CubicSpline::kSupport * hik || rr == 0) continue;
-            const double g = CubicSpline::dWdr(rr, hik) / rr;
-            const double grad[3] = {g * r[0], g * r[1], g * r[2]};
-            const double vik[3] = {v(i, 0) - v(k, 0), v(i, 1) - v(k, 1), v(i, 2) - v(k, 2)};
-            // theory.md eq. (17): Monaghan viscosity for approaching pairs.
-            const double vr = vik[0] * r[0] + vik[1] * r[1] + vik[2] * r[2];
-            double Pi = 0;
-            if (vr < 0) {
-              const double mu = hik * vr / (r2 + 0.01 * hik * hik);
-              Pi = (-qa * 0.5 * (c(i) + c(k)) * mu + qb * mu * mu) / (0.5 * (rho(i) + rho(k)));
+      "shrike::sph_forces_pairs", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
+        if (st(i) != kActive) return;
+        auto F = sacc.access();
+        // sigma_i / rho_i^2 (standard form) or sigma_i / rho_i (fluid form, divided by
+        // rho_k per pair), with sigma = -p I + S.
+        const double ri2 = fluid ? 1.0 / rho(i) : 1.0 / (rho(i) * rho(i));
+        const double Ai[6] = {(S(i, 0) - p(i)) * ri2, (S(i, 1) - p(i)) * ri2,
+                              (S(i, 2) - p(i)) * ri2, S(i, 3) * ri2,
+                              S(i, 4) * ri2,          S(i, 5) * ri2};
+        double fi[4] = {0, 0, 0, 0};  // particle i's sums in registers; k's are scattered
+        for (int s = off(i); s < off(i + 1); ++s) {
+          const int k = list(s);
+          if (st(k) != kActive) continue;
+          const double r[3] = {x(i, 0) - x(k, 0), x(i, 1) - x(k, 1), x(i, 2) - x(k, 2)};
+          const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+          const double hik = 0.5 * (h(i) + h(k));
+          const double sup = CubicSpline::kSupport * hik;
+          if (r2 >= sup * sup || r2 == 0) continue;
+          const double rr = kmath::sqrt(r2);
+          const double g = CubicSpline::dWdr(rr, hik) / rr;
+          const double grad[3] = {g * r[0], g * r[1], g * r[2]};
+          const double vik[3] = {v(i, 0) - v(k, 0), v(i, 1) - v(k, 1), v(i, 2) - v(k, 2)};
+          // theory.md eq. (17): Monaghan viscosity for approaching pairs.
+          const double vr = vik[0] * r[0] + vik[1] * r[1] + vik[2] * r[2];
+          double Pi = 0;
+          if (vr < 0) {
+            const double mu = hik * vr / (r2 + 0.01 * hik * hik);
+            Pi = (-qa * 0.5 * (c(i) + c(k)) * mu + qb * mu * mu) / (0.5 * (rho(i) + rho(k)));
+          }
+          double f[3];
+          if (renorm) {
+            // theory.md eq. (13c): (A_i B_i^{-1} + A_k B_k^{-1} - Pi I) grad_i W_ik.
+            const double rk2 = 1.0 / (rho(k) * rho(k));
+            const double Ak[6] = {(S(k, 0) - p(k)) * rk2, (S(k, 1) - p(k)) * rk2,
+                                  (S(k, 2) - p(k)) * rk2, S(k, 3) * rk2,
+                                  S(k, 4) * rk2,          S(k, 5) * rk2};
+            double gi[3], gk[3];
+            for (int q = 0; q < 3; ++q) {
+              gi[q] = Bv(i, 3 * q) * grad[0] + Bv(i, 3 * q + 1) * grad[1] + Bv(i, 3 * q + 2) * grad[2];
+              gk[q] = Bv(k, 3 * q) * grad[0] + Bv(k, 3 * q + 1) * grad[1] + Bv(k, 3 * q + 2) * grad[2];
             }
-            // theory.md eq. (13) / (13b): T = A_i + A_k - Pi I.
+            f[0] = Ai[0] * gi[0] + Ai[3] * gi[1] + Ai[5] * gi[2] + Ak[0] * gk[0] + Ak[3] * gk[1] +
+                   Ak[5] * gk[2] - Pi * grad[0];
+            f[1] = Ai[3] * gi[0] + Ai[1] * gi[1] + Ai[4] * gi[2] + Ak[3] * gk[0] + Ak[1] * gk[1] +
+                   Ak[4] * gk[2] - Pi * grad[1];
+            f[2] = Ai[5] * gi[0] + Ai[4] * gi[1] + Ai[2] * gi[2] + Ak[5] * gk[0] + Ak[4] * gk[1] +
+                   Ak[2] * gk[2] - Pi * grad[2];
+          } else {
+            // theory.md eq. (13) / (13b): T = A_i + A_k - Pi I, then T . grad.
             double T[6];
             if (fluid) {
               // (sigma_i + sigma_k) / (rho_i rho_k) = (A_i + sigma_k / rho_i) / rho_k.
@@ -345,36 +405,27 @@ void SphSolver::computeForces(Model& model) {
               T[4] = Ai[4] + S(k, 4) * rk2;
               T[5] = Ai[5] + S(k, 5) * rk2;
             }
-            // T . grad (T symmetric, Voigt xx yy zz xy yz zx).
-            double f[3] = {T[0] * grad[0] + T[3] * grad[1] + T[5] * grad[2],
-                           T[3] * grad[0] + T[1] * grad[1] + T[4] * grad[2],
-                           T[5] * grad[0] + T[4] * grad[1] + T[2] * grad[2]};
-            if (renorm) {
-              // theory.md eq. (13c): (A_i B_i^{-1} + A_k B_k^{-1} - Pi I) grad_i W_ik, still
-              // antisymmetric in (i, k): momentum and, with eq. (14), energy are conserved.
-              const double rk2 = 1.0 / (rho(k) * rho(k));
-              const double Ak[6] = {(S(k, 0) - p(k)) * rk2, (S(k, 1) - p(k)) * rk2,
-                                    (S(k, 2) - p(k)) * rk2, S(k, 3) * rk2,
-                                    S(k, 4) * rk2,          S(k, 5) * rk2};
-              double gi[3], gk[3];
-              for (int a = 0; a < 3; ++a) {
-                gi[a] = Bv(i, 3 * a) * grad[0] + Bv(i, 3 * a + 1) * grad[1] + Bv(i, 3 * a + 2) * grad[2];
-                gk[a] = Bv(k, 3 * a) * grad[0] + Bv(k, 3 * a + 1) * grad[1] + Bv(k, 3 * a + 2) * grad[2];
-              }
-              f[0] = Ai[0] * gi[0] + Ai[3] * gi[1] + Ai[5] * gi[2] + Ak[0] * gk[0] + Ak[3] * gk[1] +
-                     Ak[5] * gk[2] - Pi * grad[0];
-              f[1] = Ai[3] * gi[0] + Ai[1] * gi[1] + Ai[4] * gi[2] + Ak[3] * gk[0] + Ak[1] * gk[1] +
-                     Ak[4] * gk[2] - Pi * grad[1];
-              f[2] = Ai[5] * gi[0] + Ai[4] * gi[1] + Ai[2] * gi[2] + Ak[5] * gk[0] + Ak[4] * gk[1] +
-                     Ak[2] * gk[2] - Pi * grad[2];
-            }
-            // theory.md eqs. (13), (14).
-            for (int d = 0; d < 3; ++d) acc[d] += m(k) * f[d];
-            dei -= 0.5 * m(k) * (vik[0] * f[0] + vik[1] * f[1] + vik[2] * f[2]);
+            f[0] = T[0] * grad[0] + T[3] * grad[1] + T[5] * grad[2];
+            f[1] = T[3] * grad[0] + T[1] * grad[1] + T[4] * grad[2];
+            f[2] = T[5] * grad[0] + T[4] * grad[1] + T[2] * grad[2];
+          }
+          // theory.md eqs. (13), (14): a_i += m_k f, de_i -= m_k/2 v_ik . f; for k the pair
+          // vector flips and v_ki = -v_ik: a_k -= m_i f, de_k -= m_i/2 v_ik . f.
+          const double w = vik[0] * f[0] + vik[1] * f[1] + vik[2] * f[2];
+          for (int d = 0; d < 3; ++d) fi[d] += m(k) * f[d];
+          fi[3] -= 0.5 * m(k) * w;
+          if (k < n) {
+            for (int d = 0; d < 3; ++d) F(k, d) -= m(i) * f[d];
+            F(k, 3) -= 0.5 * m(i) * w;
           }
         }
-        for (int d = 0; d < 3; ++d) a(i, d) = acc[d];
-        de(i) = dei;
+        for (int d = 0; d < 4; ++d) F(i, d) += fi[d];
+      });
+  Kokkos::Experimental::contribute(acc, sacc);
+  Kokkos::parallel_for(
+      "shrike::sph_forces", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < 3; ++d) a(i, d) = acc(i, d);
+        de(i) = acc(i, 3);
       });
 }
 
