@@ -19,3 +19,7 @@ foreach(spec ${SHRIKE_MESH_SPECS})
   list(APPEND SHRIKE_MESHES ${mesh})
 endforeach()
 add_custom_target(shrike_meshes ALL DEPENDS ${SHRIKE_MESHES})
+
+add_executable(shrike-bench shrike_bench.cpp)
+target_link_libraries(shrike-bench PRIVATE shrike_all)
+target_compile_options(shrike-bench PRIVATE ${SHRIKE_WARNINGS})

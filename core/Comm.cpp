@@ -74,7 +74,29 @@ std::vector<T> gatherImpl(const std::vector<T>& v, int root, MPI_Datatype type, 
               MPI_COMM_WORLD);
   return out;
 }
+template <class T>
+std::vector<T> allGatherImpl(const std::vector<T>& v, MPI_Datatype type, int size) {
+  int n = int(v.size());
+  std::vector<int> counts(size), displs(size);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  int total = 0;
+  for (int r = 0; r < size; ++r) displs[r] = total, total += counts[r];
+  std::vector<T> out(static_cast<size_t>(total));
+  MPI_Allgatherv(v.data(), n, type, out.data(), counts.data(), displs.data(), type,
+                 MPI_COMM_WORLD);
+  return out;
+}
 }  // namespace
+
+std::vector<double> Comm::allGather(const std::vector<double>& v) const {
+  return allGatherImpl(v, MPI_DOUBLE, size_);
+}
+std::vector<long long> Comm::allGather(const std::vector<long long>& v) const {
+  return allGatherImpl(v, MPI_LONG_LONG, size_);
+}
+std::vector<int> Comm::allGather(const std::vector<int>& v) const {
+  return allGatherImpl(v, MPI_INT, size_);
+}
 
 std::vector<double> Comm::gather(const std::vector<double>& v, int root) const {
   return gatherImpl(v, root, MPI_DOUBLE, rank_, size_);

@@ -30,6 +30,10 @@ class Comm {
   std::vector<double> gather(const std::vector<double>& v, int root = 0) const;
   std::vector<long long> gather(const std::vector<long long>& v, int root = 0) const;
   std::vector<int> gather(const std::vector<int>& v, int root = 0) const;
+  // Every rank's items concatenated in rank order, on every rank.
+  std::vector<double> allGather(const std::vector<double>& v) const;
+  std::vector<long long> allGather(const std::vector<long long>& v) const;
+  std::vector<int> allGather(const std::vector<int>& v) const;
 
   void* raw() const;  // the MPI_Comm, for core/ code that hands it to Trilinos
 

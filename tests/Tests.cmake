@@ -9,6 +9,8 @@ shrike_gtest(SphConservation LABELS verification)
 shrike_gtest(SphWaveSpeed LABELS verification)
 shrike_gtest(SphHugoniot LABELS verification)
 shrike_gtest(Parameters LABELS unit)
+# The particle exchange (theory.md §6): migration, re-balancing, halo and ghost refresh.
+shrike_gtest(Parallel LABELS verification)
 
 # --- Bad input and the command line: shrike must exit non-zero with a message naming the problem
 # (tests/inputs/bad; tests/expect_error.sh checks the exit code, the message, and that nothing

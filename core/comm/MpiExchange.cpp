@@ -278,6 +278,7 @@ void MpiExchange::buildHalo(Model& model, double range) {
   const Comm& comm = Comm::world();
   const int size = comm.size(), me = comm.rank();
   P.numGhost = 0;
+  range_ = range;
   // Each rank's owned bounding box, grown by the interaction range: a particle of another rank
   // inside it may interact with one of ours.
   auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), P.x);

@@ -45,6 +45,10 @@ class MpiExchange : public ParticleExchange {
   double imbalance(const Model& model) const;
   const std::vector<RebalanceRecord>& rebalances() const { return log_; }
   int numGhostsSent() const;
+  // The interaction range the current halo plan was built for (tests).
+  double haloRange() const { return range_; }
+  // The rank whose region holds x: where migration sends a particle at x (tests).
+  int regionOwner(const double* x) const { return regions_.owner(x); }
   // The owned indices sent to each rank by the current halo plan (tests).
   std::vector<std::vector<int>> haloSendLists() const;
 
@@ -55,6 +59,7 @@ class MpiExchange : public ParticleExchange {
   ExchangeOptions opt_;
   RegionTree regions_;
   int rebuilds_ = 0;
+  double range_ = 0;  // of the current halo plan
   std::vector<RebalanceRecord> log_;
   // Halo plan: owned indices to send, grouped by destination rank; receive counts by source.
   std::vector<int> sendIdx_, sendCounts_, recvCounts_;

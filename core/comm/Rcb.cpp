@@ -28,6 +28,11 @@ std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<
   params.set("imbalance_tolerance", imbalanceTolerance);
   params.set("num_global_parts", size);
   params.sublist("zoltan_parameters").set("DEBUG_LEVEL", "0");
+  // Dots on a cut all go to the same side. Zoltan otherwise splits a plane of equal coordinates
+  // (a lattice layer) between the two sides to meet the tolerance; the parts' boxes then touch
+  // at that plane, the region tree cannot tell the two halves apart, and the next migration
+  // moves one half back, undoing the balance (found by tests/unit/ParallelTest.cpp).
+  params.sublist("zoltan_parameters").set("RCB_RECTILINEAR_BLOCKS", "1");
   Teuchos::RCP<const Teuchos::Comm<int>> comm =
       Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_WORLD));
   Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, comm);

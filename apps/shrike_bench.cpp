@@ -1,0 +1,136 @@
+// shrike-bench [--particles N[,N...]] [--steps S] : the SPH throughput benchmark.
+// A cube of elastic-plastic particles on a lattice (h = 1.2 x spacing, ~57 neighbours) striking
+// a rigid wall; reports particle-steps per second, neighbour interactions per second per core
+// (particle-steps/s x mean neighbours / cores), time per phase and memory per particle.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/Comm.hpp"
+#include "core/Error.hpp"
+#include "core/Progress.hpp"
+#include "core/Simulation.hpp"
+#include "modules/sph/SphSolver.hpp"
+
+namespace {
+
+std::string input(int perSide, int steps) {
+  const double dx = 1.0;
+  const double L = perSide * dx;
+  std::ostringstream s;
+  s << R"X(<ParameterList name="Shrike">
+  <ParameterList name="Materials"><ParameterList name="steel">
+    <Parameter name="Type" type="string" value="Elastic-Plastic"/>
+    <Parameter name="Density" type="double" value="7.85e-6"/>
+    <Parameter name="Young's Modulus" type="double" value="210"/>
+    <Parameter name="Poisson's Ratio" type="double" value="0.3"/>
+    <Parameter name="Yield Stress" type="double" value="0.4"/>
+    <Parameter name="Tangent Modulus" type="double" value="1.0"/>
+  </ParameterList></ParameterList>
+  <ParameterList name="Parts"><ParameterList name="cube">
+    <Parameter name="Type" type="string" value="SPH"/>
+    <Parameter name="Material" type="string" value="steel"/>
+    <Parameter name="Generate" type="string" value="Box"/>
+    <Parameter name="Lower Corner" type="Array(double)" value="{)X" << -L - 0.5 << R"X(, 0, 0}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{-0.5, )X" << L << ", " << L << R"X(}"/>
+    <Parameter name="Spacing" type="double" value=")X" << dx << R"X("/>
+    <Parameter name="Initial Velocity" type="Array(double)" value="{200, 0, 0}"/>
+  </ParameterList></ParameterList>
+  <ParameterList name="Boundary Conditions"><ParameterList name="wall">
+    <Parameter name="Type" type="string" value="Rigid Wall"/>
+    <Parameter name="Point" type="Array(double)" value="{0, 0, 0}"/>
+    <Parameter name="Normal" type="Array(double)" value="{-1, 0, 0}"/>
+  </ParameterList></ParameterList>
+  <ParameterList name="Time">
+    <Parameter name="End Time" type="double" value="1.0"/>
+    <Parameter name="Max Steps" type="int" value=")X" << steps << R"X("/>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Interval" type="double" value="10.0"/>
+    <Parameter name="History Interval" type="double" value="10.0"/>
+    <Parameter name="Progress Interval" type="double" value="1e6"/>
+  </ParameterList>
+</ParameterList>
+)X";
+  return s.str();
+}
+
+template <class V>
+double bytesOf(const V& v) {
+  return double(v.span()) * sizeof(typename V::value_type);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  shrike::Session session(argc, argv);
+  const shrike::Comm& comm = shrike::Comm::world();
+  std::vector<long> sizes = {30000, 100000, 300000};
+  int steps = 100;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--particles" && i + 1 < argc) {
+      sizes.clear();
+      std::stringstream ss(argv[++i]);
+      std::string item;
+      while (std::getline(ss, item, ',')) sizes.push_back(std::stol(item));
+    } else if (a == "--steps" && i + 1 < argc) {
+      steps = std::stoi(argv[++i]);
+    } else {
+      if (comm.root()) std::fprintf(stderr, "usage: shrike-bench [--particles N,...] [--steps S]\n");
+      return 64;
+    }
+  }
+  const auto dir = std::filesystem::temp_directory_path() / "shrike-bench";
+  if (comm.root()) std::filesystem::create_directories(dir);
+  comm.barrier();
+  if (comm.root())
+    std::printf("%10s %8s %7s %12s %14s %14s %9s\n", "particles", "ranks", "steps",
+                "p-steps/s", "interact/s/core", "mean neighb.", "B/particle");
+  for (long n : sizes) {
+    const int side = std::max(2, int(std::lround(std::cbrt(double(n)))));
+    const std::string file = (dir / ("cube" + std::to_string(side) + ".xml")).string();
+    if (comm.root()) std::ofstream(file) << input(side, steps);
+    comm.barrier();
+    try {
+      shrike::RunOptions opt;
+      opt.quiet = true;
+      opt.outputDirectory = (dir / "out").string();
+      shrike::Simulation sim(file, opt);
+      sim.setup();
+      auto& P = sim.model().particles;
+      const long long total = comm.sumAll((long long)P.numOwned);
+      comm.barrier();
+      shrike::Progress clock(1, 1e9);
+      const long long taken = sim.run();
+      const double wall = comm.maxAll(clock.elapsed());
+      double nb = 0;
+      auto h = Kokkos::create_mirror_view_and_copy(shrike::HostSpace(), P.neighbours);
+      for (int i = 0; i < P.numOwned; ++i) nb += h(i);
+      const double meanNb = comm.sumAll(nb) / double(total);
+      double bytes = 0;
+      P.forEachField([&](auto& v) { bytes += bytesOf(v); });
+      const auto& nl = shrike::sphSolver(sim.model()).neighbours();
+      bytes += bytesOf(nl.list) + bytesOf(nl.offsets);
+      bytes = comm.sumAll(bytes) / double(total);
+      const double rate = double(total) * double(taken) / wall;
+      if (comm.root()) {
+        std::printf("%10lld %8d %7lld %12.4g %14.4g %14.1f %9.0f\n", total, comm.size(), taken,
+                    rate, rate * meanNb / comm.size(), meanNb, bytes);
+        std::printf("           phase seconds (rank 0):");
+        for (const auto& t : sim.scheduler().timers())
+          if (t.seconds > 0.005) std::printf(" %s %.2f", t.name.c_str(), t.seconds);
+        std::printf("\n");
+        std::fflush(stdout);
+      }
+    } catch (const std::exception& e) {
+      if (comm.root()) std::fprintf(stderr, "shrike-bench: %s\n", e.what());
+      return 2;
+    }
+  }
+  return 0;
+}
