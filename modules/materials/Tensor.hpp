@@ -15,6 +15,24 @@ KOKKOS_INLINE_FUNCTION double vonMises(const double s[6]) {
   return kmath::sqrt(1.5 * ddotSym(s, s));
 }
 
+// The inverse of a 3x3 matrix and its determinant (Ai is left untouched when det == 0).
+KOKKOS_INLINE_FUNCTION double invert3(const double A[3][3], double Ai[3][3]) {
+  const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+                     A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+                     A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+  if (det == 0) return det;
+  Ai[0][0] = (A[1][1] * A[2][2] - A[1][2] * A[2][1]) / det;
+  Ai[0][1] = (A[0][2] * A[2][1] - A[0][1] * A[2][2]) / det;
+  Ai[0][2] = (A[0][1] * A[1][2] - A[0][2] * A[1][1]) / det;
+  Ai[1][0] = (A[1][2] * A[2][0] - A[1][0] * A[2][2]) / det;
+  Ai[1][1] = (A[0][0] * A[2][2] - A[0][2] * A[2][0]) / det;
+  Ai[1][2] = (A[0][2] * A[1][0] - A[0][0] * A[1][2]) / det;
+  Ai[2][0] = (A[1][0] * A[2][1] - A[1][1] * A[2][0]) / det;
+  Ai[2][1] = (A[0][1] * A[2][0] - A[0][0] * A[2][1]) / det;
+  Ai[2][2] = (A[0][0] * A[1][1] - A[0][1] * A[1][0]) / det;
+  return det;
+}
+
 // S <- Q S Q^T with Q = (I - dt/2 R)^{-1} (I + dt/2 R) (Hughes-Winget): an exact rotation, so
 // a rigid spin leaves |S| unchanged to round-off (theory.md eq. 27).
 KOKKOS_INLINE_FUNCTION void rotateHughesWinget(double s[6], const double w[3], double dt) {
@@ -28,19 +46,8 @@ KOKKOS_INLINE_FUNCTION void rotateHughesWinget(double s[6], const double w[3], d
       A[i][j] = (i == j) - h * R[i][j];
       B[i][j] = (i == j) + h * R[i][j];
     }
-  const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
-                     A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
-                     A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
   double Ai[3][3];
-  Ai[0][0] = (A[1][1] * A[2][2] - A[1][2] * A[2][1]) / det;
-  Ai[0][1] = (A[0][2] * A[2][1] - A[0][1] * A[2][2]) / det;
-  Ai[0][2] = (A[0][1] * A[1][2] - A[0][2] * A[1][1]) / det;
-  Ai[1][0] = (A[1][2] * A[2][0] - A[1][0] * A[2][2]) / det;
-  Ai[1][1] = (A[0][0] * A[2][2] - A[0][2] * A[2][0]) / det;
-  Ai[1][2] = (A[0][2] * A[1][0] - A[0][0] * A[1][2]) / det;
-  Ai[2][0] = (A[1][0] * A[2][1] - A[1][1] * A[2][0]) / det;
-  Ai[2][1] = (A[0][1] * A[2][0] - A[0][0] * A[2][1]) / det;
-  Ai[2][2] = (A[0][0] * A[1][1] - A[0][1] * A[1][0]) / det;
+  invert3(A, Ai);  // det(I - h R) = 1 + h^2 |w|^2 > 0
   double Q[3][3];
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {

@@ -22,6 +22,29 @@ void allocate(NeighbourList& nl, const IntView& counts, int n) {
       total);
   nl.list = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbours.list"), total);
 }
+
+// The list of the pairs `visit(i, emit)` emits for each centre: a counting pass, the offsets,
+// then a filling pass (no cap on neighbours, no atomics).
+template <class Visit>
+NeighbourList listFrom(const Visit& visit, int numCentres) {
+  IntView counts("neighbours.counts", numCentres);
+  Kokkos::parallel_for(
+      "shrike::neighbour_count", RangePolicy(0, numCentres), KOKKOS_LAMBDA(int i) {
+        int n = 0;
+        visit(i, [&](int) { ++n; });
+        counts(i) = n;
+      });
+  NeighbourList nl;
+  allocate(nl, counts, numCentres);
+  auto off = nl.offsets;
+  auto list = nl.list;
+  Kokkos::parallel_for(
+      "shrike::neighbour_fill", RangePolicy(0, numCentres), KOKKOS_LAMBDA(int i) {
+        int p = off(i);
+        visit(i, [&](int k) { list(p++) = k; });
+      });
+  return nl;
+}
 }  // namespace
 
 NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
@@ -96,23 +119,7 @@ NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int num
       }
     }
   };
-  IntView counts("neighbours.counts", numCentres);
-  Kokkos::parallel_for(
-      "shrike::neighbour_count", RangePolicy(0, numCentres), KOKKOS_LAMBDA(int i) {
-        int n = 0;
-        visit(i, [&](int) { ++n; });
-        counts(i) = n;
-      });
-  NeighbourList nl;
-  allocate(nl, counts, numCentres);
-  auto off = nl.offsets;
-  auto list = nl.list;
-  Kokkos::parallel_for(
-      "shrike::neighbour_fill", RangePolicy(0, numCentres), KOKKOS_LAMBDA(int i) {
-        int p = off(i);
-        visit(i, [&](int k) { list(p++) = k; });
-      });
-  return nl;
+  return listFrom(visit, numCentres);
 }
 
 NeighbourList bruteForceNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
@@ -126,23 +133,7 @@ NeighbourList bruteForceNeighbourList(const Vec3View& x, const ScalarView& h, in
       if (rx * rx + ry * ry + rz * rz < cut * cut) emit(k);
     }
   };
-  IntView counts("neighbours.counts", numCentres);
-  Kokkos::parallel_for(
-      "shrike::neighbour_brute_count", RangePolicy(0, numCentres), KOKKOS_LAMBDA(int i) {
-        int n = 0;
-        visit(i, [&](int) { ++n; });
-        counts(i) = n;
-      });
-  NeighbourList nl;
-  allocate(nl, counts, numCentres);
-  auto off = nl.offsets;
-  auto list = nl.list;
-  Kokkos::parallel_for(
-      "shrike::neighbour_brute_fill", RangePolicy(0, numCentres), KOKKOS_LAMBDA(int i) {
-        int p = off(i);
-        visit(i, [&](int k) { list(p++) = k; });
-      });
-  return nl;
+  return listFrom(visit, numCentres);
 }
 
 }  // namespace shrike

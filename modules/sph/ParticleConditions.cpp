@@ -23,6 +23,33 @@ int setBit(const Model& model, const Params& p, const std::string& name) {
          ".");
 }
 
+// A particle that would cross the plane (point q, unit normal n towards the particles) in the
+// coming step has its normal velocity reduced so that it lands on the plane. Returns the
+// normal impulse taken (the wall's reaction times the step).
+double landOnPlane(Model& model, const std::array<double, 3>& point,
+                   const std::array<double, 3>& normal) {
+  auto& P = model.particles;
+  auto x = P.x;
+  auto v = P.v;
+  auto m = P.m;
+  const double n[3] = {normal[0], normal[1], normal[2]};
+  const double q[3] = {point[0], point[1], point[2]};
+  const double dt = model.t.dt;
+  double impulse = 0;
+  Kokkos::parallel_reduce(
+      "shrike::bc_land_on_plane", RangePolicy(0, P.numOwned),
+      KOKKOS_LAMBDA(int i, double& J) {
+        const double d = (x(i, 0) - q[0]) * n[0] + (x(i, 1) - q[1]) * n[1] + (x(i, 2) - q[2]) * n[2];
+        const double vn = v(i, 0) * n[0] + v(i, 1) * n[1] + v(i, 2) * n[2];
+        if (d + dt * vn >= 0) return;
+        const double dv = -(d > 0 ? d : 0.0) / dt - vn;  // > 0: the velocity that reaches the plane
+        for (int k = 0; k < 3; ++k) v(i, k) += dv * n[k];
+        J += m(i) * dv;
+      },
+      impulse);
+  return impulse;
+}
+
 // ---------------------------------------------------------------------------- Velocity ---
 class PrescribedVelocity : public BoundaryCondition {
  public:
@@ -137,27 +164,7 @@ class RigidWall : public BoundaryCondition {
   std::string name() const override { return "Rigid Wall " + name_; }
   std::vector<Phase> phases() const override { return {Phase::Constraints}; }
   void run(Phase, Model& model) override {
-    auto& P = model.particles;
-    auto x = P.x;
-    auto v = P.v;
-    auto m = P.m;
-    const double n[3] = {normal_[0], normal_[1], normal_[2]};
-    const double q[3] = {point_[0], point_[1], point_[2]};
-    const double dt = model.t.dt;
-    double impulse = 0;
-    Kokkos::parallel_reduce(
-        "shrike::bc_rigid_wall", RangePolicy(0, P.numOwned),
-        KOKKOS_LAMBDA(int i, double& J) {
-          const double d = (x(i, 0) - q[0]) * n[0] + (x(i, 1) - q[1]) * n[1] + (x(i, 2) - q[2]) * n[2];
-          const double vn = v(i, 0) * n[0] + v(i, 1) * n[1] + v(i, 2) * n[2];
-          const double dc = d > 0 ? d : 0.0;
-          if (d + dt * vn >= 0) return;
-          const double target = -dc / dt;  // the normal velocity that reaches the plane
-          const double dv = target - vn;   // > 0
-          for (int k = 0; k < 3; ++k) v(i, k) += dv * n[k];
-          J += m(i) * dv;
-        },
-        impulse);
+    const double impulse = landOnPlane(model, point_, normal_);
     const double dtMid = 0.5 * (model.t.dtPrev + model.t.dt);
     force_ = dtMid > 0 ? impulse / dtMid : 0;
   }
@@ -195,22 +202,7 @@ class SymmetryPlane : public BoundaryCondition {
   void setup(Model& model) override { model.scheduler->addMirrorPlane(plane_); }
   std::string name() const override { return "Symmetry Plane " + name_; }
   std::vector<Phase> phases() const override { return {Phase::Constraints}; }
-  void run(Phase, Model& model) override {
-    auto& P = model.particles;
-    auto x = P.x;
-    auto v = P.v;
-    const double n[3] = {plane_.normal[0], plane_.normal[1], plane_.normal[2]};
-    const double q[3] = {plane_.point[0], plane_.point[1], plane_.point[2]};
-    const double dt = model.t.dt;
-    Kokkos::parallel_for(
-        "shrike::bc_symmetry_plane", RangePolicy(0, P.numOwned), KOKKOS_LAMBDA(int i) {
-          const double d = (x(i, 0) - q[0]) * n[0] + (x(i, 1) - q[1]) * n[1] + (x(i, 2) - q[2]) * n[2];
-          const double vn = v(i, 0) * n[0] + v(i, 1) * n[1] + v(i, 2) * n[2];
-          if (d + dt * vn >= 0) return;
-          const double dv = -(d > 0 ? d : 0.0) / dt - vn;
-          for (int k = 0; k < 3; ++k) v(i, k) += dv * n[k];
-        });
-  }
+  void run(Phase, Model& model) override { landOnPlane(model, plane_.point, plane_.normal); }
 
  private:
   std::string name_;

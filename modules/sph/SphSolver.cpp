@@ -10,6 +10,7 @@
 #include "core/Scheduler.hpp"
 #include "core/Simulation.hpp"
 #include "modules/materials/Material.hpp"
+#include "modules/materials/Tensor.hpp"
 #include "modules/sph/Kernel.hpp"
 
 namespace shrike {
@@ -224,20 +225,9 @@ void SphSolver::computeRates(Model& model) {
         for (int q = 0; q < 9; ++q) Bv(i, q) = (q % 4 == 0) ? 1.0 : 0.0;
         if (correct && count >= 4) {
           // L <- L B^{-1} (theory.md eq. 15a) when B is well conditioned.
-          const double det = B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
-                             B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
-                             B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0]);
+          double Bi[3][3];
+          const double det = invert3(B, Bi);
           if (det > 1e-3) {
-            double Bi[3][3];
-            Bi[0][0] = (B[1][1] * B[2][2] - B[1][2] * B[2][1]) / det;
-            Bi[0][1] = (B[0][2] * B[2][1] - B[0][1] * B[2][2]) / det;
-            Bi[0][2] = (B[0][1] * B[1][2] - B[0][2] * B[1][1]) / det;
-            Bi[1][0] = (B[1][2] * B[2][0] - B[1][0] * B[2][2]) / det;
-            Bi[1][1] = (B[0][0] * B[2][2] - B[0][2] * B[2][0]) / det;
-            Bi[1][2] = (B[0][2] * B[1][0] - B[0][0] * B[1][2]) / det;
-            Bi[2][0] = (B[1][0] * B[2][1] - B[1][1] * B[2][0]) / det;
-            Bi[2][1] = (B[0][1] * B[2][0] - B[0][0] * B[2][1]) / det;
-            Bi[2][2] = (B[0][0] * B[1][1] - B[0][1] * B[1][0]) / det;
             // Where B is nearly singular (particles nearly in a plane or a line) its inverse
             // would amplify noise: the correction is kept while |B^{-1}|_F^2 < 300, which
             // admits the corners of a lattice block (B ~ I/8 there).
