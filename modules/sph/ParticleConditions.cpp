@@ -23,6 +23,20 @@ int setBit(const Model& model, const Params& p, const std::string& name) {
          ".");
 }
 
+// The "Point" and unit "Normal" of a plane condition.
+Spec planeSpec(const std::string& normalDoc) {
+  Spec s;
+  s.vec3Required("Point", "mm", "a point of the plane");
+  s.vec3Required("Normal", "", normalDoc);
+  return s;
+}
+std::array<double, 3> unitNormal(const Params& p) {
+  auto n = p.vec3("Normal");
+  const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(l > 0)) p.fail("'Normal' must be a non-zero vector");
+  return {n[0] / l, n[1] / l, n[2] / l};
+}
+
 // A particle that would cross the plane (point q, unit normal n towards the particles) in the
 // coming step has its normal velocity reduced so that it lands on the plane. Returns the
 // normal impulse taken (the wall's reaction times the step).
@@ -150,17 +164,10 @@ SHRIKE_REGISTER(BoundaryCondition, Gravity, "Gravity",
 class RigidWall : public BoundaryCondition {
  public:
   static Spec spec() {
-    Spec s;
-    s.vec3Required("Point", "mm", "a point of the wall plane");
-    s.vec3Required("Normal", "", "normal of the wall, pointing to the side where particles are");
-    return s;
+    return planeSpec("normal of the wall, pointing to the side where particles are");
   }
-  explicit RigidWall(const Params& p) : name_(p.name()), point_(p.vec3("Point")) {
-    auto n = p.vec3("Normal");
-    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!(l > 0)) p.fail("'Normal' must be a non-zero vector");
-    for (int d = 0; d < 3; ++d) normal_[size_t(d)] = n[size_t(d)] / l;
-  }
+  explicit RigidWall(const Params& p)
+      : name_(p.name()), point_(p.vec3("Point")), normal_(unitNormal(p)) {}
   std::string name() const override { return "Rigid Wall " + name_; }
   std::vector<Phase> phases() const override { return {Phase::Constraints}; }
   void run(Phase, Model& model) override {
@@ -174,7 +181,7 @@ class RigidWall : public BoundaryCondition {
 
  private:
   std::string name_;
-  std::array<double, 3> point_, normal_{0, 0, 1};
+  std::array<double, 3> point_, normal_;
   double force_ = 0;
 };
 SHRIKE_REGISTER(BoundaryCondition, RigidWall, "Rigid Wall",
@@ -186,18 +193,10 @@ SHRIKE_REGISTER(BoundaryCondition, RigidWall, "Rigid Wall",
 // near it a full kernel support; a particle that would cross the plane in a step lands on it.
 class SymmetryPlane : public BoundaryCondition {
  public:
-  static Spec spec() {
-    Spec s;
-    s.vec3Required("Point", "mm", "a point of the plane");
-    s.vec3Required("Normal", "", "normal of the plane, pointing into the material");
-    return s;
-  }
+  static Spec spec() { return planeSpec("normal of the plane, pointing into the material"); }
   explicit SymmetryPlane(const Params& p) : name_(p.name()) {
     plane_.point = p.vec3("Point");
-    auto n = p.vec3("Normal");
-    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!(l > 0)) p.fail("'Normal' must be a non-zero vector");
-    for (int d = 0; d < 3; ++d) plane_.normal[size_t(d)] = n[size_t(d)] / l;
+    plane_.normal = unitNormal(p);
   }
   void setup(Model& model) override { model.scheduler->addMirrorPlane(plane_); }
   std::string name() const override { return "Symmetry Plane " + name_; }
