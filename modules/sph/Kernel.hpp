@@ -29,6 +29,17 @@ struct CubicSpline {
     }
     return 0;
   }
+  // For a pair at separation r (vector) with pair smoothing length hik: false outside the
+  // support; otherwise r2 = |r|^2 and g = dW/dr / |r|, so that grad_i W_ik = g r.
+  KOKKOS_INLINE_FUNCTION static bool pairGradient(const double r[3], double hik, double& r2,
+                                                  double& g) {
+    r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+    const double sup = kSupport * hik;
+    if (r2 >= sup * sup || r2 == 0) return false;
+    const double rr = kmath::sqrt(r2);
+    g = dWdr(rr, hik) / rr;
+    return true;
+  }
 };
 
 }  // namespace shrike

@@ -175,12 +175,9 @@ void SphSolver::computeRates(Model& model) {
           const double r[3] = {x(i, 0) - x(k, 0) - half * (v(i, 0) - v(k, 0)),
                                x(i, 1) - x(k, 1) - half * (v(i, 1) - v(k, 1)),
                                x(i, 2) - x(k, 2) - half * (v(i, 2) - v(k, 2))};
-          const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
           const double hik = 0.5 * (h(i) + h(k));
-          const double sup = CubicSpline::kSupport * hik;
-          if (r2 >= sup * sup || r2 == 0) continue;
-          const double rr = kmath::sqrt(r2);
-          const double g = CubicSpline::dWdr(rr, hik) / rr;
+          double r2, g;
+          if (!CubicSpline::pairGradient(r, hik, r2, g)) continue;
           const double grad[3] = {g * r[0], g * r[1], g * r[2]};  // grad_i W_ik
           const double dv[3] = {v(k, 0) - v(i, 0), v(k, 1) - v(i, 1), v(k, 2) - v(i, 2)};
           const double dvg = dv[0] * grad[0] + dv[1] * grad[1] + dv[2] * grad[2];
@@ -341,12 +338,9 @@ void SphSolver::computeForces(Model& model) {
           const int k = list(s);
           if (st(k) != kActive) continue;
           const double r[3] = {x(i, 0) - x(k, 0), x(i, 1) - x(k, 1), x(i, 2) - x(k, 2)};
-          const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
           const double hik = 0.5 * (h(i) + h(k));
-          const double sup = CubicSpline::kSupport * hik;
-          if (r2 >= sup * sup || r2 == 0) continue;
-          const double rr = kmath::sqrt(r2);
-          const double g = CubicSpline::dWdr(rr, hik) / rr;
+          double r2, g;
+          if (!CubicSpline::pairGradient(r, hik, r2, g)) continue;
           const double grad[3] = {g * r[0], g * r[1], g * r[2]};
           const double vik[3] = {v(i, 0) - v(k, 0), v(i, 1) - v(k, 1), v(i, 2) - v(k, 2)};
           // theory.md eq. (17): Monaghan viscosity for approaching pairs.
