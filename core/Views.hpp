@@ -48,10 +48,17 @@ using SymTensorView = Kokkos::View<Real* [6], Layout, MemSpace>;
 // Full 3x3 tensors, row-major in the last index: (i, 3*a+b).
 using TensorView = Kokkos::View<Real* [9], Layout, MemSpace>;
 using Int2DView = Kokkos::View<int**, Layout, MemSpace>;
+// Per-element operators: the hex8 volume gradient B_a, (element, 8 x-components then 8 y then 8 z).
+using Hex8GradientView = Kokkos::View<Real* [24], Layout, MemSpace>;
 
 template <class V>
 using HostMirror = typename V::HostMirror;
 
 using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
+
+// Fully unrolls a short loop of known trip count (the 8 nodes of an element, the 3 components of
+// a vector): a kernel then compiles to straight-line code with the constant tables folded in.
+// GCC, Clang and NVCC all honour it.
+#define SHRIKE_UNROLL _Pragma("GCC unroll 8")
 
 }  // namespace shrike

@@ -50,7 +50,8 @@ KOKKOS_FORCEINLINE_FUNCTION double volumeGradient(const double x[8], const doubl
 // Hourglass base vectors Gamma_alpha (theory.md eq. (33)): the products eta zeta, zeta xi,
 // xi eta and xi eta zeta of the natural coordinates at the nodes.
 KOKKOS_INLINE_FUNCTION double gammaBase(int alpha, int a) {
-  constexpr double G[4][8] = {{1, 1, -1, -1, -1, -1, 1, 1},
+  // static: a table in read-only data, not an array built on the stack at every call.
+  static constexpr double G[4][8] = {{1, 1, -1, -1, -1, -1, 1, 1},
                               {1, -1, -1, 1, -1, 1, 1, -1},
                               {1, -1, 1, -1, 1, -1, 1, -1},
                               {-1, 1, -1, 1, 1, -1, 1, -1}};
@@ -60,19 +61,19 @@ KOKKOS_INLINE_FUNCTION double gammaBase(int alpha, int a) {
 // The largest face area (the element's characteristic length is V / A_max, as in LS-DYNA).
 KOKKOS_INLINE_FUNCTION double largestFaceArea(const double x[8], const double y[8],
                                               const double z[8]) {
-  constexpr int F[6][4] = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6},
+  static constexpr int F[6][4] = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6},
                            {3, 0, 4, 7}, {0, 3, 2, 1}, {4, 5, 6, 7}};
-  double amax = 0;
+  double a2max = 0;  // the largest |n|^2 = (2A)^2: one square root per element, not six
   for (int f = 0; f < 6; ++f) {
     const int a = F[f][0], b = F[f][1], c = F[f][2], d = F[f][3];
     const double p[3] = {x[c] - x[a], y[c] - y[a], z[c] - z[a]};
     const double q[3] = {x[d] - x[b], y[d] - y[b], z[d] - z[b]};
     const double n[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2],
                          p[0] * q[1] - p[1] * q[0]};
-    const double A = 0.5 * kmath::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    amax = A > amax ? A : amax;
+    const double n2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    a2max = n2 > a2max ? n2 : a2max;
   }
-  return amax;
+  return 0.5 * kmath::sqrt(a2max);
 }
 
 }  // namespace shrike::hex8

@@ -67,8 +67,13 @@ void SolidSolver::computeRates(Model& model) {
   const double dt = model.t.dtPrev;
   auto x = model.nodes.x;
   auto v = model.nodes.v;
-  for (auto& E : model.elements) {
+  gradient_.resize(model.elements.size());
+  for (size_t b = 0; b < model.elements.size(); ++b) {
+    auto& E = model.elements[b];
     if (!isSolid(E)) continue;
+    if (int(gradient_[b].extent(0)) != E.numElements())
+      gradient_[b] = Hex8GradientView("shrike::hex8_gradient", E.numElements());
+    auto grad = gradient_[b];
     auto conn = E.connectivity;
     auto vol = E.volume;
     auto mass = E.mass;
@@ -83,8 +88,10 @@ void SolidSolver::computeRates(Model& model) {
     Kokkos::parallel_for(
         "shrike::hex8_rates", RangePolicy(0, E.numElements()), KOKKOS_LAMBDA(int el) {
           double xm[8], ym[8], zm[8], xn[8], yn[8], zn[8], vv[8][3];
+          SHRIKE_UNROLL
           for (int a = 0; a < 8; ++a) {
             const int n = conn(el, a);
+            SHRIKE_UNROLL
             for (int d = 0; d < 3; ++d) vv[a][d] = v(n, d);
             xn[a] = x(n, 0), yn[a] = x(n, 1), zn[a] = x(n, 2);
             xm[a] = xn[a] - 0.5 * dt * vv[a][0];
@@ -94,13 +101,17 @@ void SolidSolver::computeRates(Model& model) {
           double bx[8], by[8], bz[8];
           const double Vm = hex8::volumeGradient(xm, ym, zm, bx, by, bz);
           double L[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+          SHRIKE_UNROLL
           for (int a = 0; a < 8; ++a)
+            SHRIKE_UNROLL
             for (int i = 0; i < 3; ++i) {
               L[i][0] += vv[a][i] * bx[a];
               L[i][1] += vv[a][i] * by[a];
               L[i][2] += vv[a][i] * bz[a];
             }
+          SHRIKE_UNROLL
           for (int i = 0; i < 3; ++i)
+            SHRIKE_UNROLL
             for (int j = 0; j < 3; ++j) L[i][j] /= Vm;
           D(el, 0) = L[0][0], D(el, 1) = L[1][1], D(el, 2) = L[2][2];
           D(el, 3) = 0.5 * (L[0][1] + L[1][0]);
@@ -110,11 +121,15 @@ void SolidSolver::computeRates(Model& model) {
           W(el, 1) = 0.5 * (L[2][0] - L[0][2]);
           W(el, 2) = 0.5 * (L[0][1] - L[1][0]);
           const double Vn = hex8::volumeGradient(xn, yn, zn, bx, by, bz);
+          SHRIKE_UNROLL
+          for (int a = 0; a < 8; ++a)
+            grad(el, a) = bx[a], grad(el, 8 + a) = by[a], grad(el, 16 + a) = bz[a];
           vol(el) = Vn;
           rho(el) = mass(el) / Vn;
           if (st(el) != 0 || dt <= 0) return;
           // First half of de = dt/rho_mid (s:D - (p + q) tr D) (theory.md eq. (34)).
           double s[6], d[6];
+          SHRIKE_UNROLL
           for (int k = 0; k < 6; ++k) s[k] = S(el, k), d[k] = D(el, k);
           const double tr = d[0] + d[1] + d[2];
           e(el) += 0.5 * dt * Vm / mass(el) * (ddotSym(s, d) - (p(el) + q(el)) * tr);
@@ -158,6 +173,7 @@ void SolidSolver::updateMaterials(Model& model) {
         KOKKOS_LAMBDA(int el, double& mn) {
           if (pst(el) != 0) st(el) = 1;
           double xe[8], ye[8], ze[8];
+          SHRIKE_UNROLL
           for (int a = 0; a < 8; ++a) {
             const int n = conn(el, a);
             xe[a] = x(n, 0), ye[a] = x(n, 1), ze[a] = x(n, 2);
@@ -166,12 +182,14 @@ void SolidSolver::updateMaterials(Model& model) {
           const double tr = D(el, 0) + D(el, 1) + D(el, 2);
           q(el) = tr < 0 && st(el) == 0 ? rho(el) * l * (cq * l * tr * tr - cl * c(el) * tr) : 0.0;
           if (st(el) != 0) {
+            SHRIKE_UNROLL
             for (int k = 0; k < 6; ++k) S(el, k) = 0;
             p(el) = 0;
             return;
           }
           if (dt > 0) {
             double s[6], d[6];
+            SHRIKE_UNROLL
             for (int k = 0; k < 6; ++k) s[k] = S(el, k), d[k] = D(el, k);
             // The mid-step volume is close to the current one here: V^n (the same to O(dt)).
             e(el) += 0.5 * dt * vol(el) / mass(el) * (ddotSym(s, d) - (p(el) + q(el)) * tr);
@@ -193,8 +211,11 @@ void SolidSolver::computeForces(Model& model) {
   auto v = model.nodes.v;
   auto sf = Kokkos::Experimental::create_scatter_view(model.nodes.f);
   double hgPower = 0;
-  for (auto& E : model.elements) {
+  for (size_t b = 0; b < model.elements.size(); ++b) {
+    auto& E = model.elements[b];
     if (!isSolid(E)) continue;
+    auto grad = gradient_[b];
+    auto vol = E.volume;
     auto conn = E.connectivity;
     auto st = E.status;
     auto rho = E.rho;
@@ -210,48 +231,83 @@ void SolidSolver::computeForces(Model& model) {
           if (st(el) != 0) return;
           auto f = sf.access();
           double xe[8], ye[8], ze[8], ve[8][3];
+          SHRIKE_UNROLL
           for (int a = 0; a < 8; ++a) {
             const int n = conn(el, a);
             xe[a] = x(n, 0), ye[a] = x(n, 1), ze[a] = x(n, 2);
+            SHRIKE_UNROLL
             for (int d = 0; d < 3; ++d) ve[a][d] = v(n, d);
           }
+          // B at x^n from the rates phase of this step (theory.md eq. (31)).
           double bx[8], by[8], bz[8];
-          const double V = hex8::volumeGradient(xe, ye, ze, bx, by, bz);
+          SHRIKE_UNROLL
+          for (int a = 0; a < 8; ++a)
+            bx[a] = grad(el, a), by[a] = grad(el, 8 + a), bz[a] = grad(el, 16 + a);
+          const double V = vol(el);
           const double pq = p(el) + q(el);
           const double sxx = S(el, 0) - pq, syy = S(el, 1) - pq, szz = S(el, 2) - pq;
           const double sxy = S(el, 3), syz = S(el, 4), szx = S(el, 5);
           double fe[8][3];
+          SHRIKE_UNROLL
           for (int a = 0; a < 8; ++a) {
             fe[a][0] = -(sxx * bx[a] + sxy * by[a] + szx * bz[a]);
             fe[a][1] = -(sxy * bx[a] + syy * by[a] + syz * bz[a]);
             fe[a][2] = -(szx * bx[a] + syz * by[a] + szz * bz[a]);
           }
           if (qh > 0) {
-            // gamma_a = Gamma_a - b_a (Gamma . x) with b = B / V (Flanagan-Belytschko). All four
-            // modes first, then one pass over the nodes: f_a = -c_h sum_alpha gamma_a q_alpha,
-            // whose power is -c_h sum_alpha |q_alpha|^2.
+            // gamma_a = Gamma_a - b_a (Gamma . x) with b = B / V (Flanagan-Belytschko), so
+            // q_alpha = sum_a gamma_a v_a = Gamma . v - (Gamma . x) . (sum_a b_a v_a^T): the
+            // modes need only the node sums Gamma . x and Gamma . v and the matrix
+            // M = sum_a b_a v_a^T = L^T V (theory.md eq. (33)). The force is
+            // f_a = -c_h sum_alpha gamma_a q_alpha, whose power is -c_h sum_alpha |q_alpha|^2.
             const double ch = qh * rho(el) * c(el) * kmath::cbrt(V * V) / 4;
-            double g[4][8], qv[4][3];
+            const double iv = 1.0 / V;
+            double M[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+            SHRIKE_UNROLL
+            for (int a = 0; a < 8; ++a)
+              SHRIKE_UNROLL
+              for (int d = 0; d < 3; ++d) {
+                M[0][d] += bx[a] * ve[a][d];
+                M[1][d] += by[a] * ve[a][d];
+                M[2][d] += bz[a] * ve[a][d];
+              }
+            double hx[4], hy[4], hz[4], qv[4][3];
+            SHRIKE_UNROLL
             for (int al = 0; al < 4; ++al) {
-              double gx = 0, gy = 0, gz = 0;
+              double gx = 0, gy = 0, gz = 0, gv0 = 0, gv1 = 0, gv2 = 0;
+              SHRIKE_UNROLL
               for (int a = 0; a < 8; ++a) {
                 const double G = hex8::gammaBase(al, a);
                 gx += G * xe[a], gy += G * ye[a], gz += G * ze[a];
+                gv0 += G * ve[a][0], gv1 += G * ve[a][1], gv2 += G * ve[a][2];
               }
-              qv[al][0] = qv[al][1] = qv[al][2] = 0;
-              for (int a = 0; a < 8; ++a) {
-                g[al][a] = hex8::gammaBase(al, a) - (bx[a] * gx + by[a] * gy + bz[a] * gz) / V;
-                for (int d = 0; d < 3; ++d) qv[al][d] += ve[a][d] * g[al][a];
-              }
+              hx[al] = gx * iv, hy[al] = gy * iv, hz[al] = gz * iv;
+              qv[al][0] = gv0 - (hx[al] * M[0][0] + hy[al] * M[1][0] + hz[al] * M[2][0]);
+              qv[al][1] = gv1 - (hx[al] * M[0][1] + hy[al] * M[1][1] + hz[al] * M[2][1]);
+              qv[al][2] = gv2 - (hx[al] * M[0][2] + hy[al] * M[1][2] + hz[al] * M[2][2]);
               pw += ch * (qv[al][0] * qv[al][0] + qv[al][1] * qv[al][1] + qv[al][2] * qv[al][2]);
             }
+            // f_a = -c_h (sum_alpha Gamma_a q_alpha - b_a . P), P = sum_alpha h_alpha q_alpha^T.
+            double P[3][3];
+            SHRIKE_UNROLL
+            for (int d = 0; d < 3; ++d) {
+              P[0][d] = hx[0] * qv[0][d] + hx[1] * qv[1][d] + hx[2] * qv[2][d] + hx[3] * qv[3][d];
+              P[1][d] = hy[0] * qv[0][d] + hy[1] * qv[1][d] + hy[2] * qv[2][d] + hy[3] * qv[3][d];
+              P[2][d] = hz[0] * qv[0][d] + hz[1] * qv[1][d] + hz[2] * qv[2][d] + hz[3] * qv[3][d];
+            }
+            SHRIKE_UNROLL
             for (int a = 0; a < 8; ++a)
-              for (int d = 0; d < 3; ++d)
-                fe[a][d] -= ch * (g[0][a] * qv[0][d] + g[1][a] * qv[1][d] + g[2][a] * qv[2][d] +
-                                  g[3][a] * qv[3][d]);
+              SHRIKE_UNROLL
+              for (int d = 0; d < 3; ++d) {
+                const double gq = hex8::gammaBase(0, a) * qv[0][d] + hex8::gammaBase(1, a) * qv[1][d] +
+                                  hex8::gammaBase(2, a) * qv[2][d] + hex8::gammaBase(3, a) * qv[3][d];
+                fe[a][d] -= ch * (gq - (bx[a] * P[0][d] + by[a] * P[1][d] + bz[a] * P[2][d]));
+              }
           }
+          SHRIKE_UNROLL
           for (int a = 0; a < 8; ++a) {
             const int n = conn(el, a);
+            SHRIKE_UNROLL
             for (int d = 0; d < 3; ++d) f(n, d) += fe[a][d];
           }
         },

@@ -38,6 +38,9 @@ class SolidSolver : public Component {
   SolidOptions opt_;
   double dt_ = 1e30;        // element step of the current state (before the CFL factor)
   double hourglass_ = 0;    // this rank's accumulated hourglass work
+  // Per block: the volume gradient B_a at x^n (24 values per element), computed in the rates
+  // phase and reused by the forces phase of the same step (the geometry does not change).
+  std::vector<Hex8GradientView> gradient_;
 };
 
 SolidSolver& solidSolver(Model& model);

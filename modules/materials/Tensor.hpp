@@ -33,42 +33,31 @@ KOKKOS_INLINE_FUNCTION double invert3(const double A[3][3], double Ai[3][3]) {
   return det;
 }
 
-// S <- Q S Q^T with Q = (I - dt/2 R)^{-1} (I + dt/2 R) (Hughes-Winget): an exact rotation, so
-// a rigid spin leaves |S| unchanged to round-off (theory.md eq. 27).
+// S <- Q S Q^T with Q = (I - A)^{-1} (I + A), A = dt/2 R (Hughes-Winget): an exact rotation, so
+// a rigid spin leaves |S| unchanged to round-off (theory.md eq. 27). For a skew A with axial
+// vector a, (I - A)^{-1} = I + (A + A^2) / (1 + |a|^2) and A^2 = a a^T - |a|^2 I, so the Cayley
+// transform is Q = I + 2 (A + A^2) / (1 + |a|^2) in closed form (no inverse).
 KOKKOS_INLINE_FUNCTION void rotateHughesWinget(double s[6], const double w[3], double dt) {
-  // R = [[0, Rxy, -Rzx], [-Rxy, 0, Ryz], [Rzx, -Ryz, 0]], with R_ab = (L_ab - L_ba)/2.
-  const double ryz = w[0], rzx = w[1], rxy = w[2];
-  const double h = 0.5 * dt;
-  double R[3][3] = {{0, rxy, -rzx}, {-rxy, 0, ryz}, {rzx, -ryz, 0}};
-  double A[3][3], B[3][3];  // A = I - h R, B = I + h R
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      A[i][j] = (i == j) - h * R[i][j];
-      B[i][j] = (i == j) + h * R[i][j];
-    }
-  double Ai[3][3];
-  invert3(A, Ai);  // det(I - h R) = 1 + h^2 |w|^2 > 0
-  double Q[3][3];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      Q[i][j] = 0;
-      for (int k = 0; k < 3; ++k) Q[i][j] += Ai[i][k] * B[k][j];
-    }
+  // R = [[0, Rxy, -Rzx], [-Rxy, 0, Ryz], [Rzx, -Ryz, 0]], with R_ab = (L_ab - L_ba)/2, so the
+  // axial vector of A = dt/2 R is a = -dt/2 (R_yz, R_zx, R_xy).
+  const double h = -0.5 * dt;
+  const double a0 = h * w[0], a1 = h * w[1], a2 = h * w[2];
+  const double t2 = a0 * a0 + a1 * a1 + a2 * a2;
+  const double k = 2 / (1 + t2);
+  const double Q[3][3] = {{1 + k * (a0 * a0 - t2), k * (a0 * a1 - a2), k * (a0 * a2 + a1)},
+                          {k * (a1 * a0 + a2), 1 + k * (a1 * a1 - t2), k * (a1 * a2 - a0)},
+                          {k * (a2 * a0 - a1), k * (a2 * a1 + a0), 1 + k * (a2 * a2 - t2)}};
   const double S[3][3] = {{s[0], s[3], s[5]}, {s[3], s[1], s[4]}, {s[5], s[4], s[2]}};
-  double T[3][3], U[3][3];
+  double T[3][3];  // T = Q S
+  SHRIKE_UNROLL
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      T[i][j] = 0;
-      for (int k = 0; k < 3; ++k) T[i][j] += Q[i][k] * S[k][j];
-    }
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      U[i][j] = 0;
-      for (int k = 0; k < 3; ++k) U[i][j] += T[i][k] * Q[j][k];
-    }
-  s[0] = U[0][0], s[1] = U[1][1], s[2] = U[2][2];
-  s[3] = 0.5 * (U[0][1] + U[1][0]), s[4] = 0.5 * (U[1][2] + U[2][1]);
-  s[5] = 0.5 * (U[2][0] + U[0][2]);
+    SHRIKE_UNROLL
+    for (int j = 0; j < 3; ++j) T[i][j] = Q[i][0] * S[0][j] + Q[i][1] * S[1][j] + Q[i][2] * S[2][j];
+  // U = T Q^T is symmetric: its upper triangle, with the off-diagonal terms averaged as before.
+  auto U = [&](int i, int j) { return T[i][0] * Q[j][0] + T[i][1] * Q[j][1] + T[i][2] * Q[j][2]; };
+  s[0] = U(0, 0), s[1] = U(1, 1), s[2] = U(2, 2);
+  s[3] = 0.5 * (U(0, 1) + U(1, 0)), s[4] = 0.5 * (U(1, 2) + U(2, 1));
+  s[5] = 0.5 * (U(2, 0) + U(0, 2));
 }
 
 // S <- rotated S + dt 2G dev(D): the Jaumann-rate elastic trial deviator (theory.md eq. 27).
