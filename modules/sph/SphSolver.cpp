@@ -217,30 +217,40 @@ void SphSolver::computeRates(Model& model) {
           const double hik = 0.5 * (h(i) + h(k));
           double r2, g;
           if (!CubicSpline::pairGradient(r, hik, r2, g)) continue;
-          const double grad[3] = {g * r[0], g * r[1], g * r[2]};  // grad_i W_ik
-          const double dv[3] = {v(k, 0) - v(i, 0), v(k, 1) - v(i, 1), v(k, 2) - v(i, 2)};
-          const double dvg = dv[0] * grad[0] + dv[1] * grad[1] + dv[2] * grad[2];
-          const double Vk = V(k);
-          // B's pair term -r (x) grad = -g r (x) r, in Voigt order xx yy zz xy yz zx.
-          const double rb[6] = {-g * r[0] * r[0], -g * r[1] * r[1], -g * r[2] * r[2],
-                                -g * r[0] * r[1], -g * r[1] * r[2], -g * r[2] * r[0]};
+          // grad_i W_ik = g r. With dv = v_k - v_i:
           // theory.md eq. (12): drho_i/dt = sum_k m_k v_ik . grad_i W_ik (v_ik = -dv); the
           // same pair gives particle k the same expression with m_i (both factors flip).
-          // eq. (15): L_i += V_k (v_k - v_i) (x) grad_i W_ik and L_k += V_i (same tensor);
-          // B likewise with r_ik (x) grad_i W_ik.
+          // eq. (15): L_i += V_k (v_k - v_i) (x) grad_i W_ik = (g V_k dv) (x) r, and L_k the
+          // same tensor with V_i; B likewise with r_ik (x) grad_i W_ik = g r (x) r (its pair
+          // term enters with a minus sign), in Voigt order xx yy zz xy yz zx.
+          const double dv[3] = {v(k, 0) - v(i, 0), v(k, 1) - v(i, 1), v(k, 2) - v(i, 2)};
+          const double dvg = g * (dv[0] * r[0] + dv[1] * r[1] + dv[2] * r[2]);
+          const double gk = g * V(k);
+          const double ak[3] = {gk * dv[0], gk * dv[1], gk * dv[2]};
+          const double bk[3] = {-gk * r[0], -gk * r[1], -gk * r[2]};
           sum[0] -= m(k) * dvg;
+          SHRIKE_UNROLL
           for (int a = 0; a < 3; ++a)
-            for (int b = 0; b < 3; ++b) sum[1 + 3 * a + b] += Vk * dv[a] * grad[b];
-          for (int q = 0; q < 6; ++q) sum[10 + q] += Vk * rb[q];
+            SHRIKE_UNROLL
+            for (int b = 0; b < 3; ++b) sum[1 + 3 * a + b] += ak[a] * r[b];
+          sum[10] += bk[0] * r[0], sum[11] += bk[1] * r[1], sum[12] += bk[2] * r[2];
+          sum[13] += bk[0] * r[1], sum[14] += bk[1] * r[2], sum[15] += bk[2] * r[0];
           sum[16] += 1;
           if (k < n) {
+            const double gi = g * Vi;
+            const double ai[3] = {gi * dv[0], gi * dv[1], gi * dv[2]};
+            const double bi[3] = {-gi * r[0], -gi * r[1], -gi * r[2]};
             A(k, 0) -= m(i) * dvg;
+            SHRIKE_UNROLL
             for (int a = 0; a < 3; ++a)
-              for (int b = 0; b < 3; ++b) A(k, 1 + 3 * a + b) += Vi * dv[a] * grad[b];
-            for (int q = 0; q < 6; ++q) A(k, 10 + q) += Vi * rb[q];
+              SHRIKE_UNROLL
+              for (int b = 0; b < 3; ++b) A(k, 1 + 3 * a + b) += ai[a] * r[b];
+            A(k, 10) += bi[0] * r[0], A(k, 11) += bi[1] * r[1], A(k, 12) += bi[2] * r[2];
+            A(k, 13) += bi[0] * r[1], A(k, 14) += bi[1] * r[2], A(k, 15) += bi[2] * r[0];
             A(k, 16) += 1;
           }
         }
+        SHRIKE_UNROLL
         for (int q = 0; q < 17; ++q) A(i, q) += sum[q];
       });
   Kokkos::Experimental::contribute(acc, sacc);
@@ -396,6 +406,7 @@ void SphSolver::computeForces(Model& model) {
                                   (S(k, 2) - p(k)) * rk2, S(k, 3) * rk2,
                                   S(k, 4) * rk2,          S(k, 5) * rk2};
             double gi[3], gk[3];
+            SHRIKE_UNROLL
             for (int q = 0; q < 3; ++q) {
               gi[q] = Bv(i, 3 * q) * grad[0] + Bv(i, 3 * q + 1) * grad[1] + Bv(i, 3 * q + 2) * grad[2];
               gk[q] = Bv(k, 3 * q) * grad[0] + Bv(k, 3 * q + 1) * grad[1] + Bv(k, 3 * q + 2) * grad[2];
@@ -434,13 +445,16 @@ void SphSolver::computeForces(Model& model) {
           // theory.md eqs. (13), (14): a_i += m_k f, de_i -= m_k/2 v_ik . f; for k the pair
           // vector flips and v_ki = -v_ik: a_k -= m_i f, de_k -= m_i/2 v_ik . f.
           const double w = vik[0] * f[0] + vik[1] * f[1] + vik[2] * f[2];
-          for (int d = 0; d < 3; ++d) fi[d] += m(k) * f[d];
-          fi[3] -= 0.5 * m(k) * w;
+          const double mk = m(k);
+          fi[0] += mk * f[0], fi[1] += mk * f[1], fi[2] += mk * f[2];
+          fi[3] -= 0.5 * mk * w;
           if (k < n) {
-            for (int d = 0; d < 3; ++d) F(k, d) -= m(i) * f[d];
-            F(k, 3) -= 0.5 * m(i) * w;
+            const double mi = m(i);
+            F(k, 0) -= mi * f[0], F(k, 1) -= mi * f[1], F(k, 2) -= mi * f[2];
+            F(k, 3) -= 0.5 * mi * w;
           }
         }
+        SHRIKE_UNROLL
         for (int d = 0; d < 4; ++d) F(i, d) += fi[d];
       });
   Kokkos::Experimental::contribute(acc, sacc);
