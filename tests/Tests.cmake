@@ -94,7 +94,9 @@ shrike_expect_error(cli.mesh_input EXIT 0 LABELS unit
 # compared row by row (energies, momentum to 1e-8; particle count and mass exactly).
 # The FE cantilevers join them: their elements are split by RCB and the shared nodes' forces
 # (and, for the shells, moments) summed.
-foreach(path sph_collision ball_wall verification/fe_cantilever verification/shell_cantilever)
+# FE-FE contact (contact_fe_block): its interface's history columns are compared too.
+set(ranks_columns_contact_fe_block --columns kinetic_energy,internal_energy,total_energy,momentum_x,momentum_y,momentum_z,contact_energy,contact_impact_force_z,contact_impact_active,contact_impact_max_penetration,contact_impact_energy)
+foreach(path sph_collision ball_wall verification/fe_cantilever verification/shell_cantilever verification/contact_fe_block)
   get_filename_component(case ${path} NAME)
   foreach(np 1 2)
     add_test(NAME ranks.${case}.run.np${np}
@@ -107,7 +109,7 @@ foreach(path sph_collision ball_wall verification/fe_cantilever verification/she
   add_test(NAME ranks.${case}.compare
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_histories.py
             ${CMAKE_CURRENT_BINARY_DIR}/ranks/${case}.np1/${case}.csv
-            ${CMAKE_CURRENT_BINARY_DIR}/ranks/${case}.np2/${case}.csv --rtol 1e-8)
+            ${CMAKE_CURRENT_BINARY_DIR}/ranks/${case}.np2/${case}.csv --rtol 1e-8 ${ranks_columns_${case}})
   set_tests_properties(ranks.${case}.compare PROPERTIES
     FIXTURES_REQUIRED "ranks.${case}.np1;ranks.${case}.np2" LABELS "verification;np2")
 endforeach()
@@ -149,4 +151,7 @@ shrike_gtest(ShellPatch LABELS verification)
 shrike_gtest(ShellCantilever LABELS verification)
 shrike_gtest(ShellEnergy LABELS verification)
 shrike_gtest(ContactFriction LABELS verification)
+# FE-FE node-to-face contact (theory.md §5.4): block on an elastic and on a rigid plate,
+# self-contact of a folded shell strip.
+shrike_gtest(ContactNodes LABELS verification)
 shrike_gtest(FeErosion LABELS verification)

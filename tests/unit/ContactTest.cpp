@@ -27,7 +27,12 @@ struct Record {
   double worstNodalSum = 0, peakForce = 0;  // |sum of CONTACT_FORCE - interface force|, max |F|
 };
 
-Record runCase(const std::string& input, const std::string& scratch) {
+// Runs `input` step by step and records the checks. `iface` names the contact interface's
+// history columns; `masterPart` (empty: every node) the nodes whose CONTACT_FORCE must sum to
+// the interface's force; `fePart` (empty: the SPH particles) the part whose mean vertical
+// velocity is reported at the end.
+Record runCase(const std::string& input, const std::string& scratch, const std::string& iface = "impact",
+               const std::string& masterPart = "", const std::string& fePart = "") {
   const ScratchDirectory dir(scratch);
   Simulation sim(inputFile(input), quietRun(dir));
   sim.setup();
@@ -36,6 +41,8 @@ Record runCase(const std::string& input, const std::string& scratch) {
   const double p0 = std::sqrt(s0.momentum[0] * s0.momentum[0] + s0.momentum[1] * s0.momentum[1] +
                               s0.momentum[2] * s0.momentum[2]);
   const double end = model.input.sublist("Time").real("End Time");
+  const std::string col = "contact_" + iface + "_";
+  const int master = masterPart.empty() ? -1 : model.partId(masterPart);
   Record r;
   while (model.t.time < end * (1 - 1e-12)) {
     if (model.t.time + model.t.dt > end) model.t.dt = end - model.t.time;
@@ -44,31 +51,43 @@ Record runCase(const std::string& input, const std::string& scratch) {
     for (int d = 0; d < 3; ++d)
       r.worstMomentum = std::max(r.worstMomentum, std::fabs(s.momentum[size_t(d)] - s0.momentum[size_t(d)]) / p0);
     r.worstEnergy = std::max(r.worstEnergy, std::fabs(s.total() - s0.total()) / s0.total());
-    r.maxPenetration = std::max(r.maxPenetration, extra(s, "contact_impact_max_penetration"));
-    r.maxActive = std::max(r.maxActive, extra(s, "contact_impact_active"));
+    r.maxPenetration = std::max(r.maxPenetration, extra(s, col + "max_penetration"));
+    r.maxActive = std::max(r.maxActive, extra(s, col + "active"));
     r.hourglassShare = s.hourglass / s0.total();
     // The per-node contact force (the CONTACT_FORCE output) sums to the interface's force.
     const auto& N = model.nodes;
     auto fc = Kokkos::create_mirror_view_and_copy(HostSpace(), N.fc);
     auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
+    auto part = Kokkos::create_mirror_view_and_copy(HostSpace(), N.part);
     std::vector<double> sum = {0, 0, 0};
     for (int i = 0; i < N.count; ++i)
-      if (counted(i))
+      if (counted(i) && (master < 0 || part(i) == master))
         for (int d = 0; d < 3; ++d) sum[size_t(d)] += fc(i, d);
     Comm::world().sumAll(sum);
     const char* c[3] = {"x", "y", "z"};
     for (int d = 0; d < 3; ++d) {
-      const double F = extra(s, std::string("contact_impact_force_") + c[d]);
+      const double F = extra(s, col + "force_" + c[d]);
       r.peakForce = std::max(r.peakForce, std::fabs(F));
       r.worstNodalSum = std::max(r.worstNodalSum, std::fabs(sum[size_t(d)] - F));
     }
   }
-  // Mean vertical velocity of the sphere at the end.
-  const auto& P = model.particles;
-  auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), P.vs);
-  auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.m);
+  // Mean vertical velocity of the sphere (or of the FE part) at the end.
   std::vector<double> s = {0, 0};
-  for (int i = 0; i < P.numOwned; ++i) s[0] += m(i) * vs(i, 2), s[1] += m(i);
+  if (fePart.empty()) {
+    const auto& P = model.particles;
+    auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), P.vs);
+    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.m);
+    for (int i = 0; i < P.numOwned; ++i) s[0] += m(i) * vs(i, 2), s[1] += m(i);
+  } else {
+    const auto& N = model.nodes;
+    const int fe = model.partId(fePart);
+    auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), N.vs);
+    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), N.m);
+    auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
+    auto part = Kokkos::create_mirror_view_and_copy(HostSpace(), N.part);
+    for (int i = 0; i < N.count; ++i)
+      if (counted(i) && part(i) == fe) s[0] += m(i) * vs(i, 2), s[1] += m(i);
+  }
   Comm::world().sumAll(s);
   r.finalVz = s[0] / s[1];
   return r;
@@ -174,4 +193,150 @@ TEST(ContactFriction, SlidingBlockDeceleratesAtMuG) {
                 -slope, mu * g, 100 * (-slope / (mu * g) - 1), end, vEnd, v0 / (mu * g));
   EXPECT_NEAR(-slope / (mu * g), 1.0, 0.05);
   EXPECT_LT(std::fabs(vEnd), 1e-3 * v0);
+}
+
+// --- FE-FE node-to-face contact (theory.md §5.4).
+
+// A hex8 block onto a free elastic hex8 plate, symmetric: the momentum of the system to 1e-9,
+// its energy (with the contact energy) within 1 %, penetration under 5 % of the plate's 1 mm
+// element, and the plate's CONTACT_FORCE summing to the interface force.
+TEST(ContactNodes, BlockOnFreeElasticPlate) {
+  const Record r = runCase("contact_fe_block.xml", "contact-fe-block", "impact", "plate", "block");
+  if (Comm::world().root())
+    std::printf("[ ContactNodes ] block on elastic plate: momentum drift %.2e, energy drift %.3f %%, "
+                "largest penetration %.2e mm (elements 1 and 2 mm), up to %.0f contacts, hourglass %.2f %% "
+                "of the energy, block vz at the end %.3f mm/ms (impact at -20)\n",
+                r.worstMomentum, 100 * r.worstEnergy, r.maxPenetration, r.maxActive,
+                100 * r.hourglassShare, r.finalVz);
+  EXPECT_GT(r.maxActive, 0) << "the block never touched the plate";
+  EXPECT_LT(r.worstNodalSum, 1e-9 * r.peakForce) << "CONTACT_FORCE does not sum to the force";
+  EXPECT_LT(r.worstMomentum, 1e-9);
+  EXPECT_LT(r.worstEnergy, 0.01);
+  EXPECT_LT(r.maxPenetration, 0.05 * 1.0);
+  EXPECT_GT(r.finalVz, -20.0 * 0.9) << "the block did not slow down";
+}
+
+// The block onto a fixed rigid plate: it rebounds; energy within 1 %; penetration bounded.
+TEST(ContactNodes, BlockOnRigidPlateRebounds) {
+  const Record r = runCase("contact_fe_rigid.xml", "contact-fe-rigid", "impact", "plate", "block");
+  if (Comm::world().root())
+    std::printf("[ ContactNodes ] block on rigid plate: energy drift %.3f %%, largest penetration "
+                "%.2e mm, up to %.0f contacts, block vz at the end %.3f mm/ms (impact at -20)\n",
+                100 * r.worstEnergy, r.maxPenetration, r.maxActive, r.finalVz);
+  EXPECT_GT(r.maxActive, 0);
+  EXPECT_LT(r.worstNodalSum, 1e-9 * r.peakForce) << "CONTACT_FORCE does not sum to the force";
+  EXPECT_LT(r.worstEnergy, 0.01);
+  EXPECT_LT(r.maxPenetration, 0.05 * 2.0);
+  EXPECT_GT(r.finalVz, 10.0) << "an elastic block must rebound";
+}
+
+namespace {
+// A hairpin of SHELL4 elements: a lower leg on z = 0 (x from L to 0), a half circle of radius R
+// about (0, ., R) and an upper leg on z = 2R (x from 0 to L), nw elements across the width W.
+// Node set "lower": the lower leg's nodes.
+MeshData hairpin(double L, double R, double W, int nLeg, int nBend, int nw) {
+  MeshData m;
+  m.title = "hairpin";
+  const int nk = 2 * nLeg + nBend + 1;
+  NodeSetData lower;
+  lower.id = 1, lower.name = "lower";
+  for (int k = 0; k < nk; ++k) {
+    double x, z;
+    if (k <= nLeg) {
+      x = L * (1 - double(k) / nLeg), z = 0;
+    } else if (k < nLeg + nBend) {
+      const double a = -M_PI / 2 - M_PI * double(k - nLeg) / nBend;
+      x = R * std::cos(a), z = R + R * std::sin(a);
+    } else {
+      x = L * double(k - nLeg - nBend) / nLeg, z = 2 * R;
+    }
+    for (int j = 0; j <= nw; ++j) {
+      m.x.push_back(x), m.y.push_back(W * (double(j) / nw - 0.5)), m.z.push_back(z);
+      m.nodeIds.push_back((long long)m.x.size());
+      if (k <= nLeg) lower.nodes.push_back(m.numNodes() - 1);
+    }
+  }
+  MeshBlock b;
+  b.id = 1, b.name = "strip", b.type = ElementType::Shell4;
+  for (int k = 0; k + 1 < nk; ++k)
+    for (int j = 0; j < nw; ++j) {
+      const int a = k * (nw + 1) + j;
+      for (int v : {a, a + nw + 1, a + nw + 2, a + 1}) b.connectivity.push_back(v);
+      b.elementIds.push_back((long long)b.elementIds.size() + 1);
+    }
+  m.blocks.push_back(b);
+  m.nodeSets.push_back(lower);
+  return m;
+}
+}  // namespace
+
+// Self-contact: a shell hairpin (thickness 1 mm, legs 6 mm apart) is closed by its own motion:
+// the lower leg is held, the rest starts at 50 m/s towards it. Its upper leg lands on its lower
+// leg: no node may pass through the strip's own faces (checked on the coordinates, not on the
+// contact's own numbers) and the largest penetration stays a small fraction of the thickness.
+TEST(ContactNodes, SelfContactOfAFoldedShellStrip) {
+  const ScratchDirectory dir("contact-self");
+  const double L = 30, R = 3, W = 10, t = 1;
+  const int nLeg = 10, nBend = 8, nw = 3;
+  writeScratchMesh(dir, "hairpin.e", hairpin(L, R, W, nLeg, nBend, nw));
+  const std::string xml = R"XML(<ParameterList name="Shrike">
+  <ParameterList name="Mesh"><Parameter name="File" type="string" value=")XML" +
+                          std::string(dir) + R"XML(/hairpin.e"/></ParameterList>
+  <ParameterList name="Materials"><ParameterList name="aluminium">
+    <Parameter name="Type" type="string" value="Elastic"/>
+    <Parameter name="Density" type="double" value="2.7e-6"/>
+    <Parameter name="Young's Modulus" type="double" value="70"/>
+    <Parameter name="Poisson's Ratio" type="double" value="0.3"/>
+  </ParameterList></ParameterList>
+  <ParameterList name="Parts"><ParameterList name="strip">
+    <Parameter name="Type" type="string" value="Shell"/>
+    <Parameter name="Material" type="string" value="aluminium"/>
+    <Parameter name="Block" type="string" value="strip"/>
+    <Parameter name="Thickness" type="double" value="1"/>
+    <Parameter name="Initial Velocity" type="Array(double)" value="{0, 0, -50}"/>
+  </ParameterList></ParameterList>
+  <ParameterList name="Boundary Conditions"><ParameterList name="hold">
+    <Parameter name="Type" type="string" value="Velocity"/>
+    <Parameter name="Set" type="string" value="lower"/>
+  </ParameterList></ParameterList>
+  <ParameterList name="Contacts"><ParameterList name="fold">
+    <Parameter name="Type" type="string" value="Nodes to Surface"/>
+    <Parameter name="Slave Parts" type="Array(string)" value="{strip}"/>
+    <Parameter name="Self Contact" type="bool" value="true"/>
+  </ParameterList></ParameterList>
+  <ParameterList name="Time"><Parameter name="End Time" type="double" value="0.3"/></ParameterList>
+  <ParameterList name="Output"><Parameter name="Interval" type="double" value="0.05"/></ParameterList>
+</ParameterList>
+)XML";
+  Simulation sim(writeScratchFile(dir, "self.xml", xml), quietRun(dir));
+  sim.setup();
+  Model& model = sim.model();
+  const double end = 0.3;
+  double maxPen = 0, maxActive = 0, lowest = 1e300;
+  const auto& N = model.nodes;
+  auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), N.gid);
+  // Upper-leg nodes (path index k > nLeg + nBend) over the lower leg (0 < x < L).
+  const long long firstUpper = (long long)(nLeg + nBend + 1) * (nw + 1) + 1;
+  while (model.t.time < end * (1 - 1e-12)) {
+    if (model.t.time + model.t.dt > end) model.t.dt = end - model.t.time;
+    sim.scheduler().step(model);
+    const GlobalSums s = sim.sums();
+    maxPen = std::max(maxPen, extra(s, "contact_fold_max_penetration"));
+    maxActive = std::max(maxActive, extra(s, "contact_fold_active"));
+    auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x);
+    std::vector<double> low = {-1e300};  // minus the lowest z
+    for (int i = 0; i < N.count; ++i)
+      if (gid(i) >= firstUpper && x(i, 0) > 0 && x(i, 0) < L) low[0] = std::max(low[0], -x(i, 2));
+    model.maxAll(low);
+    lowest = std::min(lowest, -low[0]);
+  }
+  if (Comm::world().root())
+    std::printf("[ ContactNodes ] self-contact of a folded shell strip (t = %.1f mm): up to %.0f "
+                "contacts, largest penetration %.2e mm, lowest upper-leg node at z = %.3f mm "
+                "(touching at %.1f)\n",
+                t, maxActive, maxPen, lowest, t);
+  EXPECT_GT(maxActive, 0) << "the strip never closed";
+  EXPECT_LT(lowest, 1.5 * t) << "the upper leg did not reach the lower one";
+  EXPECT_GT(lowest, 0.8 * t) << "a node went into (or through) the strip's own faces";
+  EXPECT_LT(maxPen, 0.1 * t);
 }

@@ -1,0 +1,228 @@
+#include "modules/contact/ContactCommon.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <unordered_map>
+
+#include "core/Error.hpp"
+#include "modules/materials/Material.hpp"
+
+namespace shrike::contact {
+
+int partIndex(const Model& model, const std::string& n, const Params& p, const char* param) {
+  for (size_t i = 0; i < model.partNames.size(); ++i)
+    if (model.partNames[i] == n) return int(i);
+  std::string msg = std::string("parameter '") + param + "' names '" + n + "', which is not a part.";
+  const std::string close = closestMatch(n, model.partNames);
+  if (!close.empty()) msg += " Did you mean '" + close + "'?";
+  p.fail(msg + " Parts: " + joinQuoted(model.partNames) + ".");
+}
+
+FaceSet gatherFaces(Model& model, const std::vector<int>& parts, const Params& p, const char* param) {
+  MaterialLibrary& lib = materials(model);
+  std::vector<std::array<int, 4>> nodes;
+  std::vector<double> vol, bulk, half;
+  std::vector<int> two, part;
+  for (int m : parts) {
+    bool found = false;
+    for (const auto& E : model.elements) {
+      if (E.part != m) continue;
+      found = true;
+      auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), E.faces);
+      auto fv = Kokkos::create_mirror_view_and_copy(HostSpace(), E.faceVolume);
+      const Material& mat = lib[E.material];
+      for (size_t k = 0; k < f.extent(0); ++k) {
+        nodes.push_back({f(k, 0), f(k, 1), f(k, 2), f(k, 3)});
+        vol.push_back(fv(k));
+        bulk.push_back(E.body >= 0 ? 0.0 : mat.bulkModulus());
+        half.push_back(E.type == ElementType::Shell4 ? 0.5 * E.thickness : 0.0);
+        two.push_back(E.type == ElementType::Shell4 ? 1 : 0);
+        part.push_back(m);
+      }
+    }
+    if (!found)
+      p.fail(std::string("'") + param + "' names '" + model.partNames[size_t(m)] +
+             "', which is not an FE part (it has no elements)");
+  }
+  FaceSet F;
+  F.count = int(nodes.size());
+  F.nodes = Int2DView("contact.faces", nodes.size(), 4);
+  F.volume = ScalarView("contact.volume", nodes.size());
+  F.bulk = ScalarView("contact.bulk", nodes.size());
+  F.halfThickness = ScalarView("contact.half", nodes.size());
+  F.twoSided = IntView("contact.two", nodes.size());
+  F.part = IntView("contact.part", nodes.size());
+  auto hn = Kokkos::create_mirror_view(F.nodes);
+  auto hv = Kokkos::create_mirror_view(F.volume);
+  auto hb = Kokkos::create_mirror_view(F.bulk);
+  auto hh = Kokkos::create_mirror_view(F.halfThickness);
+  auto ht = Kokkos::create_mirror_view(F.twoSided);
+  auto hp = Kokkos::create_mirror_view(F.part);
+  for (size_t k = 0; k < nodes.size(); ++k) {
+    for (int a = 0; a < 4; ++a) hn(k, a) = nodes[k][size_t(a)];
+    hv(k) = vol[k], hb(k) = bulk[k], hh(k) = half[k], ht(k) = two[k], hp(k) = part[k];
+  }
+  Kokkos::deep_copy(F.nodes, hn), Kokkos::deep_copy(F.volume, hv);
+  Kokkos::deep_copy(F.bulk, hb), Kokkos::deep_copy(F.halfThickness, hh);
+  Kokkos::deep_copy(F.twoSided, ht), Kokkos::deep_copy(F.part, hp);
+  // The largest face size bounds how deep a penetration can be told from the far side.
+  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
+  for (size_t k = 0; k < nodes.size(); ++k)
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) {
+        double d2 = 0;
+        for (int c = 0; c < 3; ++c) {
+          const double d = x(nodes[k][size_t(a)], c) - x(nodes[k][size_t(b)], c);
+          d2 += d * d;
+        }
+        F.size = std::max(F.size, std::sqrt(d2));
+      }
+  return F;
+}
+
+void addPenaltySpec(Spec& s, const char* softDoc) {
+  s.real("Penalty Scale", 0.1, "", "f_s of the segment stiffness f_s K A^2 / V (LS-DYNA SFS)")
+      .nonNegative();
+  s.real("Soft Scale", 0.1, "", softDoc).positive().max(1);
+  s.real("Stability Cap", 1.0, "",
+         "upper bound on the stiffness as a multiple of m / dt^2 (the explicit limit is 4): "
+         "keeps a light slave on a stiff face stable")
+      .positive()
+      .max(4, true);
+  s.real("Static Friction", 0, "", "Coulomb static friction coefficient").nonNegative();
+  s.real("Dynamic Friction", 0, "", "Coulomb dynamic friction coefficient").nonNegative();
+  s.real("Decay Coefficient", 0, "ms/mm",
+         "exponential decay from static to dynamic friction with the sliding speed (LS-DYNA DC)")
+      .nonNegative();
+  s.integer("Search Interval", 10, "steps between bucket searches").min(1);
+}
+
+PenaltyOptions penaltyOptions(const Params& p) {
+  PenaltyOptions o;
+  o.fs = p.real("Penalty Scale"), o.soft = p.real("Soft Scale"), o.cap = p.real("Stability Cap");
+  o.mus = p.real("Static Friction"), o.mud = p.real("Dynamic Friction");
+  o.dc = p.real("Decay Coefficient"), o.interval = p.integer("Search Interval");
+  if (o.mud > o.mus && o.mus > 0) p.fail("'Dynamic Friction' must not exceed 'Static Friction'");
+  if (o.mus == 0) o.mus = o.mud;
+  return o;
+}
+
+double largestFaceNodeSpeed(const FaceSet& F, const Vec3View& nodeV) {
+  auto fn = Kokkos::create_mirror_view_and_copy(HostSpace(), F.nodes);
+  auto nv = Kokkos::create_mirror_view_and_copy(HostSpace(), nodeV);
+  double vnode = 0;
+  for (int k = 0; k < F.count; ++k)
+    for (int a = 0; a < 4; ++a) {
+      const int j = fn(k, a);
+      vnode = std::max(vnode, std::sqrt(nv(j, 0) * nv(j, 0) + nv(j, 1) * nv(j, 1) + nv(j, 2) * nv(j, 2)));
+    }
+  return vnode;
+}
+
+void bucketCandidates(const FaceSet& F, const Vec3View& nodeX, const std::vector<double>& pts,
+                      const std::vector<char>& active, double margin,
+                      const std::function<bool(int, int)>& allow, IntView& candStart,
+                      IntView& candFace) {
+  const int n = int(active.size());
+  auto nx = Kokkos::create_mirror_view_and_copy(HostSpace(), nodeX);
+  auto fn = Kokkos::create_mirror_view_and_copy(HostSpace(), F.nodes);
+  // Only faces that can reach this rank's slaves are binned: the slaves' box grown by the
+  // margin.
+  double plo[3] = {1e300, 1e300, 1e300}, phi[3] = {-1e300, -1e300, -1e300};
+  for (int i = 0; i < n; ++i) {
+    if (!active[size_t(i)]) continue;
+    for (int d = 0; d < 3; ++d)
+      plo[d] = std::min(plo[d], pts[3 * size_t(i) + size_t(d)]),
+      phi[d] = std::max(phi[d], pts[3 * size_t(i) + size_t(d)]);
+  }
+  // Bin the faces' grown boxes.
+  const double cell = std::max(F.size + 2 * margin, 1e-12);
+  std::unordered_map<long long, std::vector<int>> bins;
+  auto key = [](long long i, long long j, long long k) {
+    return ((i + (1 << 20)) << 42) ^ ((j + (1 << 20)) << 21) ^ (k + (1 << 20));
+  };
+  std::vector<double> boxes(6 * size_t(F.count));
+  for (int k = 0; k < F.count; ++k) {
+    double* lo = &boxes[6 * size_t(k)];
+    double* hi = lo + 3;
+    for (int d = 0; d < 3; ++d) lo[d] = 1e300, hi[d] = -1e300;
+    for (int a = 0; a < 4; ++a)
+      for (int d = 0; d < 3; ++d)
+        lo[d] = std::min(lo[d], nx(fn(k, a), d)), hi[d] = std::max(hi[d], nx(fn(k, a), d));
+    bool reach = true;
+    for (int d = 0; d < 3; ++d) reach = reach && hi[d] + margin >= plo[d] && lo[d] - margin <= phi[d];
+    if (!reach) continue;
+    long long a0[3], a1[3];
+    for (int d = 0; d < 3; ++d)
+      a0[d] = (long long)std::floor((lo[d] - margin) / cell),
+      a1[d] = (long long)std::floor((hi[d] + margin) / cell);
+    for (long long i = a0[0]; i <= a1[0]; ++i)
+      for (long long j = a0[1]; j <= a1[1]; ++j)
+        for (long long l = a0[2]; l <= a1[2]; ++l) bins[key(i, j, l)].push_back(k);
+  }
+  // Candidates of each slave: the faces of its bin whose grown box holds it.
+  std::vector<int> start(size_t(n) + 1, 0), list;
+  for (int i = 0; i < n; ++i) {
+    start[size_t(i)] = int(list.size());
+    if (!active[size_t(i)]) continue;
+    const double* p = &pts[3 * size_t(i)];
+    auto it = bins.find(key((long long)std::floor(p[0] / cell), (long long)std::floor(p[1] / cell),
+                            (long long)std::floor(p[2] / cell)));
+    if (it == bins.end()) continue;
+    for (int k : it->second) {
+      const double* lo = &boxes[6 * size_t(k)];
+      const double* hi = lo + 3;
+      bool inside = true;
+      for (int d = 0; d < 3 && inside; ++d) inside = p[d] >= lo[d] - margin && p[d] <= hi[d] + margin;
+      if (inside && (!allow || allow(i, k))) list.push_back(k);
+    }
+  }
+  start[size_t(n)] = int(list.size());
+  candStart = IntView("contact.start", size_t(n) + 1);
+  candFace = IntView("contact.candidates", std::max<size_t>(list.size(), 1));
+  auto hs = Kokkos::create_mirror_view(candStart);
+  auto hc = Kokkos::create_mirror_view(candFace);
+  for (int i = 0; i <= n; ++i) hs(i) = start[size_t(i)];
+  for (size_t k = 0; k < list.size(); ++k) hc(k) = list[k];
+  Kokkos::deep_copy(candStart, hs), Kokkos::deep_copy(candFace, hc);
+}
+
+void Diagnostics::update(Model& model, const double f[3], double dEnergy, int count, double maxPen,
+                         bool first) {
+  energy += dEnergy;
+  std::vector<double> sums = {f[0], f[1], f[2], double(count)};
+  model.sumAll(sums);
+  std::vector<double> mx = {maxPen};
+  model.maxAll(mx);
+  force = {sums[0], sums[1], sums[2]};
+  globalActive = (long long)sums[3];
+  active = globalActive;
+  maxPenetration = mx[0];
+  // Only the root's copy of the global values enters the (summed) history.
+  if (!model.rootRank()) force = {0, 0, 0}, active = 0;
+  if (first) energy = 0;  // no work at t = 0
+}
+
+void Diagnostics::addSums(const Model& model, GlobalSums& s, const std::string& name) const {
+  s.contact += energy;
+  const bool root = model.rootRank();
+  const char* c[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d) s.extra.emplace_back("contact_" + name + "_force_" + c[d], force[size_t(d)]);
+  s.extra.emplace_back("contact_" + name + "_active", double(active));
+  s.extra.emplace_back("contact_" + name + "_max_penetration", root ? maxPenetration : 0.0);
+  s.extra.emplace_back("contact_" + name + "_energy", energy);
+}
+
+void Diagnostics::reportInitial(const Model& model, const Params& p, const std::string& name,
+                                const char* what) const {
+  if (globalActive == 0) return;
+  std::ostringstream s;
+  s << "contact '" << name << "': " << globalActive << " " << what
+    << " inside the master surface at t = 0, largest depth " << maxPenetration << " mm";
+  if (p.string("Initial Penetration") == "Error") p.fail(s.str() + " (Initial Penetration = 'Error')");
+  if (model.rootRank()) std::cout << s.str() << " (the penalty pushes them out)" << std::endl;
+}
+
+}  // namespace shrike::contact

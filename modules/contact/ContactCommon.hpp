@@ -1,0 +1,263 @@
+// The pieces every penalty node-to-face contact shares (theory.md §5): the master face set
+// gathered from FE blocks, the bilinear projection and the choice of the penetrated face, the
+// penalty stiffness, Coulomb friction, the bucket search and the per-interface diagnostics.
+// "Particles to Surface" (ParticleContact.cpp) and "Nodes to Surface" (NodeContact.cpp) differ
+// only in who the slaves are.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/Model.hpp"
+#include "core/Parameters.hpp"
+
+namespace shrike::contact {
+
+// Bilinear shape functions of a quad at (xi, eta), nodes counter-clockwise from (-1, -1).
+KOKKOS_INLINE_FUNCTION void quadShape(double xi, double eta, double N[4]) {
+  N[0] = 0.25 * (1 - xi) * (1 - eta);
+  N[1] = 0.25 * (1 + xi) * (1 - eta);
+  N[2] = 0.25 * (1 + xi) * (1 + eta);
+  N[3] = 0.25 * (1 - xi) * (1 + eta);
+}
+
+// The point of the bilinear face X(xi, eta) whose in-plane coordinates match p's projection:
+// Newton on the tangent-plane equations, starting at the centre (theory.md eq. (50)).
+KOKKOS_INLINE_FUNCTION void projectOnQuad(const double X[4][3], const double p[3], double& xi,
+                                          double& eta) {
+  xi = 0, eta = 0;
+  for (int it = 0; it < 4; ++it) {
+    double N[4];
+    quadShape(xi, eta, N);
+    const double dNx[4] = {-0.25 * (1 - eta), 0.25 * (1 - eta), 0.25 * (1 + eta), -0.25 * (1 + eta)};
+    const double dNe[4] = {-0.25 * (1 - xi), -0.25 * (1 + xi), 0.25 * (1 + xi), 0.25 * (1 - xi)};
+    double r[3] = {p[0], p[1], p[2]}, tx[3] = {0, 0, 0}, te[3] = {0, 0, 0};
+    for (int a = 0; a < 4; ++a)
+      for (int d = 0; d < 3; ++d) {
+        r[d] -= N[a] * X[a][d];
+        tx[d] += dNx[a] * X[a][d];
+        te[d] += dNe[a] * X[a][d];
+      }
+    const double a11 = tx[0] * tx[0] + tx[1] * tx[1] + tx[2] * tx[2];
+    const double a12 = tx[0] * te[0] + tx[1] * te[1] + tx[2] * te[2];
+    const double a22 = te[0] * te[0] + te[1] * te[1] + te[2] * te[2];
+    const double b1 = r[0] * tx[0] + r[1] * tx[1] + r[2] * tx[2];
+    const double b2 = r[0] * te[0] + r[1] * te[1] + r[2] * te[2];
+    const double det = a11 * a22 - a12 * a12;
+    if (!(det > 0)) return;
+    const double dx = (a22 * b1 - a12 * b2) / det, de = (a11 * b2 - a12 * b1) / det;
+    xi += dx, eta += de;
+    if (kmath::fabs(dx) + kmath::fabs(de) < 1e-12) return;
+  }
+}
+
+struct FaceSet {
+  // All master faces of an interface, gathered from the blocks: node indices, the element's
+  // volume, the block's bulk modulus (0 for rigid), the shell half-thickness (0 for solids),
+  // two-sidedness (shells) and the part of the face.
+  Int2DView nodes;
+  ScalarView volume, bulk, halfThickness;
+  IntView twoSided, part;
+  int count = 0;
+  double size = 0;  // the largest distance between two nodes of a face, at set-up
+};
+
+// The exterior faces of every FE block of the model parts `parts`; fails naming `param` when a
+// part has no elements.
+FaceSet gatherFaces(Model& model, const std::vector<int>& parts, const Params& p, const char* param);
+
+// The index of part `name`; fails naming `param`, the closest name and the parts otherwise.
+int partIndex(const Model& model, const std::string& name, const Params& p, const char* param);
+
+// The penalty and friction options every interface declares (theory.md eqs. (51), (53)).
+struct PenaltyOptions {
+  double fs = 0.1, soft = 0.1, cap = 1, mus = 0, mud = 0, dc = 0;
+  int interval = 10;
+};
+void addPenaltySpec(Spec& s, const char* softDoc);
+PenaltyOptions penaltyOptions(const Params& p);
+
+// The penetrated face chosen for one slave point (theory.md §5.2).
+struct FaceHit {
+  int face = -1;
+  double d = -1e300, g = 0, xi = 0, eta = 0, n[3] = {0, 0, 0};
+};
+
+// Outward normal of a face, unnormalised: the diagonals' cross product (right-hand rule of the
+// face order); its length is twice the face's area.
+KOKKOS_INLINE_FUNCTION void faceCross(const double X[4][3], double nn[3]) {
+  const double d1[3] = {X[2][0] - X[0][0], X[2][1] - X[0][1], X[2][2] - X[0][2]};
+  const double d2[3] = {X[3][0] - X[1][0], X[3][1] - X[1][1], X[3][2] - X[1][2]};
+  nn[0] = d1[1] * d2[2] - d1[2] * d2[1];
+  nn[1] = d1[2] * d2[0] - d1[0] * d2[2];
+  nn[2] = d1[0] * d2[1] - d1[1] * d2[0];
+}
+
+// theory.md eq. (50): projects p (contact thickness r) on the candidate faces cand[c0, c1) and
+// returns the face it penetrates (g < 0); hit.face < 0 if none. Which face when several qualify:
+// `nearest` false (particles), the penetrated face the point is least deep behind; `nearest`
+// true (FE nodes, §5.4), the face nearest to the point (distance to the face clamped to its
+// edges), penetrated or not, and contact only if that face is penetrated: a node just outside a
+// solid's face is not taken as deep behind the neighbouring face whose 2 % extension reaches it.
+KOKKOS_INLINE_FUNCTION FaceHit findPenetratedFace(const FaceSet& F, const Vec3View& nx,
+                                                  const IntView& cand, int c0, int c1,
+                                                  const double p[3], double r,
+                                                  bool nearest = false) {
+  const double tol = 0.02;  // faces extended by 2 % so that slaves cannot slip at edges
+  FaceHit hit;
+  double bestDist2 = 1e300;
+  for (int c = c0; c < c1; ++c) {
+    const int f = cand(c);
+    double X[4][3], cen[3] = {0, 0, 0};
+    for (int k = 0; k < 4; ++k)
+      for (int d = 0; d < 3; ++d) X[k][d] = nx(F.nodes(f, k), d), cen[d] += 0.25 * X[k][d];
+    // Cheap rejection: outside the face's bounding sphere grown by the thicknesses.
+    double R2 = 0;
+    for (int k = 0; k < 4; ++k) {
+      const double e2 = (X[k][0] - cen[0]) * (X[k][0] - cen[0]) + (X[k][1] - cen[1]) * (X[k][1] - cen[1]) +
+                        (X[k][2] - cen[2]) * (X[k][2] - cen[2]);
+      R2 = e2 > R2 ? e2 : R2;
+    }
+    const double reach = kmath::sqrt(R2) * (1 + tol) + r + F.halfThickness(f);
+    const double pc2 = (p[0] - cen[0]) * (p[0] - cen[0]) + (p[1] - cen[1]) * (p[1] - cen[1]) +
+                       (p[2] - cen[2]) * (p[2] - cen[2]);
+    if (pc2 > reach * reach) continue;
+    double xi, eta;
+    projectOnQuad(X, p, xi, eta);
+    if (kmath::fabs(xi) > 1 + tol || kmath::fabs(eta) > 1 + tol) continue;
+    double Nq[4];
+    quadShape(xi, eta, Nq);
+    double s[3] = {0, 0, 0};
+    for (int k = 0; k < 4; ++k)
+      for (int d = 0; d < 3; ++d) s[d] += Nq[k] * X[k][d];
+    double nn[3];
+    faceCross(X, nn);
+    const double ln = kmath::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+    if (!(ln > 0)) continue;
+    for (int d = 0; d < 3; ++d) nn[d] /= ln;
+    double dist = (p[0] - s[0]) * nn[0] + (p[1] - s[1]) * nn[1] + (p[2] - s[2]) * nn[2];
+    if (F.twoSided(f) && dist < 0) {
+      dist = -dist;
+      for (int d = 0; d < 3; ++d) nn[d] = -nn[d];
+    }
+    const double g = dist - F.halfThickness(f) - r;
+    // A solid face tells penetrations up to half its element's depth V / A: deeper points
+    // belong to the faces on the other side (theory.md §5.2).
+    const double depthF = F.twoSided(f) ? 1e300 : 0.5 * F.volume(f) / (0.5 * ln);
+    if (dist < -depthF) continue;
+    if (nearest) {
+      // Distance to the face's nearest point, (xi, eta) clamped to the face.
+      const double cx = xi > 1 ? 1 : (xi < -1 ? -1 : xi), ce = eta > 1 ? 1 : (eta < -1 ? -1 : eta);
+      double Nc[4], e2 = 0;
+      quadShape(cx, ce, Nc);
+      for (int d = 0; d < 3; ++d) {
+        double c = 0;
+        for (int k = 0; k < 4; ++k) c += Nc[k] * X[k][d];
+        e2 += (p[d] - c) * (p[d] - c);
+      }
+      if (e2 < bestDist2) {
+        bestDist2 = e2;
+        hit.face = f, hit.d = dist, hit.g = g, hit.xi = xi, hit.eta = eta;
+        for (int d = 0; d < 3; ++d) hit.n[d] = nn[d];
+      }
+      continue;
+    }
+    if (g >= 0) continue;
+    // The face the slave is least deep behind wins (it leaves through that face).
+    if (dist > hit.d) {
+      hit.face = f, hit.d = dist, hit.g = g, hit.xi = xi, hit.eta = eta;
+      for (int d = 0; d < 3; ++d) hit.n[d] = nn[d];
+    }
+  }
+  if (nearest && hit.g >= 0) hit.face = -1;
+  return hit;
+}
+
+// theory.md eq. (51): k = min(max(f_s K A^2 / V, s m / dt^2), c_k m / dt^2) for the slave of
+// mass m on face f (K = 0 on rigid faces: the soft term alone). dtk is the step of the last
+// search.
+KOKKOS_INLINE_FUNCTION double penaltyStiffness(const PenaltyOptions& o, const FaceSet& F,
+                                               const Vec3View& nx, int f, double m, double dtk) {
+  double X[4][3];
+  for (int k = 0; k < 4; ++k)
+    for (int d = 0; d < 3; ++d) X[k][d] = nx(F.nodes(f, k), d);
+  double cr[3];
+  faceCross(X, cr);
+  const double A = 0.5 * kmath::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+  const double kseg = o.fs * F.bulk(f) * A * A / F.volume(f);
+  const double ksoft = dtk > 0 ? o.soft * m / (dtk * dtk) : 0.0;
+  // Capped for stability: a light slave on a stiff face would otherwise make an explicit
+  // spring faster than the step (k < 4 m / dt^2 is the limit).
+  const double kcap = dtk > 0 ? o.cap * m / (dtk * dtk) : kseg;
+  const double k = kseg > ksoft ? kseg : ksoft;
+  return k < kcap ? k : kcap;
+}
+
+// theory.md eq. (53): Coulomb friction on the slave (mass m) sliding at vr against the face;
+// adds the tangential force to F, at most the force that stops the sliding in one step.
+KOKKOS_INLINE_FUNCTION void addFriction(const PenaltyOptions& o, double fn, const double n[3],
+                                        const double vr[3], double m, double dt, double F[3]) {
+  if (!(o.mus > 0) || !(dt > 0)) return;
+  const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+  const double vt[3] = {vr[0] - vn * n[0], vr[1] - vn * n[1], vr[2] - vn * n[2]};
+  const double lt = kmath::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
+  if (!(lt > 0)) return;
+  const double mu = o.mud + (o.mus - o.mud) * kmath::exp(-o.dc * lt);
+  double ft = mu * fn;
+  const double stop = m * lt / dt;
+  if (stop < ft) ft = stop;
+  for (int d = 0; d < 3; ++d) F[d] -= ft * vt[d] / lt;
+}
+
+// The velocity of the slave (vs) relative to the face point with shape functions Nq.
+KOKKOS_INLINE_FUNCTION void relativeVelocity(const double vs[3], const Vec3View& nodeV, const FaceSet& F,
+                                             int f, const double Nq[4], double vr[3]) {
+  for (int d = 0; d < 3; ++d) vr[d] = vs[d];
+  for (int q = 0; q < 4; ++q)
+    for (int d = 0; d < 3; ++d) vr[d] -= Nq[q] * nodeV(F.nodes(f, q), d);
+}
+
+// theory.md eq. (52): the reaction -N_a F of the force F on a slave, on the face's nodes, into
+// the node forces and their contact part (scatter-view accesses).
+template <class Access>
+KOKKOS_INLINE_FUNCTION void addReaction(Access& force, Access& contactForce, const FaceSet& F, int f,
+                                        const double Nq[4], const double Fs[3]) {
+  for (int q = 0; q < 4; ++q)
+    for (int d = 0; d < 3; ++d) {
+      force(F.nodes(f, q), d) -= Nq[q] * Fs[d];
+      contactForce(F.nodes(f, q), d) -= Nq[q] * Fs[d];
+    }
+}
+
+// theory.md §5.3: the faces' boxes grown by `margin` binned on a grid; slave i (point pts[3i..],
+// active[i]) lists the faces whose grown box holds it and that allow(i, face) accepts (all when
+// allow is empty). Only faces reaching the active slaves' box are binned. CSR result.
+void bucketCandidates(const FaceSet& F, const Vec3View& nodeX, const std::vector<double>& pts,
+                      const std::vector<char>& active, double margin,
+                      const std::function<bool(int, int)>& allow, IntView& start, IntView& list);
+
+// The largest speed of the face nodes (search margin).
+double largestFaceNodeSpeed(const FaceSet& F, const Vec3View& nodeV);
+
+// Per-interface output (theory.md §5): force on the masters, active contacts, largest
+// penetration, contact energy (eq. (54)), all global; only the root's copy enters the summed
+// history.
+struct Diagnostics {
+  double energy = 0, maxPenetration = 0;
+  std::array<double, 3> force{0, 0, 0};
+  long long active = 0;
+  long long globalActive = 0;  // on every rank
+  // After the force kernel: this rank's force on the masters, its share of the contact energy's
+  // change over the step (minus the contact forces' work), count and largest penetration;
+  // reduces them over the ranks.
+  void update(Model& model, const double f[3], double dEnergy, int count, double maxPen, bool first);
+  // The history columns contact_<name>_force_x/y/z, _active, _max_penetration, _energy.
+  void addSums(const Model& model, GlobalSums& s, const std::string& name) const;
+  // At t = 0: slaves already inside a master are reported, or the run stops (Error).
+  void reportInitial(const Model& model, const Params& p, const std::string& name,
+                     const char* what) const;
+};
+
+}  // namespace shrike::contact

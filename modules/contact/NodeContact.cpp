@@ -1,0 +1,360 @@
+// Contact type "Nodes to Surface" (theory.md §5.4): penalty node-to-face contact between FE
+// parts. The slaves are the nodes of the exterior faces of the slave parts, the masters the
+// exterior faces of the master parts (hex8 solids, two-sided shells with their thickness, rigid
+// bodies); optionally the other way round too (Symmetric, two passes) and a part's nodes against
+// its own faces (Self Contact). The penalty force on a slave node goes, with the opposite sign,
+// to the face's nodes by the shape functions at the projection point, so the momentum of the
+// system is conserved exactly; rigid faces pass it to their body through the node forces.
+// The face set, projection, stiffness, friction, search and diagnostics are ContactCommon's.
+#include <Kokkos_ScatterView.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/Component.hpp"
+#include "core/Error.hpp"
+#include "core/Registry.hpp"
+#include "modules/contact/ContactCommon.hpp"
+
+namespace shrike {
+
+namespace {
+
+using namespace contact;
+
+class NodeSurfaceContact : public ContactInterface {
+ public:
+  static Spec spec() {
+    Spec s;
+    s.strings("Slave Parts", {},
+              "FE parts whose exterior-face nodes are the slaves (required; shells: every node)");
+    s.strings("Master Parts", {},
+              "FE parts whose exterior faces are the masters (solids, two-sided shells, rigid "
+              "bodies); may be empty with 'Self Contact'");
+    s.boolean("Symmetric", false,
+              "two passes: the master parts' nodes are slaves against the slave parts' faces too");
+    s.boolean("Self Contact", false,
+              "the slave parts' own faces are masters for their nodes too; a node never "
+              "contacts a face it belongs to nor a face sharing a node with one of those");
+    addPenaltySpec(s,
+                   "s of the soft-constraint stiffness s m / dt^2, m the reduced mass of the slave node and the "
+                   "face point (the node's mass on a rigid face) "
+                   "(LS-DYNA SOFT = 1, SOFSCL); the only term for rigid masters");
+    s.string("Initial Penetration", "Report",
+             "what to do with nodes inside a master at t = 0: 'Report' (count and largest "
+             "depth printed; the penalty pushes them out) or 'Error' (stop before the run)")
+        .oneOf({"Report", "Error"});
+    return s;
+  }
+
+  explicit NodeSurfaceContact(const Params& p)
+      : p_(p), name_(p.name()), opt_(penaltyOptions(p)), symmetric_(p.boolean("Symmetric")),
+        self_(p.boolean("Self Contact")) {
+    if (p.strings("Slave Parts").empty()) p.fail("'Slave Parts' must name at least one FE part");
+    if (p.strings("Master Parts").empty() && !self_)
+      p.fail("'Master Parts' must name at least one FE part (or set 'Self Contact' to true)");
+  }
+
+  std::string name() const override { return "contact " + name_; }
+  std::vector<Phase> phases() const override { return {Phase::Contact}; }
+
+  void setup(Model& model) override {
+    const size_t np = model.partNames.size();
+    std::vector<char> isSlave(np, 0), isMaster(np, 0);
+    std::vector<int> slaves, masters, faceParts;
+    for (const auto& n : p_.strings("Slave Parts")) {
+      const int k = partIndex(model, n, p_, "Slave Parts");
+      if (!isSlave[size_t(k)]) slaves.push_back(k);
+      isSlave[size_t(k)] = 1;
+    }
+    for (const auto& n : p_.strings("Master Parts")) {
+      const int k = partIndex(model, n, p_, "Master Parts");
+      if (isSlave[size_t(k)])
+        p_.fail("part '" + n + "' is in both 'Slave Parts' and 'Master Parts': contact of a part "
+                "with itself is 'Self Contact' = true");
+      if (!isMaster[size_t(k)]) masters.push_back(k);
+      isMaster[size_t(k)] = 1;
+    }
+    // Slave-part faces are masters too with Self Contact (their own nodes) or Symmetric (the
+    // master parts' nodes).
+    faceParts = masters;
+    if (self_ || symmetric_) faceParts.insert(faceParts.end(), slaves.begin(), slaves.end());
+    F_ = gatherFaces(model, faceParts, p_, self_ || symmetric_ ? "Slave Parts" : "Master Parts");
+    FaceSet own = gatherFaces(model, slaves, p_, "Slave Parts");
+    FaceSet other = symmetric_ ? gatherFaces(model, masters, p_, "Master Parts") : FaceSet{};
+    // The slave nodes: every node of a slave part's exterior face (pass 1) and, when
+    // symmetric, of a master part's (pass 2); their contact thickness is the largest
+    // half-thickness of their shells (0 on solids).
+    std::map<int, int> slot;  // node -> slave index
+    std::vector<int> node;
+    std::vector<double> radius;
+    std::vector<char> pass1, pass2;
+    auto addNodes = [&](const FaceSet& S, bool first) {
+      auto fn = Kokkos::create_mirror_view_and_copy(HostSpace(), S.nodes);
+      auto fh = Kokkos::create_mirror_view_and_copy(HostSpace(), S.halfThickness);
+      for (int f = 0; f < S.count; ++f)
+        for (int a = 0; a < 4; ++a) {
+          const int i = fn(f, a);
+          auto [it, fresh] = slot.emplace(i, int(node.size()));
+          if (fresh) node.push_back(i), radius.push_back(0), pass1.push_back(0), pass2.push_back(0);
+          const size_t s = size_t(it->second);
+          radius[s] = std::max(radius[s], fh(f));
+          (first ? pass1 : pass2)[s] = 1;
+        }
+    };
+    addNodes(own, true);
+    if (symmetric_) addNodes(other, false);
+    numSlaves_ = int(node.size());
+    // The neighbourhood a node must not contact (theory.md §5.4): the nodes of the faces it
+    // belongs to; a face with one of them is excluded. Every face of the model's exterior
+    // that the node is on counts, whether or not it is a master of this interface.
+    std::vector<std::vector<int>> facesOfNode(size_t(model.nodes.count));
+    std::vector<std::array<int, 4>> allFaces;
+    for (const auto& E : model.elements) {
+      auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), E.faces);
+      for (size_t k = 0; k < f.extent(0); ++k) {
+        allFaces.push_back({f(k, 0), f(k, 1), f(k, 2), f(k, 3)});
+        for (int a = 0; a < 4; ++a) facesOfNode[size_t(f(k, a))].push_back(int(allFaces.size()) - 1);
+      }
+    }
+    ring_.assign(node.size(), {});
+    for (size_t s = 0; s < node.size(); ++s) {
+      auto& r = ring_[s];
+      r.push_back(node[s]);
+      for (int g : facesOfNode[size_t(node[s])])
+        for (int b : allFaces[size_t(g)]) r.push_back(b);
+      std::sort(r.begin(), r.end());
+      r.erase(std::unique(r.begin(), r.end()), r.end());
+    }
+    // Which faces each slave may touch: pass 1 the master parts' (and with Self Contact the
+    // slave parts'), pass 2 the slave parts'.
+    auto fp = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.part);
+    faceIsSlave_.assign(size_t(F_.count), 0);
+    for (int f = 0; f < F_.count; ++f) faceIsSlave_[size_t(f)] = isSlave[size_t(fp(f))];
+    pass1_ = pass1, pass2_ = pass2;
+    // The largest depth a solid face takes penetrations to, half its element's V / A (§5.2).
+    {
+      auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
+      auto fn = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.nodes);
+      auto fv = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.volume);
+      auto ft = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.twoSided);
+      depth_ = 0;
+      for (int f = 0; f < F_.count; ++f) {
+        if (ft(f)) continue;
+        double X[4][3], cr[3];
+        for (int a = 0; a < 4; ++a)
+          for (int d = 0; d < 3; ++d) X[a][d] = x(fn(f, a), d);
+        faceCross(X, cr);
+        const double A = 0.5 * std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+        if (A > 0) depth_ = std::max(depth_, 0.5 * fv(f) / A);
+      }
+    }
+    // The interface force is the force on the master parts: the reactions on their faces and,
+    // in the second pass, the forces on their nodes (with no master parts: on the faces).
+    selfOnly_ = masters.empty();
+    faceMaster_ = IntView("contact.face_master", size_t(F_.count));
+    slaveMaster_ = IntView("contact.slave_master", node.size());
+    auto hfm = Kokkos::create_mirror_view(faceMaster_);
+    auto hsm = Kokkos::create_mirror_view(slaveMaster_);
+    for (int f = 0; f < F_.count; ++f) hfm(f) = selfOnly_ || !faceIsSlave_[size_t(f)];
+    for (size_t k = 0; k < node.size(); ++k) hsm(k) = pass2[k];
+    Kokkos::deep_copy(faceMaster_, hfm), Kokkos::deep_copy(slaveMaster_, hsm);
+    faceNodes_ = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.nodes);
+    slaveNode_ = IntView("contact.slave_nodes", node.size());
+    slaveRadius_ = ScalarView("contact.slave_radius", node.size());
+    auto hn = Kokkos::create_mirror_view(slaveNode_);
+    auto hr = Kokkos::create_mirror_view(slaveRadius_);
+    for (size_t s = 0; s < node.size(); ++s) hn(s) = node[s], hr(s) = radius[s];
+    Kokkos::deep_copy(slaveNode_, hn), Kokkos::deep_copy(slaveRadius_, hr);
+  }
+
+  void run(Phase, Model& model) override {
+    const bool first = !initialised_;
+    if (model.rebuild || stepsSinceSearch_ >= opt_.interval || first) search(model);
+    ++stepsSinceSearch_;
+    computeForces(model, first);
+    initialised_ = true;
+  }
+
+  void addSums(const Model& model, GlobalSums& s) const override { diag_.addSums(model, s, name_); }
+
+ private:
+  // Face f is a candidate for slave s: the right pass, and not in the slave's neighbourhood.
+  bool allowed(int s, int f) const {
+    const bool slaveFace = faceIsSlave_[size_t(f)];
+    const bool pass = (pass1_[size_t(s)] && (!slaveFace || self_)) || (pass2_[size_t(s)] && slaveFace);
+    if (!pass) return false;
+    const auto& r = ring_[size_t(s)];
+    for (int a = 0; a < 4; ++a)
+      if (std::binary_search(r.begin(), r.end(), faceNodes_(f, a))) return false;
+    return true;
+  }
+
+  // theory.md §5.3 with the slave nodes as the points. Each slave node is treated by one rank
+  // only, the one whose copy is counted (the nodes of exterior faces are held by every rank).
+  void search(Model& model) {
+    stepsSinceSearch_ = 0;
+    const auto& N = model.nodes;
+    auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x);
+    auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), N.v);
+    auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
+    auto sn = Kokkos::create_mirror_view_and_copy(HostSpace(), slaveNode_);
+    auto sr = Kokkos::create_mirror_view_and_copy(HostSpace(), slaveRadius_);
+    auto fh = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.halfThickness);
+    const int n = numSlaves_;
+    double vmax = 0, rmax = 0, hmax = 0;
+    std::vector<double> pts(3 * size_t(n));
+    std::vector<char> active(static_cast<size_t>(n));
+    for (int s = 0; s < n; ++s) {
+      const int i = sn(s);
+      vmax = std::max(vmax, std::sqrt(v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2)));
+      rmax = std::max(rmax, sr(s));
+      for (int d = 0; d < 3; ++d) pts[3 * size_t(s) + size_t(d)] = x(i, d);
+      active[size_t(s)] = counted(i) != 0;
+    }
+    for (int k = 0; k < F_.count; ++k) hmax = std::max(hmax, fh(k));
+    std::vector<double> g = {vmax, largestFaceNodeSpeed(F_, N.v)};
+    model.maxAll(g);
+    const double dt = model.t.dt > 0 ? model.t.dt : 0.0;
+    if (dt > 0) stiffnessDt_ = dt;
+    // The relative motion over the search interval (2x allowance for a growing step), and the
+    // depth to which a solid face takes penetrations (a node at rest inside a face's element
+    // must stay listed: nodes have no thickness of their own to cover it).
+    const double margin = 2 * rmax + hmax + depth_ + 2.0 * (g[0] + g[1]) * dt * opt_.interval;
+    bucketCandidates(F_, N.x, pts, active, margin,
+                     [this](int s, int f) { return allowed(s, f); }, candStart_, candFace_);
+  }
+
+  // theory.md eqs. (50)-(54) and (55): gap, penalty force on the slave node, its reaction on the
+  // face nodes, friction, diagnostics.
+  void computeForces(Model& model, bool first) {
+    auto& N = model.nodes;
+    const int n = numSlaves_;
+    auto nx = N.x;
+    auto nvs = N.vs;
+    auto m = N.m;
+    auto fnod = Kokkos::Experimental::create_scatter_view(N.f);
+    auto fcon = Kokkos::Experimental::create_scatter_view(N.fc);
+    const FaceSet F = F_;
+    auto cs = candStart_;
+    auto cf = candFace_;
+    auto sn = slaveNode_;
+    auto sr = slaveRadius_;
+    auto fmas = faceMaster_;
+    auto smas = slaveMaster_;
+    const double dt = model.t.dt > 0 ? model.t.dt : 0.0;
+    const PenaltyOptions opt = opt_;
+    // The soft stiffness with the step of the last search (a step shortened to land on an
+    // output time must not stiffen the contact).
+    const double dtk = stiffnessDt_ > 0 ? stiffnessDt_ : dt;
+    double fx = 0, fy = 0, fz = 0, power = 0, maxPen = 0;
+    int count = 0;
+    if (dt <= 0 && !first) return;
+    if (int(prevFace_.extent(0)) != n) {
+      prevFace_ = IntView("contact.prev_face", size_t(n));
+      prevN_ = Kokkos::View<double* [4], Layout, MemSpace>("contact.prev_shape", size_t(n));
+      prevF_ = Vec3View("contact.prev_force", size_t(n));
+      Kokkos::deep_copy(prevFace_, -1);
+    }
+    auto pface = prevFace_;
+    auto pN = prevN_;
+    auto pF = prevF_;
+    auto nv = N.v;  // v^{n-1/2}: the velocity that moved the nodes over the step just ended
+    Kokkos::parallel_reduce(
+        "shrike::contact_nodes_to_surface", RangePolicy(0, n),
+        KOKKOS_LAMBDA(int s, double& sx, double& sy, double& sz, double& pw, int& cnt, double& mx) {
+          const int i = sn(s);
+          // theory.md eq. (56): the work over the step just ended of the force at its start.
+          if (pface(s) >= 0) {
+            const double vh[3] = {nv(i, 0), nv(i, 1), nv(i, 2)};
+            const double Np[4] = {pN(s, 0), pN(s, 1), pN(s, 2), pN(s, 3)};
+            double vrel[3];
+            relativeVelocity(vh, nv, F, pface(s), Np, vrel);
+            pw += pF(s, 0) * vrel[0] + pF(s, 1) * vrel[1] + pF(s, 2) * vrel[2];
+            pface(s) = -1;
+          }
+          if (cs(s) == cs(s + 1)) return;
+          const double p[3] = {nx(i, 0), nx(i, 1), nx(i, 2)};
+          const FaceHit hit = findPenetratedFace(F, nx, cf, cs(s), cs(s + 1), p, sr(s), true);
+          if (hit.face < 0) return;
+          const int best = hit.face;
+          double Nq[4];
+          quadShape(hit.xi, hit.eta, Nq);
+          // The soft term and the cap with the reduced mass of the slave node and the face point
+          // (mass 1 / sum N_a^2 / m_a; infinite on a rigid face): a light face under a heavy
+          // node must not make the pair's spring faster than the step (theory.md eq. (55)).
+          double inv = 0;
+          if (F.bulk(best) > 0)
+            for (int q = 0; q < 4; ++q) {
+              const double ma = m(F.nodes(best, q));
+              inv += ma > 0 ? Nq[q] * Nq[q] / ma : 0.0;
+            }
+          const double mu = m(i) / (1 + m(i) * inv);
+          const double k = penaltyStiffness(opt, F, nx, best, mu, dtk);
+          const double fn = -k * hit.g;  // > 0
+          double Fs[3] = {fn * hit.n[0], fn * hit.n[1], fn * hit.n[2]};
+          // Relative velocity of the slave node against the face point (friction).
+          const double vi[3] = {nvs(i, 0), nvs(i, 1), nvs(i, 2)};
+          double vr[3];
+          relativeVelocity(vi, nvs, F, best, Nq, vr);
+          addFriction(opt, fn, hit.n, vr, m(i), dt, Fs);
+          auto fa = fnod.access();
+          auto fca = fcon.access();
+          for (int d = 0; d < 3; ++d) fa(i, d) += Fs[d], fca(i, d) += Fs[d];
+          addReaction(fa, fca, F, best, Nq, Fs);
+          // Force on the master parts.
+          const double w = double(smas(s)) - double(fmas(best));
+          sx += w * Fs[0], sy += w * Fs[1], sz += w * Fs[2];
+          // ... and the work of this force over the same step (eq. (56)).
+          const double vh[3] = {nv(i, 0), nv(i, 1), nv(i, 2)};
+          double vrel[3];
+          relativeVelocity(vh, nv, F, best, Nq, vrel);
+          pw += Fs[0] * vrel[0] + Fs[1] * vrel[1] + Fs[2] * vrel[2];
+          pface(s) = best;
+          for (int q = 0; q < 4; ++q) pN(s, q) = Nq[q];
+          for (int d = 0; d < 3; ++d) pF(s, d) = Fs[d];
+          mx = -hit.g > mx ? -hit.g : mx;
+          cnt += 1;
+        },
+        fx, fy, fz, power, count, Kokkos::Max<double>(maxPen));
+    if (n == 0 || count == 0) maxPen = 0;
+    Kokkos::Experimental::contribute(N.f, fnod);
+    Kokkos::Experimental::contribute(N.fc, fcon);
+    const double f[3] = {fx, fy, fz};
+    // Minus the work of the contact forces over the step just ended, ½ (F^{n-1} + F^n) . dx_rel
+    // with dx_rel = v_rel^{n-1/2} dt (eq. (56)).
+    diag_.update(model, f, -0.5 * power * model.t.dtPrev, count, maxPen, first);
+    if (first) diag_.reportInitial(model, p_, name_, "node(s)");
+  }
+
+  Params p_;
+  std::string name_;
+  PenaltyOptions opt_;
+  bool symmetric_, self_;
+  FaceSet F_;
+  Kokkos::View<int**, Layout, HostSpace> faceNodes_;
+  std::vector<char> faceIsSlave_, pass1_, pass2_;
+  std::vector<std::vector<int>> ring_;  // per slave: its node and its faces' nodes, sorted
+  IntView slaveNode_, faceMaster_, slaveMaster_;
+  bool selfOnly_ = false;
+  ScalarView slaveRadius_;
+  double stiffnessDt_ = 0, depth_ = 0;
+  // The last step's force on each slave, its face and shape functions (contact energy).
+  IntView prevFace_;
+  Kokkos::View<double* [4], Layout, MemSpace> prevN_;
+  Vec3View prevF_;
+  IntView candStart_, candFace_;
+  int numSlaves_ = 0, stepsSinceSearch_ = 0;
+  bool initialised_ = false;
+  Diagnostics diag_;
+};
+
+}  // namespace
+
+SHRIKE_REGISTER(ContactInterface, NodeSurfaceContact, "Nodes to Surface",
+                "Penalty contact of the exterior nodes of FE parts (slaves) with the exterior "
+                "faces of FE parts (masters: solids, two-sided shells, rigid bodies), optionally "
+                "symmetric and with self-contact; theory.md §5.4.")
+
+}  // namespace shrike
