@@ -4,8 +4,9 @@ docs/img/ (the SPH cases are in scripts/verification_plots.py).
 
 usage: scripts/fe_verification_plots.py [BUILD_DIR]   (default: build)
 Plots: the hex8 bar's energies over 10 transits (case 8), the hex8 cantilever's tip deflection
-against the Euler-Bernoulli period (case 9), the sphere-on-plate energies and momentum (case 10)
-and the bird's force on the rigid plate against Wilbeck's steady force (bird_plate_coarse).
+against the Euler-Bernoulli period (case 9), the sphere-on-plate energies and momentum (case 10),
+the FE-FE block on the free elastic plate (energies, contact force, penetration) and the bird's
+force on the rigid plate against Wilbeck's steady force (bird_plate_coarse).
 """
 import csv
 import math
@@ -36,6 +37,26 @@ def run(inp):
 def history(path):
     rows = list(csv.DictReader(open(path)))
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def fe_fe_contact(ver):
+    """FE-FE contact: the hex8 block on the free elastic hex8 plate (contact_fe_block.xml)."""
+    _, c = run(os.path.join(ver, "contact_fe_block.xml"))
+    h = history(c)
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    for k in ("kinetic_energy", "internal_energy", "hourglass_energy", "contact_energy", "total_energy"):
+        ax[0].plot(h["time"], h[k], label=k.replace("_", " "))
+    e0 = h["total_energy"][0]
+    ax[0].axhspan(0.99 * e0, 1.01 * e0, color="grey", alpha=0.2, label="±1 %")
+    ax[0].set_xlabel("time (ms)"), ax[0].set_ylabel("energy (J)"), ax[0].legend(fontsize=7)
+    ax[1].plot(h["time"], -h["contact_impact_force_z"], label="force on the plate, −z (kN)")
+    ax[1].set_xlabel("time (ms)"), ax[1].set_ylabel("force (kN)")
+    a2 = ax[1].twinx()
+    a2.plot(h["time"], 1e3 * h["contact_impact_max_penetration"], color="C3", label="largest penetration")
+    a2.set_ylabel("largest penetration (µm)", color="C3")
+    ax[1].legend(fontsize=7, loc="upper right")
+    fig.suptitle("FE–FE contact: hex8 block at 20 m/s on a free hex8 plate (symmetric Nodes to Surface)")
+    fig.tight_layout(), fig.savefig(os.path.join(IMG, "fe_fe_contact_block.png"), dpi=110)
 
 
 def main():
@@ -89,6 +110,8 @@ def main():
     ax[1].set_xlabel("time (ms)"), ax[1].set_ylabel("relative change of the z momentum")
     fig.suptitle("Case 10: SPH sphere on a free elastic hex8 plate")
     fig.tight_layout(), fig.savefig(os.path.join(IMG, "case10_contact_sphere.png"), dpi=110)
+
+    fe_fe_contact(ver)
 
     # Wilbeck: bird force on the rigid plate.
     _, c = run(os.path.join(ROOT, "input", "bird_plate_coarse.xml"))

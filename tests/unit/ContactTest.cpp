@@ -160,36 +160,71 @@ TEST(WilbeckBird, ImpulseAndSteadyForce) {
   EXPECT_NEAR(Fsteady / (rho0 * A * u0 * u0), 1.0, 0.15);
 }
 
-// Coulomb friction: a particle block sliding on a held shell plate under gravity decelerates at
-// mu g and stops (VERIFICATION plan of issue 6).
-TEST(ContactFriction, SlidingBlockDeceleratesAtMuG) {
-  const ScratchDirectory dir("friction");
-  Simulation sim(inputFile("friction_slide.xml"), quietRun(dir));
+namespace {
+// The mean x velocity of part `name` (its particles, or with `fe` its counted nodes).
+double meanVelocityX(Model& model, int part, bool fe) {
+  std::vector<double> s = {0, 0};
+  if (!fe) {
+    const auto& P = model.particles;
+    auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), P.vs);
+    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.m);
+    auto pp = Kokkos::create_mirror_view_and_copy(HostSpace(), P.part);
+    for (int i = 0; i < P.numOwned; ++i)
+      if (pp(i) == part) s[0] += m(i) * vs(i, 0), s[1] += m(i);
+  } else {
+    const auto& N = model.nodes;
+    auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), N.vs);
+    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), N.m);
+    auto pp = Kokkos::create_mirror_view_and_copy(HostSpace(), N.part);
+    auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
+    for (int i = 0; i < N.count; ++i)
+      if (counted(i) && pp(i) == part) s[0] += m(i) * vs(i, 0), s[1] += m(i);
+  }
+  Comm::world().sumAll(s);
+  return s[0] / s[1];
+}
+
+// A block sliding on a held shell plate under gravity with mu = 0.3: the slope of its velocity
+// over [1, 14] ms (the deceleration) and its velocity at the end.
+std::array<double, 2> slide(const std::string& input, const std::string& scratch, bool fe) {
+  const ScratchDirectory dir(scratch);
+  Simulation sim(inputFile(input), quietRun(dir));
   sim.setup();
   Model& model = sim.model();
-  const double mu = 0.3, g = 0.01, v0 = 0.05;
   const double end = model.input.sublist("Time").real("End Time");
   const int block = model.partId("block");
   double st = 0, sv = 0, stt = 0, stv = 0, n = 0, vEnd = 1;
   while (model.t.time < end * (1 - 1e-12)) {
     if (model.t.time + model.t.dt > end) model.t.dt = end - model.t.time;
     sim.scheduler().step(model);
-    const auto& P = model.particles;
-    auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), P.vs);
-    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.m);
-    auto part = Kokkos::create_mirror_view_and_copy(HostSpace(), P.part);
-    std::vector<double> s = {0, 0};
-    for (int i = 0; i < P.numOwned; ++i)
-      if (part(i) == block) s[0] += m(i) * vs(i, 0), s[1] += m(i);
-    Comm::world().sumAll(s);
-    const double v = s[0] / s[1], t = model.t.time;
+    const double v = meanVelocityX(model, block, fe), t = model.t.time;
     if (t > 1 && t < 14) st += t, sv += v, stt += t * t, stv += t * v, n += 1;
     vEnd = v;
   }
-  const double slope = (n * stv - st * sv) / (n * stt - st * st);
+  return {(n * stv - st * sv) / (n * stt - st * st), vEnd};
+}
+}  // namespace
+
+// Coulomb friction: a particle block sliding on a held shell plate under gravity decelerates at
+// mu g and stops (VERIFICATION plan of issue 6).
+TEST(ContactFriction, SlidingBlockDeceleratesAtMuG) {
+  const double mu = 0.3, g = 0.01, v0 = 0.05, end = 20;
+  const auto [slope, vEnd] = slide("friction_slide.xml", "friction", false);
   if (Comm::world().root())
     std::printf("[ ContactFriction ] deceleration %.4e mm/ms^2 vs mu g = %.4e (%+.2f %%); velocity "
                 "at %.0f ms %.2e (stops at v0/(mu g) = %.1f ms)\n",
+                -slope, mu * g, 100 * (-slope / (mu * g) - 1), end, vEnd, v0 / (mu * g));
+  EXPECT_NEAR(-slope / (mu * g), 1.0, 0.05);
+  EXPECT_LT(std::fabs(vEnd), 1e-3 * v0);
+}
+
+// The same with a hex8 block and 'Nodes to Surface' (friction between FE parts).
+TEST(ContactNodes, SlidingHex8BlockDeceleratesAtMuG) {
+  const double mu = 0.3, g = 0.01, v0 = 0.05, end = 20;
+  const auto [slope, vEnd] = slide("friction_slide_fe.xml", "friction-fe", true);
+  if (Comm::world().root())
+    std::printf("[ ContactNodes ] hex8 block sliding: deceleration %.4e mm/ms^2 vs mu g = %.4e "
+                "(%+.2f %%); velocity at %.0f ms %.2e (stops at v0/(mu g) = %.1f ms)\n",
                 -slope, mu * g, 100 * (-slope / (mu * g) - 1), end, vEnd, v0 / (mu * g));
   EXPECT_NEAR(-slope / (mu * g), 1.0, 0.05);
   EXPECT_LT(std::fabs(vEnd), 1e-3 * v0);
