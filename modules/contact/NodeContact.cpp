@@ -226,7 +226,7 @@ class NodeSurfaceContact : public ContactInterface {
                      [this](int s, int f) { return allowed(s, f); }, candStart_, candFace_);
   }
 
-  // theory.md eqs. (50)-(54) and (55): gap, penalty force on the slave node, its reaction on the
+  // theory.md eqs. (50)-(53), (55), (56): gap, penalty force on the slave node, its reaction on the
   // face nodes, friction, diagnostics.
   void computeForces(Model& model, bool first) {
     auto& N = model.nodes;
