@@ -54,14 +54,17 @@ Record runCase(const std::string& input, const std::string& scratch, const std::
     r.maxPenetration = std::max(r.maxPenetration, extra(s, col + "max_penetration"));
     r.maxActive = std::max(r.maxActive, extra(s, col + "active"));
     r.hourglassShare = s.hourglass / s0.total();
-    // The per-node contact force (the CONTACT_FORCE output) sums to the interface's force.
+    // The per-node contact force (the CONTACT_FORCE output) sums to the interface's force. The
+    // output's rule: the counted copy of a deformable node (shared copies were summed by the
+    // node plan), every rank's copy of a rigid-body node (not in the plan: Results adds them).
     const auto& N = model.nodes;
     auto fc = Kokkos::create_mirror_view_and_copy(HostSpace(), N.fc);
     auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
+    auto body = Kokkos::create_mirror_view_and_copy(HostSpace(), N.body);
     auto part = Kokkos::create_mirror_view_and_copy(HostSpace(), N.part);
     std::vector<double> sum = {0, 0, 0};
     for (int i = 0; i < N.count; ++i)
-      if (counted(i) && (master < 0 || part(i) == master))
+      if ((counted(i) || body(i) >= 0) && (master < 0 || part(i) == master))
         for (int d = 0; d < 3; ++d) sum[size_t(d)] += fc(i, d);
     Comm::world().sumAll(sum);
     const char* c[3] = {"x", "y", "z"};
@@ -114,12 +117,13 @@ TEST(ContactSphere, OnFreeElasticPlate) {
 
 // Fixed rigid plate: the elastic sphere rebounds; energy within 1 %; penetration bounded.
 TEST(ContactSphere, OnRigidPlate) {
-  const Record r = runCase("contact_sphere_rigid.xml", "contact-sphere-rigid");
+  const Record r = runCase("contact_sphere_rigid.xml", "contact-sphere-rigid", "impact", "plate");
   if (Comm::world().root())
     std::printf("[ ContactSphere ] rigid plate: energy drift %.3f %%, largest penetration %.2e mm, "
                 "up to %.0f contacts, sphere vz at the end %.3f mm/ms (impact at -20)\n",
                 100 * r.worstEnergy, r.maxPenetration, r.maxActive, r.finalVz);
   EXPECT_GT(r.maxActive, 0);
+  EXPECT_LT(r.worstNodalSum, 1e-9 * r.peakForce) << "CONTACT_FORCE does not sum to the force";
   EXPECT_LT(r.worstEnergy, 0.01);
   EXPECT_LT(r.maxPenetration, 0.5);
   EXPECT_GT(r.finalVz, 10.0) << "an elastic sphere must rebound";
