@@ -31,6 +31,10 @@ find_path(EXODUS_INC exodusII.h REQUIRED)
 find_library(NETCDF_LIB netcdf REQUIRED)
 find_path(NETCDF_INC netcdf.h REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# Parallel HDF5 (checkpoints): Debian's libhdf5-openmpi-dev.
+find_path(HDF5_MPI_INC hdf5.h PATHS /usr/include/hdf5/openmpi NO_DEFAULT_PATH REQUIRED)
+find_library(HDF5_MPI_LIB NAMES hdf5_openmpi PATHS /usr/lib/x86_64-linux-gnu/hdf5/openmpi
+             /usr/lib/x86_64-linux-gnu REQUIRED)
 
 add_library(shrike_stack INTERFACE)
 # Trilinos headers are third-party: include them as system headers to keep our warnings ours.

@@ -1,5 +1,8 @@
-// shrike INPUT.xml [--check] [--output DIR] [--quiet] | --parameters [--markdown] | --version
-// Exit codes: 0 success, 1 bad input, 2 the run failed, 3 internal error, 64 bad command line.
+// shrike INPUT.xml [--check] [--output DIR] [--quiet] [--restart FILE] | --parameters [--markdown]
+//        | --version
+// Exit codes: 0 success, 1 bad input (also a missing, corrupt or foreign checkpoint), 2 the run
+// failed, 3 internal error, 64 bad command line, 75 stopped by SIGTERM/SIGINT after writing a
+// checkpoint (continue with --restart).
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -14,12 +17,13 @@
 namespace {
 void usage(std::FILE* f) {
   std::fprintf(f,
-               "usage: shrike INPUT.xml [--check] [--output DIR] [--quiet]\n"
+               "usage: shrike INPUT.xml [--check] [--output DIR] [--quiet] [--restart FILE]\n"
                "       shrike --parameters [--markdown]\n"
                "       shrike --version\n"
                "  --check       validate the input and the mesh, build the model, do not run\n"
                "  --output DIR  write the outputs to DIR (overrides Output/Directory)\n"
                "  --quiet       no progress lines\n"
+               "  --restart FILE  continue the run from checkpoint FILE (appends to the outputs)\n"
                "  --parameters  print every component and parameter (--markdown: as Markdown)\n");
 }
 }  // namespace
@@ -43,6 +47,7 @@ int main(int argc, char** argv) {
       if (comm.root()) usage(stdout);
       return 0;
     } else if (a == "--output" && i + 1 < argc) opt.outputDirectory = argv[++i];
+    else if (a == "--restart" && i + 1 < argc) opt.restartFile = argv[++i];
     else if (!a.empty() && a[0] == '-') {
       if (comm.root()) std::fprintf(stderr, "shrike: unknown option '%s'\n", a.c_str()), usage(stderr);
       return 64;
@@ -71,6 +76,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     sim.run();
+    if (sim.interrupted()) return shrike::kExitInterrupted;
   } catch (const shrike::InputError& e) {
     // Input errors are found identically on every rank: report once, exit cleanly.
     if (comm.root()) std::fprintf(stderr, "shrike: input error: %s\n", e.what());

@@ -15,6 +15,7 @@ shrike_library(shrike_core
   io/Exodus.cpp
   io/TimeHistory.cpp
   io/Results.cpp
+  io/Checkpoint.cpp
   meshgen/Generators.cpp
   meshgen/FanGenerator.cpp
   meshgen/MeshGenerator.cpp
@@ -24,5 +25,10 @@ shrike_library(shrike_core
   ParameterDoc.cpp
 )
 target_link_libraries(shrike_core PUBLIC shrike_stack)
+# Parallel HDF5 for the checkpoints, private to Checkpoint.cpp's target (its headers stay out of
+# every other file). Debian's MPI and serial HDF5 builds version their symbols (HDF5_MPI_1.8.7 vs
+# HDF5_SERIAL_1.8.7), so this one and the serial one netCDF links coexist in one process.
+target_include_directories(shrike_core SYSTEM PRIVATE ${HDF5_MPI_INC})
+target_link_libraries(shrike_core PUBLIC ${HDF5_MPI_LIB})
 configure_file(Version.hpp.in ${PROJECT_BINARY_DIR}/generated/core/Version.hpp @ONLY)
 target_include_directories(shrike_core PUBLIC ${PROJECT_BINARY_DIR}/generated)

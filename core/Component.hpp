@@ -25,6 +25,9 @@ enum class Phase {
 const char* phaseName(Phase p);
 constexpr int kNumPhases = 7;
 
+class StateWriter;
+class StateReader;
+
 class Component {
  public:
   virtual ~Component() = default;
@@ -45,6 +48,11 @@ class Component {
   virtual double interactionRange(const Model&) const { return 0; }
   // Adds this rank's share of energies and other history quantities.
   virtual void addSums(const Model&, GlobalSums&) const {}
+  // Checkpoint and restart (core/io/Checkpoint.hpp): the state this component carries from
+  // step to step beyond the model's fields (accumulated energies and works, search schedules),
+  // written into and read from the component's own scope. Default: no state.
+  virtual void saveState(StateWriter&, const Model&) const {}
+  virtual void loadState(const StateReader&, Model&) {}
 };
 
 // A part: builds items (particles, elements) of a mesh block into the model, and adds the

@@ -53,6 +53,11 @@ struct Model {
   // Set by the scheduler for the phases of a step in which particles were migrated and
   // re-sorted, so that neighbour lists must be rebuilt.
   bool rebuild = true;
+  // Set with `rebuild` for the rebuild that follows a restart when an uninterrupted run would
+  // not have rebuilt at that step: components refresh their search data (neighbour lists,
+  // contact candidates) but keep their schedules and references, so the continued run does
+  // what the uninterrupted one does.
+  bool restartRebuild = false;
 
   // The service of type T, created by `make` on first use.
   template <class T>

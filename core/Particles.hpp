@@ -32,6 +32,10 @@ struct ParticleSet {
   Vec3View x, v, a;
   Vec3View vs;  // velocity at the integer time t^n, extrapolated from v^{n-1/2} and v^{n+1/2}
   Vec3View x0;  // reference position, for the DISPL output
+  // Position and smoothing length at the last neighbour-list build: the Verlet skin's
+  // reference (fields, so that they move with their particle and enter the checkpoint).
+  Vec3View xb;
+  ScalarView hb;
   // State.
   ScalarView m;    // mass (constant)
   ScalarView rho;  // density
@@ -56,7 +60,7 @@ struct ParticleSet {
   // packing for migration can never forget a field.
   template <class F>
   void forEachField(F&& f) {
-    f(x), f(v), f(a), f(vs), f(x0), f(m), f(rho), f(e), f(h), f(h0), f(p), f(c), f(epsp), f(S);
+    f(x), f(v), f(a), f(vs), f(x0), f(xb), f(hb), f(m), f(rho), f(e), f(h), f(h0), f(p), f(c), f(epsp), f(S);
     f(drho), f(de), f(D), f(W), f(Binv), f(gid), f(material), f(part), f(status), f(neighbours), f(sets);
   }
 

@@ -104,10 +104,15 @@ void Scheduler::computeForces(Model& model) {
   bool stale = model.t.step == 0 && model.t.dtPrev == 0;
   for (const auto& c : components_) stale = stale || c->needsRebuild(model);
   model.rebuild = false;
-  if (Comm::world().anyAll(stale))
+  stale = Comm::world().anyAll(stale);
+  // After a restart: rebuild in any case (the checkpoint holds no halo, no lists), telling the
+  // components whether the uninterrupted run would have rebuilt here.
+  model.restartRebuild = restartPending_ && !stale;
+  if (stale || restartPending_)
     rebuild(model);  // fills every field of the new ghosts
   else
     refreshFor(Phase::Neighbours, model);
+  restartPending_ = false;
   runPhase(Phase::Neighbours, model);
   if (model.nodes.count > 0) {
     Kokkos::deep_copy(model.nodes.f, 0.0);
@@ -118,6 +123,7 @@ void Scheduler::computeForces(Model& model) {
     refreshFor(p, model);
     runPhase(p, model);
   }
+  model.restartRebuild = false;
   assembleNodes(model);
   checkFinite(model);
 }

@@ -72,6 +72,9 @@ class Scheduler {
   void initialise(Model& model);
   // One step n -> n+1.
   void step(Model& model);
+  // After the state was read from a checkpoint (instead of initialise): the next step
+  // rebuilds halos, neighbour lists and contact search at the restored state.
+  void restarted() { restartPending_ = true; }
   // Phases 1-6 of the step at the current state (x^n, v^{n-1/2}): a^n (tests call it alone).
   void computeForces(Model& model);
 
@@ -100,6 +103,7 @@ class Scheduler {
   MirrorGhosts mirrors_;
   std::vector<Timer> timers_;
   double maxStep_ = 1e30, minStep_ = 0, scale_ = 1;
+  bool restartPending_ = false;
 };
 
 // Wall-clock scope timer.

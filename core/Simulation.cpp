@@ -2,7 +2,10 @@
 
 #include <Teuchos_ParameterList.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,6 +17,7 @@
 #include "core/Registry.hpp"
 #include "core/comm/MpiExchange.hpp"
 #include "core/comm/NodeExchange.hpp"
+#include "core/io/Checkpoint.hpp"
 #include "core/io/Exodus.hpp"
 #include "core/io/Results.hpp"
 #include "core/io/TimeHistory.hpp"
@@ -57,6 +61,59 @@ Spec outputSpec() {
   s.real("Progress Interval", 10, "s", "wall-clock time between progress lines").positive();
   return s;
 }
+
+Spec checkpointSpec() {
+  Spec s("Checkpoints for restart (shrike INPUT.xml --restart FILE): one parallel HDF5 file "
+         "<prefix>.ckpt.<step>.h5 per checkpoint, written under a temporary name and renamed, so "
+         "a crash while writing keeps the earlier ones.");
+  s.integer("Interval Steps", 0, "steps between checkpoints (0: none by step count)").min(0);
+  s.real("Wall Interval", 0, "min", "wall-clock time between checkpoints (0: none by time)")
+      .nonNegative();
+  s.integer("Keep", 2, "the newest checkpoints kept; older ones are removed").min(1);
+  s.boolean("On Signal", true,
+            "on SIGTERM or SIGINT: write a checkpoint and the last result frame at the end of the "
+            "current step and stop with exit code 75");
+  s.string("Directory", "", "directory of the checkpoints; empty: the output directory");
+  return s;
+}
+
+// Set by the signal handler only; the time loop reads it once per step.
+volatile std::sig_atomic_t gSignal = 0;
+extern "C" void onSignal(int sig) { gSignal = sig; }
+
+// SIGTERM and SIGINT handlers for the lifetime of a run (the previous ones restored after).
+class SignalGuard {
+ public:
+  explicit SignalGuard(bool on) : on_(on) {
+    if (!on_) return;
+    gSignal = 0;
+    struct sigaction a {};
+    a.sa_handler = onSignal;
+    sigemptyset(&a.sa_mask);
+    a.sa_flags = SA_RESTART;
+    sigaction(SIGTERM, &a, &oldTerm_);
+    sigaction(SIGINT, &a, &oldInt_);
+  }
+  ~SignalGuard() {
+    if (!on_) return;
+    sigaction(SIGTERM, &oldTerm_, nullptr);
+    sigaction(SIGINT, &oldInt_, nullptr);
+  }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+ private:
+  bool on_;
+  struct sigaction oldTerm_ {}, oldInt_ {};
+};
+
+// The checkpoint group of component k (names may hold any character but '/').
+std::string componentScope(size_t k, std::string name) {
+  std::replace(name.begin(), name.end(), '/', '_');
+  char b[16];
+  std::snprintf(b, sizeof b, "%02zu ", k);
+  return "components/" + std::string(b) + name;
+}
 }  // namespace
 
 bool registerSection(const std::string& name, const std::string& doc,
@@ -77,6 +134,7 @@ Spec inputSpec() {
               "named contact interfaces between parts, each selected by its Type");
   s.sublist("Time", timeSpec(), true);
   s.sublist("Output", outputSpec());
+  s.sublist("Checkpoint", checkpointSpec());
   s.sublist("Parallel", MpiExchange::spec());
   for (const auto& name : Registry::instance().names(kSectionKind))
     s.sublist(name, Registry::instance().find(kSectionKind, name)->spec());
@@ -111,6 +169,11 @@ struct Simulation::Outputs {
   std::vector<std::string> globalNames;
   double interval = 0, historyInterval = 0, nextFrame = 0, nextHistory = 0;
   long long lastFrameStep = -1, lastHistoryStep = -1;
+  double lastFrameTime = -1e300;
+  // Checkpoints.
+  int checkpointSteps = 0, keep = 2;
+  double checkpointWall = 0;  // s
+  bool onSignal = true;
 };
 
 Simulation::Simulation(const std::string& inputFile, RunOptions options)
@@ -133,6 +196,12 @@ std::string Simulation::resultsFile() const {
 }
 std::string Simulation::historyFile() const {
   return (std::filesystem::path(resultsFile()).parent_path() / (prefix_ + ".csv")).string();
+}
+std::string Simulation::checkpointDirectory() const {
+  const std::string dir = model_.input.sublist("Checkpoint").string("Directory");
+  if (!dir.empty()) return dir;
+  const auto p = std::filesystem::path(resultsFile()).parent_path();
+  return p.empty() ? "." : p.string();
 }
 
 void Simulation::setup() {
@@ -193,6 +262,7 @@ void Simulation::setup() {
   if (comm.root()) {
     std::error_code ec;
     if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+    if (!ec) std::filesystem::create_directories(checkpointDirectory(), ec);
     if (ec) error = "cannot create the output directory '" + dir.string() + "': " + ec.message();
     else {
       std::ofstream resolved(dir / (prefix_ + ".resolved.xml"));
@@ -203,20 +273,121 @@ void Simulation::setup() {
   error = comm.broadcast(error);
   if (!error.empty()) throw InputError(in.file() + ": Shrike/Output/Directory: " + error);
 
-  scheduler_.initialise(model_);
+  const Params ck = in.sublist("Checkpoint");
+  out_->checkpointSteps = ck.integer("Interval Steps");
+  out_->checkpointWall = 60 * ck.real("Wall Interval");
+  out_->keep = ck.integer("Keep");
+  out_->onSignal = ck.boolean("On Signal");
+  const bool restart = !options_.restartFile.empty();
+  if (restart)
+    restore(options_.restartFile);
+  else
+    scheduler_.initialise(model_);
   const GlobalSums s = sums();
   for (const auto& c : TimeHistory::baseColumns())
     if (c != "time" && c != "dt" && c != "step") out_->globalNames.push_back(c);
   std::vector<std::string> extra;
   for (const auto& [n, v] : s.extra) extra.push_back(n), out_->globalNames.push_back(n);
-  out_->results = std::make_unique<Results>(results, model_, out_->globalNames);
-  if (comm.root()) out_->history = std::make_unique<TimeHistory>(historyFile(), extra, false);
+  if (restart) {
+    // Continue the series: the frames and rows the checkpointed run had written stay, later
+    // ones (of the interrupted continuation) go.
+    out_->results = std::make_unique<Results>(results, model_, out_->globalNames, out_->lastFrameTime);
+    error.clear();
+    if (comm.root()) {
+      try {
+        TimeHistory::truncateAfter(historyFile(), out_->lastHistoryStep, extra);
+        out_->history = std::make_unique<TimeHistory>(historyFile(), extra, true);
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    error = comm.broadcast(error);
+    if (!error.empty()) throw RunError(error);
+  } else {
+    out_->results = std::make_unique<Results>(results, model_, out_->globalNames);
+    if (comm.root()) out_->history = std::make_unique<TimeHistory>(historyFile(), extra, false);
+  }
   const Params o = in.sublist("Output");
   const double end = time.real("End Time");
   out_->interval = o.real("Interval") > 0 ? o.real("Interval") : end / 20;
   out_->historyInterval = o.real("History Interval");
   out_->progress = std::make_unique<Progress>(end, o.real("Progress Interval"));
-  output(true);
+  // A restart continues where the checkpointed run was: its outputs of that step are written.
+  if (!restart) output(true);
+}
+
+std::string Simulation::writeCheckpoint() {
+  const Comm& comm = Comm::world();
+  const std::string dir = checkpointDirectory();
+  const std::string file = checkpointName(dir, prefix_, model_.t.step);
+  const std::string tmp = file + ".tmp";
+  {
+    CheckpointFile f(tmp);
+    StateWriter& w = f.writer();
+    w.text("input", toXml(model_.input));
+    w.text("input file", model_.inputFile);
+    w.values("time", {model_.t.time, model_.t.dt, model_.t.dtPrev, double(model_.t.step)});
+    w.values("outputs", {out_->nextFrame, out_->nextHistory, double(out_->lastFrameStep),
+                         double(out_->lastHistoryStep), out_->lastFrameTime});
+    std::string names;
+    for (const auto& c : scheduler_.components()) names += c->name() + "\n";
+    w.text("components", names);
+    saveModelState(w, model_);
+    const auto& cs = scheduler_.components();
+    for (size_t k = 0; k < cs.size(); ++k) {
+      w.setScope(componentScope(k, cs[k]->name()));
+      cs[k]->saveState(w, model_);
+    }
+    w.setScope("");
+    f.finish();
+  }
+  commitCheckpoint(tmp, file);
+  // Keep the newest K of this run's series; checkpoints after this step belong to a run that
+  // was continued from an earlier one and are superseded.
+  if (comm.root()) {
+    auto series = checkpointSeries(dir, prefix_);
+    std::vector<std::string> kept;
+    for (const auto& [step, path] : series) {
+      std::error_code ec;
+      if (step > model_.t.step) std::filesystem::remove(path, ec);
+      else kept.push_back(path);
+    }
+    for (size_t k = 0; k + size_t(out_->keep) < kept.size(); ++k) {
+      std::error_code ec;
+      std::filesystem::remove(kept[k], ec);
+    }
+  }
+  return file;
+}
+
+void Simulation::restore(const std::string& file) {
+  auto r = openCheckpoint(file);
+  std::string names;
+  for (const auto& c : scheduler_.components()) names += c->name() + "\n";
+  if (r->text("components") != names) {
+    std::string a = r->text("components"), b = names;
+    std::replace(a.begin(), a.end(), '\n', ';'), std::replace(b.begin(), b.end(), '\n', ';');
+    r->fail("written by a run with the components '" + a + "', the input makes '" + b +
+            "': another model");
+  }
+  loadModelState(*r, model_);
+  const auto& cs = scheduler_.components();
+  for (size_t k = 0; k < cs.size(); ++k) {
+    r->setScope(componentScope(k, cs[k]->name()));
+    cs[k]->loadState(*r, model_);
+  }
+  r->setScope("");
+  const auto t = r->values("time");
+  const auto o = r->values("outputs");
+  if (t.size() != 4 || o.size() != 5) r->fail("malformed time-loop state");
+  model_.t.time = t[0], model_.t.dt = t[1], model_.t.dtPrev = t[2], model_.t.step = (long long)t[3];
+  out_->nextFrame = o[0], out_->nextHistory = o[1];
+  out_->lastFrameStep = (long long)o[2], out_->lastHistoryStep = (long long)o[3];
+  out_->lastFrameTime = o[4];
+  scheduler_.restarted();
+  if (Comm::world().root() && !options_.quiet)
+    std::cout << "restart from " << file << ": step " << model_.t.step << ", time "
+              << model_.t.time << " ms" << std::endl;
 }
 
 GlobalSums Simulation::sums() const {
@@ -258,6 +429,7 @@ void Simulation::output(bool force) {
     for (const auto& [n, v] : s.extra) g.push_back(v);
     out_->results->write(model_, g);
     out_->lastFrameStep = step;
+    out_->lastFrameTime = t;
     while (out_->nextFrame <= t + eps) out_->nextFrame += out_->interval;
   }
 }
@@ -273,6 +445,9 @@ long long Simulation::run() {
     if (comm.root() && !options_.quiet && !line.empty()) std::cout << line << std::endl;
   };
   say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items, true));
+  const SignalGuard signals(out_->onSignal);
+  const auto wallStart = std::chrono::steady_clock::now();
+  double nextWall = out_->checkpointWall;
   while (model_.t.time < end * (1 - 1e-12) && (maxSteps < 0 || steps < maxSteps)) {
     // Land exactly on the end time rather than overshooting it.
     if (model_.t.time + model_.t.dt > end) model_.t.dt = end - model_.t.time;
@@ -280,6 +455,24 @@ long long Simulation::run() {
     ++steps;
     output(false);
     say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items));
+    // Checkpoints: every N steps, every T of wall time (rank 0's clock), at a signal on any
+    // rank; the ranks agree in one reduction.
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    std::vector<double> due = {gSignal != 0 ? 1.0 : 0.0,
+                               comm.root() && out_->checkpointWall > 0 && wall >= nextWall ? 1.0 : 0.0};
+    comm.maxAll(due);
+    const bool byStep = out_->checkpointSteps > 0 && model_.t.step % out_->checkpointSteps == 0;
+    if (due[0] > 0 || byStep || due[1] > 0) {
+      const std::string file = writeCheckpoint();
+      if (due[1] > 0) nextWall = wall + out_->checkpointWall;
+      if (due[0] > 0) {
+        interrupted_ = true;
+        say("stopped by a signal at step " + std::to_string(model_.t.step) + "; checkpoint " +
+            file + " (continue with --restart)");
+        break;
+      }
+    }
   }
   output(true);
   say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items, true));

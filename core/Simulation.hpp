@@ -24,7 +24,12 @@ struct RunOptions {
   bool checkOnly = false;        // validate input and mesh, build the model, do not step
   std::string outputDirectory;   // overrides Output/Directory when not empty
   bool quiet = false;            // no progress lines
+  std::string restartFile;       // continue from this checkpoint (shrike --restart FILE)
 };
+
+// The exit code of a run stopped by SIGTERM or SIGINT after its last checkpoint (EX_TEMPFAIL:
+// the run can be continued with --restart).
+constexpr int kExitInterrupted = 75;
 
 class Simulation {
  public:
@@ -41,10 +46,18 @@ class Simulation {
   const std::string& outputPrefix() const { return prefix_; }
   std::string resultsFile() const;
   std::string historyFile() const;
+  // True when run() stopped at a signal (after writing a checkpoint and the last frame).
+  bool interrupted() const { return interrupted_; }
+  // Writes a checkpoint of the current state now (collective); returns its path.
+  std::string writeCheckpoint();
+  // The directory the checkpoints go to.
+  std::string checkpointDirectory() const;
 
  private:
   void output(bool force);
+  void restore(const std::string& file);  // the state of a checkpoint, after the model is built
   struct Outputs;
+  bool interrupted_ = false;
   RunOptions options_;
   Model model_;
   Scheduler scheduler_;

@@ -946,6 +946,73 @@ ExodusWriter::ExodusWriter(const std::string& file, const MeshData& mesh,
   handle_ = createFile(file, mesh, &layout, &truth_);
 }
 
+ExodusWriter::ExodusWriter(const std::string& file, const MeshData& mesh,
+                           const ExodusLayout& layout, double keepUpTo)
+    : file_(file),
+      numNodes_(mesh.numNodes()),
+      numNodal_(layout.nodal.size()),
+      numElement_(layout.element.size()),
+      numGlobal_(layout.global.size()) {
+  for (const auto& b : mesh.blocks) {
+    blockIds_.push_back(b.id);
+    blockElements_.push_back(b.numElements());
+  }
+  auto fail = [&](const std::string& what) {
+    throw RunError("restart: the results '" + file + "' cannot be continued: " + what);
+  };
+  quietLibrary();
+  int cpuWordSize = sizeof(double), ioWordSize = 0;
+  float version = 0;
+  const int old = ex_open(file.c_str(), EX_READ, &cpuWordSize, &ioWordSize, &version);
+  if (old < 0) fail("cannot open it: " + libraryMessage());
+  FileCloser closer(old);
+  // The same mesh and layout, or the frames cannot be copied.
+  ex_init_params p{};
+  if (ex_get_init_ext(old, &p) < 0) fail("cannot read its header: " + libraryMessage());
+  int nv[3] = {0, 0, 0};
+  ex_get_variable_param(old, EX_NODAL, &nv[0]);
+  ex_get_variable_param(old, EX_ELEM_BLOCK, &nv[1]);
+  ex_get_variable_param(old, EX_GLOBAL, &nv[2]);
+  if (p.num_nodes != mesh.numNodes() || p.num_elem_blk != int64_t(mesh.blocks.size()) ||
+      p.num_elem != mesh.numElements() || nv[0] != int(numNodal_) || nv[1] != int(numElement_) ||
+      nv[2] != int(numGlobal_))
+    fail("it holds another mesh or other variables (" + std::to_string(p.num_nodes) + " nodes, " +
+         std::to_string(p.num_elem) + " elements, " + std::to_string(nv[2]) +
+         " global variables; this run has " + std::to_string(mesh.numNodes()) + ", " +
+         std::to_string(mesh.numElements()) + ", " + std::to_string(numGlobal_) + ")");
+  // A new file with the steps up to keepUpTo, then renamed over the old one.
+  const std::string tmp = file + ".tmp";
+  handle_ = createFile(tmp, mesh, &layout, &truth_);
+  const int steps = ex_inquire_int(old, EX_INQ_TIME);
+  std::vector<std::vector<double>> nodal(numNodal_, std::vector<double>(size_t(numNodes_)));
+  std::vector<std::vector<std::vector<double>>> element(blockIds_.size());
+  std::vector<double> global(numGlobal_);
+  for (int s = 1; s <= steps; ++s) {
+    double t = 0;
+    if (ex_get_time(old, s, &t) < 0) fail("cannot read the time of step " + std::to_string(s));
+    if (!(t <= keepUpTo)) break;
+    for (size_t v = 0; v < numNodal_; ++v)
+      if (ex_get_var(old, s, EX_NODAL, int(v + 1), 1, numNodes_, nodal[v].data()) < 0)
+        fail("cannot read step " + std::to_string(s) + ": " + libraryMessage());
+    for (size_t b = 0; b < blockIds_.size(); ++b) {
+      element[b].assign(numElement_, {});
+      for (size_t v = 0; v < numElement_; ++v) {
+        if (!truth_[b][v]) continue;
+        element[b][v].resize(size_t(blockElements_[b]));
+        if (ex_get_var(old, s, EX_ELEM_BLOCK, int(v + 1), blockIds_[b], blockElements_[b],
+                       element[b][v].data()) < 0)
+          fail("cannot read step " + std::to_string(s) + ": " + libraryMessage());
+      }
+    }
+    if (numGlobal_ > 0 && ex_get_var(old, s, EX_GLOBAL, 1, 0, int(numGlobal_), global.data()) < 0)
+      fail("cannot read step " + std::to_string(s) + ": " + libraryMessage());
+    writeStep(t, nodal, element, global);
+  }
+  // The open handle follows the renamed file.
+  if (std::rename(tmp.c_str(), file.c_str()) != 0)
+    fail("cannot replace it: " + std::string(std::strerror(errno)));
+}
+
 ExodusWriter::~ExodusWriter() {
   // Every step was flushed already; a failing close has nothing left to lose.
   if (handle_ >= 0) ex_close(handle_);

@@ -38,6 +38,12 @@ struct ExodusLayout {
 class ExodusWriter {
  public:
   ExodusWriter(const std::string& file, const MeshData& mesh, const ExodusLayout& layout);
+  // Continues the results in `file` (a restart): the file is rewritten with the same mesh and
+  // layout and the time steps of the existing file up to time `keepUpTo` (netCDF cannot drop
+  // the steps after it), then steps are appended. RunError when the existing file is missing
+  // or holds another mesh or layout.
+  ExodusWriter(const std::string& file, const MeshData& mesh, const ExodusLayout& layout,
+               double keepUpTo);
   ~ExodusWriter();
   ExodusWriter(const ExodusWriter&) = delete;
   ExodusWriter& operator=(const ExodusWriter&) = delete;

@@ -120,6 +120,18 @@ std::vector<double> packElements(const Model& model, size_t b, bool withNodes) {
 Results::Results(const std::string& file, const Model& model,
                  const std::vector<std::string>& globals)
     : file_(file) {
+  open(model, globals, nullptr);
+}
+
+Results::Results(const std::string& file, const Model& model,
+                 const std::vector<std::string>& globals, double keepUpTo)
+    : file_(file) {
+  open(model, globals, &keepUpTo);
+}
+
+void Results::open(const Model& model, const std::vector<std::string>& globals,
+                   const double* keepUpTo) {
+  const std::string& file = file_;
   const Comm& comm = Comm::world();
   const int nf = int(particleFields().size());
   const int stride = kHead + nf;
@@ -227,7 +239,8 @@ Results::Results(const std::string& file, const Model& model,
     if (int(b) < feBlocks_) t[5] = t[6] = 0;
     layout.truth.push_back(t);
   }
-  writer_ = std::make_unique<ExodusWriter>(file, out, layout);
+  writer_ = keepUpTo ? std::make_unique<ExodusWriter>(file, out, layout, *keepUpTo)
+                     : std::make_unique<ExodusWriter>(file, out, layout);
 }
 
 Results::~Results() = default;

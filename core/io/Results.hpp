@@ -19,6 +19,10 @@ class Results {
  public:
   // Collective. `globals` are the names of the global variables written at every step.
   Results(const std::string& file, const Model& model, const std::vector<std::string>& globals);
+  // A restart (collective): continues the series in `file` after the frames up to time
+  // `keepUpTo` (later frames, of the run that was interrupted, are dropped).
+  Results(const std::string& file, const Model& model, const std::vector<std::string>& globals,
+          double keepUpTo);
   ~Results();
   // Collective: gathers and writes one time step.
   void write(const Model& model, const std::vector<double>& globals);
@@ -28,6 +32,7 @@ class Results {
   static std::vector<std::string> particleFields();
 
  private:
+  void open(const Model& model, const std::vector<std::string>& globals, const double* keepUpTo);
   std::string file_;
   std::unique_ptr<ExodusWriter> writer_;  // rank 0 only
   long long numParticles_ = 0;

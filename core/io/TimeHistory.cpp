@@ -2,6 +2,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "core/Error.hpp"
 
@@ -28,6 +31,42 @@ TimeHistory::TimeHistory(const std::string& file, const std::vector<std::string>
     std::fprintf(f_, "%s\n", header.c_str());
     std::fflush(f_);
   }
+}
+
+void TimeHistory::truncateAfter(const std::string& file, long long step,
+                                const std::vector<std::string>& extra) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return;
+  std::ifstream in(file);
+  if (!in) throw RunError("restart: cannot read the time history '" + file + "'");
+  std::string header, line;
+  std::getline(in, header);
+  std::string expected;
+  for (const auto& c : baseColumns()) expected += (expected.empty() ? "" : ",") + c;
+  for (const auto& c : extra) expected += "," + c;
+  if (header != expected)
+    throw RunError("restart: the time history '" + file +
+                   "' has other columns than this run writes (another model?): '" + header + "'");
+  // Rows up to `step` (the third column), a row cut short by the interruption dropped.
+  std::ostringstream kept;
+  kept << header << "\n";
+  while (std::getline(in, line)) {
+    const size_t a = line.find(','), b = a == std::string::npos ? a : line.find(',', a + 1);
+    if (b == std::string::npos || in.eof()) break;
+    const size_t c = line.find(',', b + 1);
+    if (c == std::string::npos) break;
+    if (std::stoll(line.substr(b + 1, c - b - 1)) > step) break;
+    kept << line << "\n";
+  }
+  in.close();
+  const std::string tmp = file + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << kept.str();
+    if (!out.flush()) throw RunError("restart: cannot write '" + tmp + "'");
+  }
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) throw RunError("restart: cannot replace the time history '" + file + "': " + ec.message());
 }
 
 TimeHistory::~TimeHistory() {

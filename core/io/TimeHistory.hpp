@@ -20,6 +20,11 @@ class TimeHistory {
   void write(const TimeState& t, const GlobalSums& s);
   const std::string& file() const { return file_; }
   static std::vector<std::string> baseColumns();
+  // A restart: drops the rows of `file` after step `step` (of the interrupted run), so that the
+  // continued run appends where the checkpoint was taken. RunError when the file is unreadable
+  // or its header has other columns; nothing happens when the file does not exist.
+  static void truncateAfter(const std::string& file, long long step,
+                            const std::vector<std::string>& extra);
 
  private:
   std::string file_;

@@ -16,6 +16,7 @@
 #include "core/Component.hpp"
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
+#include "core/io/Checkpoint.hpp"
 #include "modules/materials/Material.hpp"
 
 namespace shrike {
@@ -190,7 +191,8 @@ class ParticleSurfaceContact : public ContactInterface {
 
   void run(Phase, Model& model) override {
     const bool first = !initialised_;
-    if (model.rebuild || stepsSinceSearch_ >= interval_ || first) search(model);
+    if (model.rebuild || stepsSinceSearch_ >= interval_ || first)
+      search(model, model.restartRebuild && stepsSinceSearch_ < interval_);
     ++stepsSinceSearch_;
     computeForces(model, first);
     initialised_ = true;
@@ -207,6 +209,22 @@ class ParticleSurfaceContact : public ContactInterface {
     s.extra.emplace_back("contact_" + name_ + "_max_pressure", root ? maxPressure_ : 0.0);
   }
 
+  // Restart: the energy integral and its last power (this rank's shares), the search schedule
+  // and the stiffness step, and the last step's values of the history. Coulomb friction here
+  // keeps no history (it acts on the current sliding velocity), so there is none to save.
+  void saveState(StateWriter& w, const Model&) const override {
+    w.rankValues("accumulators", {energy_, lastPower_, force_[0], force_[1], force_[2], double(active_)});
+    w.values("schedule", {double(stepsSinceSearch_), stiffnessDt_, maxPenetration_, maxPressure_});
+  }
+  void loadState(const StateReader& r, Model&) override {
+    const auto a = r.rankValues("accumulators");
+    const auto s = r.values("schedule");
+    if (a.size() != 6 || s.size() != 4) r.fail("contact '" + name_ + "': malformed state");
+    energy_ = a[0], lastPower_ = a[1], force_ = {a[2], a[3], a[4]}, active_ = (long long)a[5];
+    stepsSinceSearch_ = int(s[0]), stiffnessDt_ = s[1], maxPenetration_ = s[2], maxPressure_ = s[3];
+    initialised_ = true;  // no initial-penetration report, no reset of the energy
+  }
+
  private:
   int partIndex(const Model& model, const std::string& n, const char* what) const {
     for (size_t i = 0; i < model.partNames.size(); ++i)
@@ -219,8 +237,10 @@ class ParticleSurfaceContact : public ContactInterface {
 
   // theory.md §5.3: faces binned on a grid; each particle lists the faces whose box, grown by
   // the search margin, holds it. The margin covers the relative motion until the next search.
-  void search(Model& model) {
-    stepsSinceSearch_ = 0;
+  // `keepSchedule` (the extra search after a restart): new candidates, but the schedule and the
+  // stiffness step stay those of the uninterrupted run.
+  void search(Model& model, bool keepSchedule = false) {
+    if (!keepSchedule) stepsSinceSearch_ = 0;
     const auto& P = model.particles;
     const int n = P.numOwned;
     auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), P.x);
@@ -250,7 +270,7 @@ class ParticleSurfaceContact : public ContactInterface {
     model.maxAll(g);
     vmax = g[0], rmax = g[1], vnode = g[2];
     const double dt = model.t.dt > 0 ? model.t.dt : 0.0;
-    if (dt > 0) stiffnessDt_ = dt;
+    if (dt > 0 && !keepSchedule) stiffnessDt_ = dt;
     // Fast projectiles: the relative motion over the search interval (with a 2x allowance for
     // a growing step) is inside the margin, so a particle cannot cross a face unlisted.
     margin_ = 2 * rmax + hmax + 2.0 * (vmax + vnode) * dt * interval_;

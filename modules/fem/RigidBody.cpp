@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/Scheduler.hpp"
+#include "core/io/Checkpoint.hpp"
 
 namespace shrike {
 
@@ -252,6 +253,36 @@ void RigidBodies::addSums(const Model& model, GlobalSums& s) const {
     for (int d = 0; d < 3; ++d) s.extra.emplace_back("rigid_" + b.name + "_moment_" + c[d], w * b.moment[size_t(d)]);
     if (!b.prescribed)
       for (int d = 0; d < 3; ++d) s.extra.emplace_back("rigid_" + b.name + "_L_" + c[d], w * b.L[size_t(d)]);
+  }
+}
+
+// Restart: each body's state, the same on every rank. The mass properties come from the
+// elements again and must agree (the same model).
+namespace {
+std::vector<double> packBody(const RigidBodyState& b) {
+  std::vector<double> v = {b.mass, b.externalWork, b.kinetic};
+  for (const auto* a : {&b.com, &b.vcom, &b.L, &b.force, &b.moment}) v.insert(v.end(), a->begin(), a->end());
+  for (const auto& row : b.R) v.insert(v.end(), row.begin(), row.end());
+  return v;
+}
+}  // namespace
+
+void RigidBodies::saveState(StateWriter& w, const Model&) const {
+  for (const auto& b : bodies_) w.values(b.name, packBody(b));
+}
+
+void RigidBodies::loadState(const StateReader& r, Model&) {
+  for (auto& b : bodies_) {
+    const std::vector<double> v = r.values(b.name);
+    if (v.size() != packBody(b).size()) r.fail("rigid body '" + b.name + "': malformed state");
+    if (std::abs(v[0] - b.mass) > 1e-12 * std::abs(b.mass))
+      r.fail("rigid body '" + b.name + "' has another mass than in the input: another model");
+    size_t k = 1;
+    b.externalWork = v[k++], b.kinetic = v[k++];
+    for (auto* a : {&b.com, &b.vcom, &b.L, &b.force, &b.moment})
+      for (auto& x : *a) x = v[k++];
+    for (auto& row : b.R)
+      for (auto& x : row) x = v[k++];
   }
 }
 

@@ -44,6 +44,8 @@ class RigidBodies : public Component {
   std::vector<Phase> phases() const override { return {Phase::Constraints}; }
   void run(Phase phase, Model& model) override;
   void addSums(const Model& model, GlobalSums& s) const override;
+  void saveState(StateWriter& w, const Model& model) const override;
+  void loadState(const StateReader& r, Model& model) override;
 
   // Adds a body; returns its index (nodes and element blocks refer to it by this index).
   int add(const RigidBodyState& b);

@@ -5,6 +5,7 @@
 
 #include "core/Error.hpp"
 #include "core/Scheduler.hpp"
+#include "core/io/Checkpoint.hpp"
 #include "core/Simulation.hpp"
 #include "modules/materials/Material.hpp"
 
@@ -246,5 +247,9 @@ void ShellSolver::addSums(const Model& model, GlobalSums& s) const {
   s.internal += ie;
   s.hourglass += hourglass_;
 }
+
+// Restart: this rank's share of the accumulated hourglass work.
+void ShellSolver::saveState(StateWriter& w, const Model&) const { w.rankValues("hourglass", {hourglass_}); }
+void ShellSolver::loadState(const StateReader& r, Model&) { hourglass_ = r.rankValues("hourglass").at(0); }
 
 }  // namespace shrike

@@ -26,6 +26,8 @@ class ShellSolver : public Component {
   void run(Phase phase, Model& model) override;
   double stableTimeStep(const Model& model) const override;
   void addSums(const Model& model, GlobalSums& s) const override;
+  void saveState(StateWriter& w, const Model& model) const override;
+  void loadState(const StateReader& r, Model& model) override;
 
   void computeForces(Model& model);
   double hourglassEnergy() const { return hourglass_; }

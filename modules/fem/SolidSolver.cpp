@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/Scheduler.hpp"
+#include "core/io/Checkpoint.hpp"
 #include "core/Simulation.hpp"
 #include "modules/fem/Hex8.hpp"
 #include "modules/materials/Material.hpp"
@@ -280,5 +281,9 @@ void SolidSolver::addSums(const Model& model, GlobalSums& s) const {
   s.internal += ie;
   s.hourglass += hourglass_;
 }
+
+// Restart: this rank's share of the accumulated hourglass work.
+void SolidSolver::saveState(StateWriter& w, const Model&) const { w.rankValues("hourglass", {hourglass_}); }
+void SolidSolver::loadState(const StateReader& r, Model&) { hourglass_ = r.rankValues("hourglass").at(0); }
 
 }  // namespace shrike

@@ -28,6 +28,8 @@ class SolidSolver : public Component {
   void run(Phase phase, Model& model) override;
   double stableTimeStep(const Model& model) const override;
   void addSums(const Model& model, GlobalSums& s) const override;
+  void saveState(StateWriter& w, const Model& model) const override;
+  void loadState(const StateReader& r, Model& model) override;
 
   void computeRates(Model& model);
   void updateMaterials(Model& model);

@@ -7,6 +7,7 @@
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
 #include "core/Scheduler.hpp"
+#include "core/io/Checkpoint.hpp"
 
 namespace shrike {
 
@@ -199,6 +200,9 @@ class Gravity : public BoundaryCondition {
     }
   }
   void addSums(const Model&, GlobalSums& s) const override { s.external += work_; }
+  // Restart: this rank's share of the work of gravity.
+  void saveState(StateWriter& w, const Model&) const override { w.rankValues("work", {work_}); }
+  void loadState(const StateReader& r, Model&) override { work_ = r.rankValues("work").at(0); }
 
  private:
   std::array<double, 3> g_;
@@ -229,6 +233,10 @@ class RigidWall : public BoundaryCondition {
   void addSums(const Model&, GlobalSums& s) const override {
     s.extra.emplace_back("wall_" + name_ + "_force", force_);
   }
+  // Restart: this rank's share of the last step's wall force (in the history until the next
+  // step recomputes it).
+  void saveState(StateWriter& w, const Model&) const override { w.rankValues("force", {force_}); }
+  void loadState(const StateReader& r, Model&) override { force_ = r.rankValues("force").at(0); }
 
  private:
   std::string name_;

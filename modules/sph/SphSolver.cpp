@@ -9,6 +9,7 @@
 #include "core/Registry.hpp"
 #include "core/Scheduler.hpp"
 #include "core/Simulation.hpp"
+#include "core/io/Checkpoint.hpp"
 #include "modules/materials/Material.hpp"
 #include "modules/materials/Tensor.hpp"
 #include "modules/sph/Kernel.hpp"
@@ -119,22 +120,34 @@ void SphSolver::run(Phase phase, Model& model) {
 double SphSolver::interactionRange(const Model& model) const {
   const auto& P = model.particles;
   auto h = P.h;
+  auto hb = P.hb;
+  // After a restart the list is built for the rest of the skin of the last build (see
+  // buildNeighbours): h up to the larger of h and its reference, one skin more.
+  const bool restart = model.restartRebuild;
   double hmax = 0;
   Kokkos::parallel_reduce(
       "shrike::sph_hmax", RangePolicy(0, P.numOwned),
-      KOKKOS_LAMBDA(int i, double& m) { m = h(i) > m ? h(i) : m; }, Kokkos::Max<double>(hmax));
+      KOKKOS_LAMBDA(int i, double& m) {
+        const double hi = restart && hb(i) > h(i) ? hb(i) : h(i);
+        m = hi > m ? hi : m;
+      },
+      Kokkos::Max<double>(hmax));
   hmax = std::max(hmax, 0.0);  // no particles on this rank
   const double skin = skin_ >= 0 ? skin_ : opt_.skinFactor * hmax;
-  return CubicSpline::kSupport * (1 + opt_.hMargin) * hmax + skin;
+  return CubicSpline::kSupport * (1 + opt_.hMargin) * hmax + (restart ? 2 : 1) * skin;
 }
+
+// Restart: the skin reference (xb, hb) came back with the particle fields; the list itself is
+// rebuilt at the next step.
+void SphSolver::loadState(const StateReader&, Model& model) { builtFor_ = model.particles.numOwned; }
 
 bool SphSolver::needsRebuild(const Model& model) const {
   const auto& P = model.particles;
-  if (int(hBuild_.extent(0)) != P.numOwned || skin_ < 0) return true;
+  if (builtFor_ != P.numOwned || skin_ < 0) return true;
   auto x = P.x;
   auto h = P.h;
-  auto xb = xBuild_;
-  auto hb = hBuild_;
+  auto xb = P.xb;
+  auto hb = P.hb;
   const double half2 = 0.25 * skin_ * skin_;
   const double grow = 1 + opt_.hMargin;
   int stale = 0;
@@ -150,13 +163,30 @@ bool SphSolver::needsRebuild(const Model& model) const {
 
 void SphSolver::buildNeighbours(Model& model) {
   auto& P = model.particles;
-  if (!model.rebuild && int(hBuild_.extent(0)) == P.numOwned) return;
+  if (!model.rebuild && builtFor_ == P.numOwned) return;
   if (skin_ < 0) throw std::logic_error("SPH solver: no part set the neighbour skin");
+  if (model.restartRebuild) {
+    // The rebuild after a restart, where the uninterrupted run kept its list: the reference
+    // (xb, hb) stays, so the next rebuild comes at the same step. Until then every particle
+    // stays within half a skin of xb, hence within a skin of x now, and h below (1 + margin)
+    // hb: pairs within 2 max(h, hb) (1 + margin) + 2 skin now cover every pair that can
+    // interact. Pairs beyond the kernel's support add exact zeros.
+    auto h = P.h;
+    auto hb = P.hb;
+    ScalarView hr("sph.hRestart", size_t(P.size()));
+    Kokkos::parallel_for(
+        "shrike::sph_restart_h", RangePolicy(0, P.size()),
+        KOKKOS_LAMBDA(int i) { hr(i) = hb(i) > h(i) ? hb(i) : h(i); });
+    list_ = buildNeighbourList(P.x, hr, P.numOwned, P.size(), opt_.hMargin, 2 * skin_, /*half=*/true);
+    builtFor_ = P.numOwned;  // the particles migrated with their reference
+    return;
+  }
   list_ = buildNeighbourList(P.x, P.h, P.numOwned, P.size(), opt_.hMargin, skin_, /*half=*/true);
-  xBuild_ = Vec3View("sph.xBuild", P.numOwned);
-  hBuild_ = ScalarView("sph.hBuild", P.numOwned);
-  Kokkos::deep_copy(xBuild_, Kokkos::subview(P.x, std::make_pair(0, P.numOwned), Kokkos::ALL));
-  Kokkos::deep_copy(hBuild_, Kokkos::subview(P.h, std::make_pair(0, P.numOwned)));
+  Kokkos::deep_copy(Kokkos::subview(P.xb, std::make_pair(0, P.numOwned), Kokkos::ALL),
+                    Kokkos::subview(P.x, std::make_pair(0, P.numOwned), Kokkos::ALL));
+  Kokkos::deep_copy(Kokkos::subview(P.hb, std::make_pair(0, P.numOwned)),
+                    Kokkos::subview(P.h, std::make_pair(0, P.numOwned)));
+  builtFor_ = P.numOwned;
 }
 
 // ---------------------------------------------------------------------------- rates ---

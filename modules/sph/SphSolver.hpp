@@ -40,6 +40,7 @@ class SphSolver : public Component {
   double stableTimeStep(const Model& model) const override;
   bool needsRebuild(const Model& model) const override;
   double interactionRange(const Model& model) const override;
+  void loadState(const StateReader& r, Model& model) override;
 
   // The largest initial h of a part (sets the Verlet skin).
   void noteInitialH(double h0max);
@@ -61,8 +62,7 @@ class SphSolver : public Component {
  private:
   SphOptions opt_;
   NeighbourList list_;
-  Vec3View xBuild_;
-  ScalarView hBuild_;
+  int builtFor_ = -1;  // numOwned when the skin reference (ParticleSet xb, hb) was set
   double skin_ = -1;
   std::vector<double> hmin_, hmax_, vmax_;
   ScalarView divv_;

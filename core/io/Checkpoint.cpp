@@ -1,0 +1,603 @@
+#include "core/io/Checkpoint.hpp"
+
+#include <hdf5.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <cstdio>
+#include <filesystem>
+#include <type_traits>
+
+#include "core/Comm.hpp"
+#include "core/Error.hpp"
+#include "core/Model.hpp"
+
+namespace shrike {
+
+namespace {
+
+constexpr const char* kFormat = "shrike checkpoint";
+constexpr int kVersion = 1;
+
+MPI_Comm world() { return *static_cast<MPI_Comm*>(Comm::world().raw()); }
+
+// HDF5 handles closed at scope exit.
+struct Handle {
+  hid_t id = -1;
+  herr_t (*close)(hid_t) = nullptr;
+  Handle(hid_t i, herr_t (*c)(hid_t)) : id(i), close(c) {}
+  ~Handle() {
+    if (id >= 0 && close) close(id);
+  }
+  Handle(Handle&& o) noexcept : id(o.id), close(o.close) { o.id = -1; }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  operator hid_t() const { return id; }
+  bool ok() const { return id >= 0; }
+};
+
+void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+std::string joinPath(const std::string& scope, const std::string& name) {
+  return scope.empty() ? name : scope + "/" + name;
+}
+
+// Every intermediate link of `path` exists (H5Lexists fails on a missing parent).
+bool exists(hid_t file, const std::string& path) {
+  size_t pos = 0;
+  while (true) {
+    const size_t next = path.find('/', pos);
+    const std::string head = path.substr(0, next);
+    if (H5Lexists(file, head.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (next == std::string::npos) return true;
+    pos = next + 1;
+  }
+}
+
+class H5Writer : public StateWriter {
+ public:
+  explicit H5Writer(const std::string& file) : file_(file) {
+    quiet();
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    H5Pset_fapl_mpio(fapl, world(), MPI_INFO_NULL);
+    // The 1.10 format: checksummed metadata (a damaged file is detected on open) and attributes
+    // of any size (the resolved input).
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+    id_ = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    if (id_ < 0) fail("cannot create the file");
+    lcpl_ = H5Pcreate(H5P_LINK_CREATE);
+    H5Pset_create_intermediate_group(lcpl_, 1);
+    text("format", kFormat);
+    values("version", {double(kVersion)});
+    values("ranks", {double(Comm::world().size())});
+  }
+  ~H5Writer() override {
+    if (lcpl_ >= 0) H5Pclose(lcpl_);
+    if (id_ >= 0) H5Fclose(id_);
+  }
+  void finish() {
+    H5Pclose(lcpl_);
+    lcpl_ = -1;
+    const herr_t rc = H5Fclose(id_);
+    id_ = -1;
+    if (Comm::world().anyAll(rc < 0)) fail("closing (flushing) the file failed");
+  }
+
+  void values(const std::string& name, const std::vector<double>& v) override {
+    const hsize_t n = v.size();
+    write2d(joinPath(scope_, name), H5T_NATIVE_DOUBLE, {n}, Comm::world().root() ? v.data() : nullptr);
+  }
+
+  void rankValues(const std::string& name, const std::vector<double>& v) override {
+    const Comm& comm = Comm::world();
+    const std::vector<double> all = comm.gather(v);
+    if (comm.root() && all.size() != v.size() * size_t(comm.size()))
+      throw std::logic_error("checkpoint: '" + name + "' has different counts on the ranks");
+    write2d(joinPath(scope_, name), H5T_NATIVE_DOUBLE, {hsize_t(comm.size()), hsize_t(v.size())},
+            comm.root() ? all.data() : nullptr);
+  }
+
+  void text(const std::string& name, const std::string& s) override {
+    // Attributes are metadata: every rank writes the same value.
+    const std::string path = joinPath(scope_, name);
+    const size_t slash = path.rfind('/');
+    const std::string group = slash == std::string::npos ? "/" : path.substr(0, slash);
+    const std::string attr = slash == std::string::npos ? path : path.substr(slash + 1);
+    ensureGroup(group);
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type, std::max<size_t>(s.size(), 1));
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    Handle a(H5Acreate_by_name(id_, group.c_str(), attr.c_str(), type, space, H5P_DEFAULT,
+                               H5P_DEFAULT, H5P_DEFAULT),
+             H5Aclose);
+    std::string buf = s.empty() ? std::string(1, '\0') : s;
+    if (!a.ok() || H5Awrite(a, type, buf.data()) < 0) fail("writing '" + path + "'");
+  }
+
+  void items(const std::string& group, const std::string& field, const std::vector<long long>& keys,
+             const std::vector<double>& rows, int per) override {
+    const Comm& comm = Comm::world();
+    const std::string g = joinPath(scope_, group);
+    auto it = keys_.find(g);
+    if (it == keys_.end()) {
+      std::vector<long long> all = comm.allGather(keys);
+      std::sort(all.begin(), all.end());
+      if (std::adjacent_find(all.begin(), all.end()) != all.end())
+        throw std::logic_error("checkpoint: group '" + g + "' has a key on more than one rank");
+      write2d(g + "/keys", H5T_NATIVE_LLONG, {hsize_t(all.size())}, comm.root() ? all.data() : nullptr);
+      it = keys_.emplace(g, std::move(all)).first;
+    }
+    const auto& all = it->second;
+    if (rows.size() != keys.size() * size_t(per))
+      throw std::logic_error("checkpoint: '" + g + "/" + field + "': rows do not match the keys");
+    // Every rank writes its rows where its keys are (a point selection), independently.
+    std::vector<hsize_t> coords;
+    coords.reserve(2 * rows.size());
+    for (long long k : keys) {
+      const auto pos = std::lower_bound(all.begin(), all.end(), k);
+      if (pos == all.end() || *pos != k)
+        throw std::logic_error("checkpoint: '" + g + "': keys differ between fields");
+      for (int c = 0; c < per; ++c) coords.push_back(hsize_t(pos - all.begin())), coords.push_back(hsize_t(c));
+    }
+    const std::string path = g + "/" + field;
+    Handle space(H5Screate_simple(2, std::array<hsize_t, 2>{hsize_t(all.size()), hsize_t(per)}.data(), nullptr),
+                 H5Sclose);
+    Handle d(H5Dcreate2(id_, path.c_str(), H5T_NATIVE_DOUBLE, space, lcpl_, H5P_DEFAULT, H5P_DEFAULT),
+             H5Dclose);
+    if (!d.ok()) fail("creating '" + path + "'");
+    bool bad = false;
+    if (!rows.empty()) {
+      Handle mem(H5Screate_simple(1, std::array<hsize_t, 1>{hsize_t(rows.size())}.data(), nullptr), H5Sclose);
+      H5Sselect_elements(space, H5S_SELECT_SET, rows.size(), coords.data());
+      bad = H5Dwrite(d, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, rows.data()) < 0;
+    }
+    if (comm.anyAll(bad)) fail("writing '" + path + "'");
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const {
+    throw RunError("checkpoint '" + file_ + "': " + what);
+  }
+  void ensureGroup(const std::string& group) {
+    if (group == "/" || exists(id_, group)) return;
+    Handle g(H5Gcreate2(id_, group.c_str(), lcpl_, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    if (!g.ok()) fail("creating group '" + group + "'");
+  }
+  // A dataset of dims written by rank 0 from `data` (nullptr on the other ranks).
+  void write2d(const std::string& path, hid_t type, std::vector<hsize_t> dims, const void* data) {
+    Handle space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
+    Handle d(H5Dcreate2(id_, path.c_str(), type, space, lcpl_, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+    if (!d.ok()) fail("creating '" + path + "'");
+    hsize_t n = 1;
+    for (hsize_t x : dims) n *= x;
+    const bool bad = data && n > 0 && H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0;
+    if (Comm::world().anyAll(bad)) fail("writing '" + path + "'");
+  }
+
+  std::string file_;
+  hid_t id_ = -1, lcpl_ = -1;
+  std::map<std::string, std::vector<long long>> keys_;
+};
+
+class H5Reader : public StateReader {
+ public:
+  explicit H5Reader(const std::string& file) {
+    file_ = file;
+    quiet();
+    std::string error;
+    if (Comm::world().root()) {
+      std::error_code ec;
+      if (!std::filesystem::exists(file, ec))
+        error = "no such file";
+      else if (std::filesystem::is_directory(file, ec))
+        error = "is a directory";
+      else if (H5Fis_hdf5(file.c_str()) <= 0)
+        error = "not an HDF5 file (or a truncated one)";
+    }
+    error = Comm::world().broadcast(error);
+    if (!error.empty()) fail(error);
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    H5Pset_fapl_mpio(fapl, world(), MPI_INFO_NULL);
+    id_ = H5Fopen(file.c_str(), H5F_ACC_RDONLY, fapl);
+    if (Comm::world().anyAll(id_ < 0))
+      fail("the HDF5 file cannot be opened (damaged or truncated)");
+    if (!has("format") && !hasAttr("/", "format")) fail("not a Shrike checkpoint (no 'format')");
+    if (text("format") != kFormat) fail("not a Shrike checkpoint (format '" + text("format") + "')");
+    const auto v = values("version");
+    if (v.size() != 1 || v[0] != kVersion)
+      fail("checkpoint format version " + (v.empty() ? std::string("?") : std::to_string(int(v[0]))) +
+           ", this program reads version " + std::to_string(kVersion));
+    ranks_ = int(values("ranks").at(0));
+  }
+  ~H5Reader() override {
+    if (id_ >= 0) H5Fclose(id_);
+  }
+
+  bool has(const std::string& name) const override { return exists(id_, joinPath(scope_, name)); }
+
+  std::vector<double> values(const std::string& name) const override {
+    std::vector<hsize_t> dims;
+    const std::string path = joinPath(scope_, name);
+    Handle d = open(path, dims);
+    hsize_t n = 1;
+    for (hsize_t x : dims) n *= x;
+    std::vector<double> v(n);
+    if (n > 0 && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+      fail("reading '" + path + "' failed (damaged file)");
+    return v;
+  }
+
+  std::vector<double> rankValues(const std::string& name) const override {
+    std::vector<hsize_t> dims;
+    const std::string path = joinPath(scope_, name);
+    { Handle d = open(path, dims); }
+    if (dims.size() != 2 || int(dims[0]) != ranks_) fail("'" + path + "' is not one row per rank");
+    const std::vector<double> all = values(name);
+    const size_t n = size_t(dims[1]);
+    const Comm& comm = Comm::world();
+    std::vector<double> v(n, 0.0);
+    if (ranks_ == comm.size()) {
+      for (size_t k = 0; k < n; ++k) v[k] = all[size_t(comm.rank()) * n + k];
+    } else if (comm.root()) {
+      for (int r = 0; r < ranks_; ++r)
+        for (size_t k = 0; k < n; ++k) v[k] += all[size_t(r) * n + k];
+    }
+    return v;
+  }
+
+  std::string text(const std::string& name) const override {
+    const std::string path = joinPath(scope_, name);
+    const size_t slash = path.rfind('/');
+    const std::string group = slash == std::string::npos ? "/" : path.substr(0, slash);
+    const std::string attr = slash == std::string::npos ? path : path.substr(slash + 1);
+    if (!hasAttr(group, attr)) fail("'" + path + "' is missing");
+    Handle a(H5Aopen_by_name(id_, group.c_str(), attr.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    Handle type(H5Aget_type(a), H5Tclose);
+    if (!type.ok() || H5Tget_class(type) != H5T_STRING) fail("'" + path + "' is not a string");
+    const size_t n = H5Tget_size(type);
+    std::string s(n, '\0');
+    Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem, n);
+    if (H5Aread(a, mem, s.data()) < 0) fail("reading '" + path + "' failed");
+    s.resize(std::strlen(s.c_str()) < n ? std::strlen(s.c_str()) : n);
+    return s;
+  }
+
+  long long count(const std::string& group) const override {
+    const std::string path = joinPath(scope_, group) + "/keys";
+    if (!exists(id_, path)) return 0;
+    return (long long)keysOf(joinPath(scope_, group)).size();
+  }
+
+  std::vector<double> items(const std::string& group, const std::string& field,
+                            const std::vector<long long>& keys, int per) const override {
+    const std::string g = joinPath(scope_, group);
+    const std::vector<long long>& all = keysOf(g);
+    const std::string path = g + "/" + field;
+    std::vector<hsize_t> dims;
+    Handle d = open(path, dims);
+    if (dims.size() != 2 || dims[0] != all.size() || dims[1] != hsize_t(per))
+      fail("'" + path + "' has the wrong shape (" + std::to_string(per) + " values per item expected)");
+    std::vector<hsize_t> coords;
+    coords.reserve(2 * keys.size() * size_t(per));
+    std::vector<long long> missing;
+    for (long long k : keys) {
+      const auto pos = std::lower_bound(all.begin(), all.end(), k);
+      if (pos == all.end() || *pos != k) {
+        missing.push_back(k);
+        break;
+      }
+      for (int c = 0; c < per; ++c) coords.push_back(hsize_t(pos - all.begin())), coords.push_back(hsize_t(c));
+    }
+    const Comm& comm = Comm::world();
+    // Every rank reaches the same verdict (a missing key means another model).
+    missing = comm.allGather(missing);
+    if (!missing.empty())
+      fail("'" + g + "' has no item with id " + std::to_string(missing.front()) +
+           ": the checkpoint is of another model");
+    std::vector<double> rows(keys.size() * size_t(per));
+    bool bad = false;
+    if (!rows.empty()) {
+      Handle space(H5Dget_space(d), H5Sclose);
+      Handle mem(H5Screate_simple(1, std::array<hsize_t, 1>{hsize_t(rows.size())}.data(), nullptr), H5Sclose);
+      H5Sselect_elements(space, H5S_SELECT_SET, rows.size(), coords.data());
+      bad = H5Dread(d, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, rows.data()) < 0;
+    }
+    if (comm.anyAll(bad)) fail("reading '" + path + "' failed (damaged file)");
+    return rows;
+  }
+
+  int ranks() const override { return ranks_; }
+
+ private:
+  bool hasAttr(const std::string& group, const std::string& attr) const {
+    if (group != "/" && !exists(id_, group)) return false;
+    return H5Aexists_by_name(id_, group.c_str(), attr.c_str(), H5P_DEFAULT) > 0;
+  }
+  Handle open(const std::string& path, std::vector<hsize_t>& dims) const {
+    if (!exists(id_, path)) fail("'" + path + "' is missing");
+    Handle d(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!d.ok()) fail("'" + path + "' cannot be opened (damaged file)");
+    Handle space(H5Dget_space(d), H5Sclose);
+    const int rank = H5Sget_simple_extent_ndims(space);
+    if (rank < 0) fail("'" + path + "' has no valid shape (damaged file)");
+    dims.assign(size_t(rank), 0);
+    H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+    return d;
+  }
+  const std::vector<long long>& keysOf(const std::string& g) const {
+    auto it = keys_.find(g);
+    if (it != keys_.end()) return it->second;
+    std::vector<hsize_t> dims;
+    const std::string path = g + "/keys";
+    Handle d = open(path, dims);
+    if (dims.size() != 1) fail("'" + path + "' is not a list");
+    std::vector<long long> k(dims[0]);
+    if (!k.empty() && H5Dread(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, k.data()) < 0)
+      fail("reading '" + path + "' failed (damaged file)");
+    if (!std::is_sorted(k.begin(), k.end())) fail("'" + path + "' is not sorted (damaged file)");
+    return keys_.emplace(g, std::move(k)).first->second;
+  }
+
+  hid_t id_ = -1;
+  int ranks_ = 1;
+  mutable std::map<std::string, std::vector<long long>> keys_;
+};
+
+// ---------------------------------------------------------------- model fields -------
+
+template <class V>
+constexpr int componentsOf(const V& v) {
+  if constexpr (V::rank == 1)
+    return 1;
+  else
+    return int(v.extent(1));
+}
+
+// Rows of `view` at `idx` (items of `per` consecutive entries each), as doubles.
+template <class V>
+std::vector<double> rowsOf(const V& view, const std::vector<int>& idx, int per) {
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), view);
+  const int nc = componentsOf(view);
+  std::vector<double> out;
+  out.reserve(idx.size() * size_t(per * nc));
+  for (int i : idx)
+    for (int j = 0; j < per; ++j)
+      for (int c = 0; c < nc; ++c) {
+        const int r = i * per + j;
+        if constexpr (V::rank == 1)
+          out.push_back(double(h(r)));
+        else
+          out.push_back(double(h(r, c)));
+      }
+  return out;
+}
+
+template <class V>
+void setRows(V& view, const std::vector<int>& idx, int per, const std::vector<double>& rows) {
+  using T = typename V::non_const_value_type;
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), view);
+  const int nc = componentsOf(view);
+  size_t o = 0;
+  for (int i : idx)
+    for (int j = 0; j < per; ++j)
+      for (int c = 0; c < nc; ++c) {
+        const int r = i * per + j;
+        if constexpr (V::rank == 1)
+          h(r) = T(rows[o++]);
+        else
+          h(r, c) = T(rows[o++]);
+      }
+  Kokkos::deep_copy(view, h);
+}
+
+std::string fieldName(int k) {
+  char b[16];
+  std::snprintf(b, sizeof b, "field%02d", k);
+  return b;
+}
+
+// Keys of items idx (per-point keys: gid * points + point).
+std::vector<long long> keysOf(const GidView& gid, const std::vector<int>& idx, int per) {
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), gid);
+  std::vector<long long> k;
+  for (int i : idx)
+    for (int j = 0; j < per; ++j) k.push_back((long long)h(i) * per + j);
+  return k;
+}
+
+std::vector<int> range(int n) {
+  std::vector<int> r(size_t(std::max(n, 0)));
+  for (int i = 0; i < n; ++i) r[size_t(i)] = i;
+  return r;
+}
+
+std::string joinNames(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += x + "\n";
+  return s;
+}
+
+// The group name of element block b (block names may hold any character but '/').
+std::string blockGroup(const ElementBlockData& E) {
+  std::string n = E.name;
+  std::replace(n.begin(), n.end(), '/', '_');
+  return "elements/" + n;
+}
+
+// FE items written by this rank: every element of a deformable block is on one rank; rigid
+// blocks are held whole by every rank and written by rank 0.
+std::vector<int> writtenElements(const ElementBlockData& E) {
+  if (E.body >= 0 && !Comm::world().root()) return {};
+  return range(E.numElements());
+}
+
+}  // namespace
+
+void StateReader::fail(const std::string& what) const {
+  throw InputError("checkpoint '" + file_ + "': " + what);
+}
+
+CheckpointFile::CheckpointFile(const std::string& file) : w_(std::make_unique<H5Writer>(file)) {}
+CheckpointFile::~CheckpointFile() = default;
+StateWriter& CheckpointFile::writer() { return *w_; }
+void CheckpointFile::finish() { static_cast<H5Writer&>(*w_).finish(); }
+
+std::unique_ptr<StateReader> openCheckpoint(const std::string& file) {
+  return std::make_unique<H5Reader>(file);
+}
+
+void saveModelState(StateWriter& w, Model& model) {
+  w.setScope("model");
+  w.text("parts", joinNames(model.partNames));
+  // Particles: the owned ones, every field of forEachField, keyed by global id.
+  auto& P = model.particles;
+  const std::vector<int> owned = range(P.numOwned);
+  const std::vector<long long> pk = keysOf(P.gid, owned, 1);
+  int k = 0;
+  P.forEachField([&](auto& v) { w.items("particles", fieldName(k++), pk, rowsOf(v, owned, 1), componentsOf(v)); });
+  // FE nodes: the counted copy of each.
+  auto& N = model.nodes;
+  std::vector<int> counted;
+  if (N.count > 0) {
+    auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
+    for (int i = 0; i < N.count; ++i)
+      if (c(i)) counted.push_back(i);
+  }
+  const std::vector<long long> nk = keysOf(N.gid, counted, 1);
+  k = 0;
+  N.forEachField([&](auto& v) {
+    w.items("nodes", fieldName(k++), nk, N.count > 0 ? rowsOf(v, counted, 1) : std::vector<double>{},
+            N.count > 0 ? componentsOf(v) : 1);
+  });
+  // Element blocks: per-element views (not the connectivity: local node numbers, rebuilt from
+  // the input), then per-point views keyed by gid * points + point.
+  for (auto& E : model.elements) {
+    const std::string g = blockGroup(E);
+    const std::vector<int> mine = writtenElements(E);
+    const int per = E.pointsPerElement();
+    const std::vector<long long> ek = keysOf(E.gid, mine, 1), qk = keysOf(E.gid, mine, per);
+    k = 0;
+    E.forEachElementField([&](auto& v) {
+      using V = std::decay_t<decltype(v)>;
+      const int f = k++;
+      if constexpr (!std::is_same_v<V, Int2DView>) w.items(g, fieldName(f), ek, rowsOf(v, mine, 1), componentsOf(v));
+    });
+    k = 0;
+    E.forEachPointField([&](auto& v) { w.items(g + "/points", fieldName(k++), qk, rowsOf(v, mine, per), componentsOf(v)); });
+  }
+  w.setScope("");
+}
+
+void loadModelState(const StateReader& r_, Model& model) {
+  StateReader& r = const_cast<StateReader&>(r_);
+  const Comm& comm = Comm::world();
+  r.setScope("model");
+  const std::string parts = r.text("parts");
+  if (parts != joinNames(model.partNames)) {
+    std::string list = parts;
+    std::replace(list.begin(), list.end(), '\n', ' ');
+    r.fail("written for the parts { " + list + "}, the input has { " + joinNames(model.partNames) + "}: another model");
+  }
+  auto checkCount = [&](const std::string& group, long long here, const std::string& what) {
+    const long long there = r.count(group);
+    if (there != here)
+      r.fail("holds " + std::to_string(there) + " " + what + ", the model has " + std::to_string(here) +
+             ": another model");
+  };
+  auto& P = model.particles;
+  const std::vector<int> owned = range(P.numOwned);
+  checkCount("particles", comm.sumAll((long long)P.numOwned), "particles");
+  const std::vector<long long> pk = keysOf(P.gid, owned, 1);
+  // The part of every particle must agree (checked before anything is overwritten).
+  {
+    const std::vector<double> before = rowsOf(P.part, owned, 1);
+    int k = 0, partField = -1;
+    P.forEachField([&](auto& v) {
+      if ((const void*)v.data() == (const void*)P.part.data()) partField = k;
+      ++k;
+    });
+    const std::vector<double> there = r.items("particles", fieldName(partField), pk, 1);
+    bool differ = there != before;
+    if (comm.anyAll(differ)) r.fail("particles belong to other parts than in the input: another model");
+  }
+  int k = 0;
+  P.forEachField([&](auto& v) { setRows(v, owned, 1, r.items("particles", fieldName(k++), pk, componentsOf(v))); });
+
+  auto& N = model.nodes;
+  std::vector<int> counted;
+  long long countedHere = 0;
+  if (N.count > 0) {
+    auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
+    for (int i = 0; i < N.count; ++i) countedHere += c(i) ? 1 : 0;
+  }
+  checkCount("nodes", comm.sumAll(countedHere), "FE nodes");
+  // Every copy of a node reads its values (shared copies stay equal); `counted` says which copy
+  // this decomposition counts, and is kept.
+  const std::vector<int> all = range(N.count);
+  const std::vector<long long> nk = keysOf(N.gid, all, 1);
+  k = 0;
+  N.forEachField([&](auto& v) {
+    const int f = k++;
+    if ((const void*)v.data() == (const void*)N.counted.data() && N.count > 0) return;
+    const std::vector<double> rows = r.items("nodes", fieldName(f), nk, N.count > 0 ? componentsOf(v) : 1);
+    if (N.count > 0) setRows(v, all, 1, rows);
+  });
+
+  for (auto& E : model.elements) {
+    const std::string g = blockGroup(E);
+    const std::vector<int> mine = writtenElements(E);
+    checkCount(g, comm.sumAll((long long)mine.size()), "elements in block '" + E.name + "'");
+    const std::vector<int> held = range(E.numElements());
+    const int per = E.pointsPerElement();
+    const std::vector<long long> ek = keysOf(E.gid, held, 1), qk = keysOf(E.gid, held, per);
+    k = 0;
+    E.forEachElementField([&](auto& v) {
+      using V = std::decay_t<decltype(v)>;
+      const int f = k++;
+      if constexpr (!std::is_same_v<V, Int2DView>) setRows(v, held, 1, r.items(g, fieldName(f), ek, componentsOf(v)));
+    });
+    k = 0;
+    E.forEachPointField([&](auto& v) { setRows(v, held, per, r.items(g + "/points", fieldName(k++), qk, componentsOf(v))); });
+  }
+  r.setScope("");
+}
+
+void commitCheckpoint(const std::string& tmp, const std::string& file) {
+  const Comm& comm = Comm::world();
+  comm.barrier();  // every rank has closed the file
+  std::string error;
+  if (comm.root()) {
+    std::error_code ec;
+    std::filesystem::rename(tmp, file, ec);
+    if (ec) error = "cannot rename '" + tmp + "' to '" + file + "': " + ec.message();
+  }
+  error = comm.broadcast(error);
+  if (!error.empty()) throw RunError("checkpoint: " + error);
+}
+
+std::string checkpointName(const std::string& dir, const std::string& prefix, long long step) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%09lld", step);
+  return (std::filesystem::path(dir) / (prefix + ".ckpt." + b + ".h5")).string();
+}
+
+std::map<long long, std::string> checkpointSeries(const std::string& dir, const std::string& prefix) {
+  std::map<long long, std::string> out;
+  std::error_code ec;
+  const std::string head = prefix + ".ckpt.";
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.size() <= head.size() + 3 || n.compare(0, head.size(), head) != 0 ||
+        n.compare(n.size() - 3, 3, ".h5") != 0)
+      continue;
+    const std::string digits = n.substr(head.size(), n.size() - head.size() - 3);
+    if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit)) continue;
+    out[std::stoll(digits)] = e.path().string();
+  }
+  return out;
+}
+
+}  // namespace shrike
