@@ -58,6 +58,9 @@ struct Model {
   // contact candidates) but keep their schedules and references, so the continued run does
   // what the uninterrupted one does.
   bool restartRebuild = false;
+  // ... and the particles are where they were at the last rebuild (Scheduler::restarted): the
+  // neighbour lists are rebuilt from the positions of that rebuild (ParticleSet xb, hb).
+  bool restartExact = false;
 
   // The service of type T, created by `make` on first use.
   template <class T>

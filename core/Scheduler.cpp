@@ -86,6 +86,29 @@ void Scheduler::rebuild(Model& model) {
   model.rebuild = true;
 }
 
+// After an exact restart: the halo and mirror ghosts of the last rebuild, built from the
+// positions and smoothing lengths of that rebuild (xb, hb: the views are swapped for the build,
+// so every ghost gets its owner's fields in their own places), without migrating or sorting.
+void Scheduler::rebuildAsBefore(Model& model) {
+  ScopedTimer t(timer("migrate"));
+  auto& P = model.particles;
+  P.numGhost = 0;
+  std::swap(P.x, P.xb), std::swap(P.h, P.hb);
+  double range = 0;
+  for (const auto& c : components_) range = std::max(range, c->interactionRange(model));
+  range = Comm::world().maxAll(range);
+  if (exchange_) exchange_->buildHalo(model, range);
+  if (!mirrors_.empty()) mirrors_.build(P, range);
+  std::swap(P.x, P.xb), std::swap(P.h, P.hb);
+  // Mirror images were built by reflecting xb; their x and h come from their sources now.
+  if (!mirrors_.empty()) mirrors_.refresh(FieldGroup::Kinematics, P);
+  model.rebuild = true;
+}
+
+void Scheduler::placeParticles(Model& model, const std::vector<int>& dest) {
+  if (exchange_) exchange_->sendTo(model, dest);
+}
+
 double Scheduler::stableTimeStep(const Model& model) {
   double dt = maxStep_;
   for (const auto& c : components_) dt = std::min(dt, c->stableTimeStep(model));
@@ -108,7 +131,10 @@ void Scheduler::computeForces(Model& model) {
   // After a restart: rebuild in any case (the checkpoint holds no halo, no lists), telling the
   // components whether the uninterrupted run would have rebuilt here.
   model.restartRebuild = restartPending_ && !stale;
-  if (stale || restartPending_)
+  model.restartExact = model.restartRebuild && restartExact_;
+  if (model.restartExact)
+    rebuildAsBefore(model);
+  else if (stale || restartPending_)
     rebuild(model);  // fills every field of the new ghosts
   else
     refreshFor(Phase::Neighbours, model);
@@ -123,7 +149,7 @@ void Scheduler::computeForces(Model& model) {
     refreshFor(p, model);
     runPhase(p, model);
   }
-  model.restartRebuild = false;
+  model.restartRebuild = model.restartExact = false;
   assembleNodes(model);
   checkFinite(model);
 }

@@ -25,6 +25,12 @@ class ParticleExchange {
   virtual void buildHalo(Model& model, double range) = 0;
   // Ghosts get the fields of `group` from their owners.
   virtual void refresh(FieldGroup group, Model& model) = 0;
+  // Owned particle i moves to rank dest[i] (a restart puts particles back where they were).
+  virtual void sendTo(Model& model, const std::vector<int>& dest) = 0;
+  // Checkpoint: what decides future migrations (regions, rebuild count); read back only on as
+  // many ranks as wrote it.
+  virtual void saveState(StateWriter&) const {}
+  virtual void loadState(const StateReader&) {}
 };
 
 // The FE node plan (core/comm): nodes held by several ranks sum their force contributions.
@@ -74,7 +80,12 @@ class Scheduler {
   void step(Model& model);
   // After the state was read from a checkpoint (instead of initialise): the next step
   // rebuilds halos, neighbour lists and contact search at the restored state.
-  void restarted() { restartPending_ = true; }
+  // `exact`: every particle is on the rank and at the index it had when the checkpoint was
+  // written (same rank count), so the halo and the neighbour lists of the last rebuild are
+  // rebuilt as they were, from the positions of that rebuild (ParticleSet xb, hb): the
+  // continued run is then bitwise the uninterrupted one.
+  void placeParticles(Model& model, const std::vector<int>& dest);  // see ParticleExchange::sendTo
+  void restarted(bool exact) { restartPending_ = true, restartExact_ = exact; }
   // Phases 1-6 of the step at the current state (x^n, v^{n-1/2}): a^n (tests call it alone).
   void computeForces(Model& model);
 
@@ -103,7 +114,8 @@ class Scheduler {
   MirrorGhosts mirrors_;
   std::vector<Timer> timers_;
   double maxStep_ = 1e30, minStep_ = 0, scale_ = 1;
-  bool restartPending_ = false;
+  bool restartPending_ = false, restartExact_ = false;
+  void rebuildAsBefore(Model& model);
 };
 
 // Wall-clock scope timer.

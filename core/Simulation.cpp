@@ -333,6 +333,10 @@ std::string Simulation::writeCheckpoint() {
     for (const auto& c : scheduler_.components()) names += c->name() + "\n";
     w.text("components", names);
     saveModelState(w, model_);
+    if (scheduler_.exchange()) {
+      w.setScope("exchange");
+      scheduler_.exchange()->saveState(w);
+    }
     const auto& cs = scheduler_.components();
     for (size_t k = 0; k < cs.size(); ++k) {
       w.setScope(componentScope(k, cs[k]->name()));
@@ -377,6 +381,45 @@ void Simulation::restore(const std::string& file) {
     cs[k]->loadState(*r, model_);
   }
   r->setScope("");
+  // On as many ranks as wrote it: every particle back on its rank and at its index, the
+  // exchange's regions as they were; the continued run is then the uninterrupted one, bitwise.
+  // On another number of ranks the next rebuild migrates the particles where they belong.
+  const Comm& comm = Comm::world();
+  const bool exact = r->ranks() == comm.size();
+  if (exact) {
+    auto& P = model_.particles;
+    auto placement = [&] {
+      auto g = Kokkos::create_mirror_view_and_copy(HostSpace(), P.gid);
+      std::vector<long long> keys(size_t(P.numOwned));
+      for (int i = 0; i < P.numOwned; ++i) keys[size_t(i)] = g(i);
+      r->setScope("model");
+      const std::vector<double> v = r->items("particles", "placement", keys, 2);
+      r->setScope("");
+      return v;
+    };
+    std::vector<double> v = placement();
+    std::vector<int> dest(size_t(P.numOwned));
+    for (int i = 0; i < P.numOwned; ++i) dest[size_t(i)] = int(v[2 * size_t(i)]);
+    scheduler_.placeParticles(model_, dest);
+    v = placement();
+    IntView perm("restart.perm", size_t(P.numOwned));
+    auto hp = Kokkos::create_mirror_view(perm);
+    std::vector<char> seen(size_t(P.numOwned), 0);
+    for (int i = 0; i < P.numOwned; ++i) {
+      const int at = int(v[2 * size_t(i) + 1]);
+      if (at < 0 || at >= P.numOwned || seen[size_t(at)] || int(v[2 * size_t(i)]) != comm.rank())
+        r->fail("malformed particle placement");
+      seen[size_t(at)] = 1;
+      hp(at) = i;
+    }
+    Kokkos::deep_copy(perm, hp);
+    P.permuteOwned(perm);
+    if (scheduler_.exchange()) {
+      r->setScope("exchange");
+      scheduler_.exchange()->loadState(*r);
+      r->setScope("");
+    }
+  }
   const auto t = r->values("time");
   const auto o = r->values("outputs");
   if (t.size() != 4 || o.size() != 5) r->fail("malformed time-loop state");
@@ -384,7 +427,7 @@ void Simulation::restore(const std::string& file) {
   out_->nextFrame = o[0], out_->nextHistory = o[1];
   out_->lastFrameStep = (long long)o[2], out_->lastHistoryStep = (long long)o[3];
   out_->lastFrameTime = o[4];
-  scheduler_.restarted();
+  scheduler_.restarted(exact);
   if (Comm::world().root() && !options_.quiet)
     std::cout << "restart from " << file << ": step " << model_.t.step << ", time "
               << model_.t.time << " ms" << std::endl;
@@ -468,8 +511,10 @@ long long Simulation::run() {
       if (due[1] > 0) nextWall = wall + out_->checkpointWall;
       if (due[0] > 0) {
         interrupted_ = true;
-        say("stopped by a signal at step " + std::to_string(model_.t.step) + "; checkpoint " +
-            file + " (continue with --restart)");
+        // Said also with --quiet: the run did not reach its end.
+        if (comm.root())
+          std::cout << "stopped by a signal at step " << model_.t.step << "; checkpoint " << file
+                    << " (continue with --restart)" << std::endl;
         break;
       }
     }

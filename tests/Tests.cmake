@@ -150,3 +150,48 @@ shrike_gtest(ShellCantilever LABELS verification)
 shrike_gtest(ShellEnergy LABELS verification)
 shrike_gtest(ContactFriction LABELS verification)
 shrike_gtest(FeErosion LABELS verification)
+
+# Checkpoint and restart (issue 8; docs/architecture.md): the continued run against the
+# uninterrupted one on the same ranks (SPH, FE + contact, rigid body), the kept series, bad
+# checkpoints; then across rank counts (2 -> 1, 1 -> 2) and a run stopped by SIGTERM.
+shrike_gtest(Checkpoint LABELS unit)
+set(restart_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py
+    --shrike $<TARGET_FILE:shrike> --mpiexec "${SHRIKE_MPIEXEC}")
+foreach(ranks "2;1" "1;2")
+  list(GET ranks 0 a)
+  list(GET ranks 1 b)
+  foreach(case sph_collision verification/contact_sphere)
+    get_filename_component(name ${case} NAME)
+    if(name STREQUAL "sph_collision")
+      set(args --end-time 0.004 --every 60)
+    else()
+      set(args --end-time 0.012 --every 250)
+    endif()
+    add_test(NAME restart.${name}.np${a}to${b}
+      COMMAND ${restart_check} --input ${PROJECT_SOURCE_DIR}/input/${case}.xml
+              --work ${CMAKE_CURRENT_BINARY_DIR}/restart/${name}.${a}to${b} ${args}
+              --np-first ${a} --np-second ${b} --rtol 1e-9)
+    set_tests_properties(restart.${name}.np${a}to${b} PROPERTIES LABELS "verification;np2"
+      PROCESSORS 2 TIMEOUT 300)
+  endforeach()
+endforeach()
+# SIGTERM to the two ranks of a running job once it has a checkpoint: exit 75 after a last
+# checkpoint, then continued at 2 ranks to the end, agreeing with the uninterrupted run.
+add_test(NAME restart.sigterm.np2
+  COMMAND ${restart_check} --input ${PROJECT_SOURCE_DIR}/input/sph_collision.xml
+          --work ${CMAKE_CURRENT_BINARY_DIR}/restart/sigterm --end-time 0.01 --every 20
+          --np-first 2 --np-second 2 --signal --rtol 1e-9)
+set_tests_properties(restart.sigterm.np2 PROPERTIES LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
+# The command line: a corrupt checkpoint is an input error (exit 1) naming the file.
+shrike_expect_error(cli.restart.corrupt EXIT 1 LABELS unit
+  COMMAND ${shrike_exe} ${PROJECT_SOURCE_DIR}/input/sph_collision.xml --output ${CMAKE_CURRENT_BINARY_DIR}/restart/corrupt
+          --restart ${shrike_bad}/corrupt_checkpoint.h5
+  MATCH "input error: checkpoint '.*corrupt_checkpoint[.]h5': the HDF5 file cannot be opened [(]damaged or truncated[)]")
+shrike_expect_error(cli.restart.corrupt.np2 EXIT 1 NP 2 LABELS unit
+  COMMAND ${shrike_exe} ${PROJECT_SOURCE_DIR}/input/sph_collision.xml --output ${CMAKE_CURRENT_BINARY_DIR}/restart/corrupt2
+          --restart ${shrike_bad}/corrupt_checkpoint.h5
+  MATCH "input error: checkpoint '.*corrupt_checkpoint[.]h5': the HDF5 file cannot be opened [(]damaged or truncated[)]")
+shrike_expect_error(cli.restart.missing EXIT 1 LABELS unit
+  COMMAND ${shrike_exe} ${PROJECT_SOURCE_DIR}/input/sph_collision.xml --output ${CMAKE_CURRENT_BINARY_DIR}/restart/missing
+          --restart ${shrike_bad}/no_such_checkpoint.h5
+  MATCH "input error: checkpoint '.*no_such_checkpoint[.]h5': no such file")

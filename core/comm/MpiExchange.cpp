@@ -9,6 +9,7 @@
 
 #include "core/Comm.hpp"
 #include "core/Error.hpp"
+#include "core/io/Checkpoint.hpp"
 
 namespace shrike {
 
@@ -202,6 +203,26 @@ void MpiExchange::updateRegions(const Model& model) {
       boxes[size_t(r)].lo[size_t(d)] = all[size_t(r) * 6 + size_t(d)],
       boxes[size_t(r)].hi[size_t(d)] = all[size_t(r) * 6 + 3 + size_t(d)];
   regions_.build(boxes);
+  boxes_ = all;
+}
+
+void MpiExchange::saveState(StateWriter& w) const {
+  w.values("regions", boxes_);
+  w.values("rebuilds", {double(rebuilds_)});
+}
+
+void MpiExchange::loadState(const StateReader& r) {
+  const std::vector<double> boxes = r.values("regions");
+  const int size = Comm::world().size();
+  if (boxes.size() != size_t(size) * 6) r.fail("exchange: malformed regions");
+  std::vector<Box> b(static_cast<size_t>(size));
+  for (int k = 0; k < size; ++k)
+    for (int d = 0; d < 3; ++d)
+      b[size_t(k)].lo[size_t(d)] = boxes[size_t(k) * 6 + size_t(d)],
+      b[size_t(k)].hi[size_t(d)] = boxes[size_t(k) * 6 + 3 + size_t(d)];
+  regions_.build(b);
+  boxes_ = boxes;
+  rebuilds_ = int(r.values("rebuilds").at(0));
 }
 
 void MpiExchange::rebalance(Model& model) {

@@ -38,6 +38,9 @@ class MpiExchange : public ParticleExchange {
   void migrate(Model& model) override;
   void buildHalo(Model& model, double range) override;
   void refresh(FieldGroup group, Model& model) override;
+  void sendTo(Model& model, const std::vector<int>& dest) override { send(model, dest); }
+  void saveState(StateWriter& w) const override;
+  void loadState(const StateReader& r) override;
 
   // Re-partitions now (Zoltan2 RCB, weighted by work) and migrates. Collective.
   void rebalance(Model& model);
@@ -58,6 +61,7 @@ class MpiExchange : public ParticleExchange {
 
   ExchangeOptions opt_;
   RegionTree regions_;
+  std::vector<double> boxes_;  // the parts' boxes the regions were built from (6 per rank)
   int rebuilds_ = 0;
   double range_ = 0;  // of the current halo plan
   std::vector<RebalanceRecord> log_;

@@ -458,6 +458,10 @@ void saveModelState(StateWriter& w, Model& model) {
   const std::vector<long long> pk = keysOf(P.gid, owned, 1);
   int k = 0;
   P.forEachField([&](auto& v) { w.items("particles", fieldName(k++), pk, rowsOf(v, owned, 1), componentsOf(v)); });
+  // Where each particle is (rank, index): a restart on as many ranks puts it back there.
+  std::vector<double> place;
+  for (int i : owned) place.push_back(Comm::world().rank()), place.push_back(i);
+  w.items("particles", "placement", pk, place, 2);
   // FE nodes: the counted copy of each.
   auto& N = model.nodes;
   std::vector<int> counted;

@@ -123,7 +123,7 @@ double SphSolver::interactionRange(const Model& model) const {
   auto hb = P.hb;
   // After a restart the list is built for the rest of the skin of the last build (see
   // buildNeighbours): h up to the larger of h and its reference, one skin more.
-  const bool restart = model.restartRebuild;
+  const bool restart = model.restartRebuild && !model.restartExact;
   double hmax = 0;
   Kokkos::parallel_reduce(
       "shrike::sph_hmax", RangePolicy(0, P.numOwned),
@@ -165,6 +165,12 @@ void SphSolver::buildNeighbours(Model& model) {
   auto& P = model.particles;
   if (!model.rebuild && builtFor_ == P.numOwned) return;
   if (skin_ < 0) throw std::logic_error("SPH solver: no part set the neighbour skin");
+  if (model.restartExact) {
+    // The list of the last rebuild, exactly: from its positions, h and particle order.
+    list_ = buildNeighbourList(P.xb, P.hb, P.numOwned, P.size(), opt_.hMargin, skin_, /*half=*/true);
+    builtFor_ = P.numOwned;
+    return;
+  }
   if (model.restartRebuild) {
     // The rebuild after a restart, where the uninterrupted run kept its list: the reference
     // (xb, hb) stays, so the next rebuild comes at the same step. Until then every particle
