@@ -405,13 +405,13 @@ void Simulation::restore(const std::string& file) {
     IntView perm("restart.perm", size_t(P.numOwned));
     auto hp = Kokkos::create_mirror_view(perm);
     std::vector<char> seen(size_t(P.numOwned), 0);
-    for (int i = 0; i < P.numOwned; ++i) {
+    bool bad = false;
+    for (int i = 0; i < P.numOwned && !bad; ++i) {
       const int at = int(v[2 * size_t(i) + 1]);
-      if (at < 0 || at >= P.numOwned || seen[size_t(at)] || int(v[2 * size_t(i)]) != comm.rank())
-        r->fail("malformed particle placement");
-      seen[size_t(at)] = 1;
-      hp(at) = i;
+      bad = at < 0 || at >= P.numOwned || seen[size_t(at)] || int(v[2 * size_t(i)]) != comm.rank();
+      if (!bad) seen[size_t(at)] = 1, hp(at) = i;
     }
+    if (comm.anyAll(bad)) r->fail("malformed particle placement (damaged file)");
     Kokkos::deep_copy(perm, hp);
     P.permuteOwned(perm);
     if (scheduler_.exchange()) {

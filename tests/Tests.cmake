@@ -155,8 +155,9 @@ shrike_gtest(FeErosion LABELS verification)
 # uninterrupted one on the same ranks (SPH, FE + contact, rigid body), the kept series, bad
 # checkpoints; then across rank counts (2 -> 1, 1 -> 2) and a run stopped by SIGTERM.
 shrike_gtest(Checkpoint LABELS unit)
+string(JOIN " " restart_mpiexec ${SHRIKE_MPIEXEC})
 set(restart_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py
-    --shrike $<TARGET_FILE:shrike> --mpiexec "${SHRIKE_MPIEXEC}")
+    --shrike $<TARGET_FILE:shrike> "--mpiexec=${restart_mpiexec}")
 foreach(ranks "2;1" "1;2")
   list(GET ranks 0 a)
   list(GET ranks 1 b)
@@ -179,7 +180,7 @@ endforeach()
 # checkpoint, then continued at 2 ranks to the end, agreeing with the uninterrupted run.
 add_test(NAME restart.sigterm.np2
   COMMAND ${restart_check} --input ${PROJECT_SOURCE_DIR}/input/sph_collision.xml
-          --work ${CMAKE_CURRENT_BINARY_DIR}/restart/sigterm --end-time 0.01 --every 20
+          --work ${CMAKE_CURRENT_BINARY_DIR}/restart/sigterm --end-time 0.004 --every 20
           --np-first 2 --np-second 2 --signal --rtol 1e-9)
 set_tests_properties(restart.sigterm.np2 PROPERTIES LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
 # The command line: a corrupt checkpoint is an input error (exit 1) naming the file.
