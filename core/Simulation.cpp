@@ -295,8 +295,11 @@ void Simulation::setup() {
     error.clear();
     if (comm.root()) {
       try {
+        // A restart into a directory without the earlier history starts a new one.
+        std::error_code ec;
+        const bool append = std::filesystem::exists(historyFile(), ec);
         TimeHistory::truncateAfter(historyFile(), out_->lastHistoryStep, extra);
-        out_->history = std::make_unique<TimeHistory>(historyFile(), extra, true);
+        out_->history = std::make_unique<TimeHistory>(historyFile(), extra, append);
       } catch (const std::exception& e) {
         error = e.what();
       }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "core/Comm.hpp"
 #include "core/Error.hpp"
@@ -239,8 +240,11 @@ void Results::open(const Model& model, const std::vector<std::string>& globals,
     if (int(b) < feBlocks_) t[5] = t[6] = 0;
     layout.truth.push_back(t);
   }
-  writer_ = keepUpTo ? std::make_unique<ExodusWriter>(file, out, layout, *keepUpTo)
-                     : std::make_unique<ExodusWriter>(file, out, layout);
+  // A restart into a directory without the earlier results starts a new series.
+  std::error_code ec;
+  writer_ = keepUpTo && std::filesystem::exists(file, ec)
+                ? std::make_unique<ExodusWriter>(file, out, layout, *keepUpTo)
+                : std::make_unique<ExodusWriter>(file, out, layout);
 }
 
 Results::~Results() = default;

@@ -20,7 +20,8 @@ class Results {
   // Collective. `globals` are the names of the global variables written at every step.
   Results(const std::string& file, const Model& model, const std::vector<std::string>& globals);
   // A restart (collective): continues the series in `file` after the frames up to time
-  // `keepUpTo` (later frames, of the run that was interrupted, are dropped).
+  // `keepUpTo` (later frames, of the run that was interrupted, are dropped); a new series when
+  // `file` does not exist.
   Results(const std::string& file, const Model& model, const std::vector<std::string>& globals,
           double keepUpTo);
   ~Results();

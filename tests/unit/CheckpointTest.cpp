@@ -262,3 +262,26 @@ TEST(Checkpoint, BadCheckpointsAreClearErrors) {
   const std::string sph = writeScratchFile(dir, "c.xml", withSteps(readText(inputFile("collision.xml")), 10, 0));
   expectError(sph, ckpt, "another model");
 }
+
+// A restart into another output directory: new outputs (a history with its header, a results
+// file) rather than an error, with the checkpoint from the first directory.
+TEST(Checkpoint, RestartIntoAnotherDirectoryStartsNewOutputs) {
+  const ScratchDirectory dir("checkpoint-newdir");
+  const std::string in = writeScratchFile(dir, "n.xml", withSteps(readText(inputFile("rigid_spin.xml")), 20, 10));
+  std::string ckpt;
+  {
+    Simulation s(in, quietRun(dir));
+    s.setup();
+    s.run();
+    ckpt = checkpointName(s.checkpointDirectory(), "n", 10);
+  }
+  RunOptions o = quietRun(std::string(dir) + "/other");
+  o.restartFile = ckpt;
+  Simulation c(in, o);
+  c.setup();
+  c.run();
+  EXPECT_EQ(c.model().t.step, 20);
+  Comm::world().barrier();
+  EXPECT_EQ(readText(c.historyFile()).rfind("time,dt,step,", 0), 0u) << c.historyFile();
+  EXPECT_TRUE(std::filesystem::exists(c.resultsFile()));
+}
