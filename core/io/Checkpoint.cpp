@@ -472,10 +472,9 @@ void saveModelState(StateWriter& w, Model& model) {
   }
   const std::vector<long long> nk = keysOf(N.gid, counted, 1);
   k = 0;
-  N.forEachField([&](auto& v) {
-    w.items("nodes", fieldName(k++), nk, N.count > 0 ? rowsOf(v, counted, 1) : std::vector<double>{},
-            N.count > 0 ? componentsOf(v) : 1);
-  });
+  // (The component count is static, the same on a rank without nodes: the datasets' shapes
+  // agree on every rank.)
+  N.forEachField([&](auto& v) { w.items("nodes", fieldName(k++), nk, rowsOf(v, counted, 1), componentsOf(v)); });
   // Element blocks: per-element views (not the connectivity: local node numbers, rebuilt from
   // the input), then per-point views keyed by gid * points + point.
   for (auto& E : model.elements) {
@@ -520,7 +519,7 @@ void loadModelState(const StateReader& r_, Model& model) {
     const std::vector<double> before = rowsOf(P.part, owned, 1);
     int k = 0, partField = -1;
     P.forEachField([&](auto& v) {
-      if ((const void*)v.data() == (const void*)P.part.data()) partField = k;
+      if ((const void*)&v == (const void*)&P.part) partField = k;
       ++k;
     });
     const std::vector<double> there = r.items("particles", fieldName(partField), pk, 1);
@@ -545,8 +544,8 @@ void loadModelState(const StateReader& r_, Model& model) {
   k = 0;
   N.forEachField([&](auto& v) {
     const int f = k++;
-    if ((const void*)v.data() == (const void*)N.counted.data() && N.count > 0) return;
-    const std::vector<double> rows = r.items("nodes", fieldName(f), nk, N.count > 0 ? componentsOf(v) : 1);
+    if ((const void*)&v == (const void*)&N.counted) return;  // the same field on every rank
+    const std::vector<double> rows = r.items("nodes", fieldName(f), nk, componentsOf(v));
     if (N.count > 0) setRows(v, all, 1, rows);
   });
 

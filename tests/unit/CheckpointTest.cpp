@@ -280,7 +280,7 @@ TEST(Checkpoint, RestartIntoAnotherDirectoryStartsNewOutputs) {
   Simulation c(in, o);
   c.setup();
   c.run();
-  EXPECT_EQ(c.model().t.step, 20);
+  EXPECT_EQ(c.model().t.step, 30);  // 'Max Steps' counts the steps of this invocation
   Comm::world().barrier();
   EXPECT_EQ(readText(c.historyFile()).rfind("time,dt,step,", 0), 0u) << c.historyFile();
   EXPECT_TRUE(std::filesystem::exists(c.resultsFile()));
