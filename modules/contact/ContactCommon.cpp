@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/Error.hpp"
+#include "core/io/Checkpoint.hpp"
 #include "modules/materials/Material.hpp"
 
 namespace shrike::contact {
@@ -203,6 +204,19 @@ void Diagnostics::update(Model& model, const double f[3], double dEnergy, int co
   // Only the root's copy of the global values enters the (summed) history.
   if (!model.rootRank()) force = {0, 0, 0}, active = 0;
   if (first) energy = 0;  // no work at t = 0
+}
+
+void Diagnostics::save(StateWriter& w) const {
+  w.rankValues("diagnostics", {energy, force[0], force[1], force[2], double(active)});
+  w.values("diagnostics global", {maxPenetration, double(globalActive)});
+}
+
+void Diagnostics::load(const StateReader& r) {
+  const auto a = r.rankValues("diagnostics");
+  const auto g = r.values("diagnostics global");
+  if (a.size() != 5 || g.size() != 2) r.fail("contact: malformed diagnostics");
+  energy = a[0], force = {a[1], a[2], a[3]}, active = (long long)a[4];
+  maxPenetration = g[0], globalActive = (long long)g[1];
 }
 
 void Diagnostics::addSums(const Model& model, GlobalSums& s, const std::string& name) const {

@@ -13,6 +13,11 @@
 #include "core/Model.hpp"
 #include "core/Parameters.hpp"
 
+namespace shrike {
+class StateWriter;
+class StateReader;
+}  // namespace shrike
+
 namespace shrike::contact {
 
 // Bilinear shape functions of a quad at (xi, eta), nodes counter-clockwise from (-1, -1).
@@ -253,6 +258,9 @@ struct Diagnostics {
   // change over the step (minus the contact forces' work), count and largest penetration;
   // reduces them over the ranks.
   void update(Model& model, const double f[3], double dEnergy, int count, double maxPen, bool first);
+  // Restart (core/io/Checkpoint.hpp): the energy (this rank's share) and the last values.
+  void save(StateWriter& w) const;
+  void load(const StateReader& r);
   // The history columns contact_<name>_force_x/y/z, _active, _max_penetration, _energy.
   void addSums(const Model& model, GlobalSums& s, const std::string& name) const;
   // At t = 0: slaves already inside a master are reported, or the run stops (Error).

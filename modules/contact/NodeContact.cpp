@@ -15,6 +15,7 @@
 #include "core/Component.hpp"
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
+#include "core/io/Checkpoint.hpp"
 #include "modules/contact/ContactCommon.hpp"
 
 namespace shrike {
@@ -178,6 +179,12 @@ class NodeSurfaceContact : public ContactInterface {
   }
 
   void addSums(const Model& model, GlobalSums& s) const override { diag_.addSums(model, s, name_); }
+  // Restart: the per-slave force history of the energy integral (prevFace_, prevN_, prevF_) is
+  // not in the checkpoint yet, so a restart with this interface is refused rather than
+  // continued with a wrong contact energy.
+  void loadState(const StateReader& r, Model&) override {
+    r.fail("contact '" + name_ + "' (Nodes to Surface): restarting with FE-FE contact is not supported yet");
+  }
 
  private:
   // Face f is a candidate for slave s: the right pass, and not in the slave's neighbourhood.

@@ -13,6 +13,7 @@
 #include "core/Component.hpp"
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
+#include "core/io/Checkpoint.hpp"
 #include "modules/contact/ContactCommon.hpp"
 #include "modules/materials/Material.hpp"
 
@@ -68,7 +69,8 @@ class ParticleSurfaceContact : public ContactInterface {
 
   void run(Phase, Model& model) override {
     const bool first = !initialised_;
-    if (model.rebuild || stepsSinceSearch_ >= opt_.interval || first) search(model);
+    if (model.rebuild || stepsSinceSearch_ >= opt_.interval || first)
+      search(model, model.restartRebuild && stepsSinceSearch_ < opt_.interval);
     ++stepsSinceSearch_;
     computeForces(model, first);
     initialised_ = true;
@@ -79,11 +81,30 @@ class ParticleSurfaceContact : public ContactInterface {
     s.extra.emplace_back("contact_" + name_ + "_max_pressure", model.rootRank() ? maxPressure_ : 0.0);
   }
 
+  // Restart: the energy integral and its last power (this rank's shares), the search schedule
+  // and the stiffness step, and the last step's values of the history. Coulomb friction here
+  // keeps no history (it acts on the current sliding velocity), so there is none to save.
+  void saveState(StateWriter& w, const Model&) const override {
+    diag_.save(w);
+    w.rankValues("power", {lastPower_});
+    w.values("schedule", {double(stepsSinceSearch_), stiffnessDt_, maxPressure_});
+  }
+  void loadState(const StateReader& r, Model&) override {
+    diag_.load(r);
+    lastPower_ = r.rankValues("power").at(0);
+    const auto s = r.values("schedule");
+    if (s.size() != 3) r.fail("contact '" + name_ + "': malformed state");
+    stepsSinceSearch_ = int(s[0]), stiffnessDt_ = s[1], maxPressure_ = s[2];
+    initialised_ = true;  // no initial-penetration report, no reset of the energy
+  }
+
  private:
   // theory.md §5.3: each particle lists the faces whose box, grown by the search margin,
   // holds it. The margin covers the relative motion until the next search.
-  void search(Model& model) {
-    stepsSinceSearch_ = 0;
+  // `keepSchedule` (the extra search after a restart): new candidates, but the schedule and the
+  // stiffness step stay those of the uninterrupted run.
+  void search(Model& model, bool keepSchedule = false) {
+    if (!keepSchedule) stepsSinceSearch_ = 0;
     const auto& P = model.particles;
     const int n = P.numOwned;
     auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), P.x);
@@ -105,7 +126,7 @@ class ParticleSurfaceContact : public ContactInterface {
     vmax = g[0], rmax = g[1];
     const double vnode = g[2];
     const double dt = model.t.dt > 0 ? model.t.dt : 0.0;
-    if (dt > 0) stiffnessDt_ = dt;
+    if (dt > 0 && !keepSchedule) stiffnessDt_ = dt;
     // Fast projectiles: the relative motion over the search interval (with a 2x allowance for
     // a growing step) is inside the margin, so a particle cannot cross a face unlisted.
     const double margin = 2 * rmax + hmax + 2.0 * (vmax + vnode) * dt * opt_.interval;
