@@ -76,6 +76,12 @@ int main(int argc, char** argv) {
     if (comm.root()) std::fprintf(stderr, "shrike: input error: %s\n", e.what());
     return 1;
   } catch (const shrike::RunError& e) {
+    // A fault the ranks agreed on (NaN, bounding box, time step, failed write): every rank is
+    // here, rank 0 reports it, all exit cleanly. Otherwise only this rank knows: end them all.
+    if (e.allRanks()) {
+      if (comm.root()) std::fprintf(stderr, "shrike: run stopped: %s\n", e.what());
+      return 2;
+    }
     std::fprintf(stderr, "shrike: run stopped (rank %d): %s\n", comm.rank(), e.what());
     if (comm.size() > 1) shrike::abortAll(2);
     return 2;

@@ -6,6 +6,8 @@
 
 #include <cstdlib>
 
+#include "core/Error.hpp"
+
 namespace shrike {
 
 Comm::Comm() {
@@ -59,6 +61,13 @@ std::string Comm::broadcast(const std::string& s, int root) const {
   std::string out = rank_ == root ? s : std::string(size_t(n), '\0');
   if (n > 0) MPI_Bcast(out.data(), int(n), MPI_CHAR, root, MPI_COMM_WORLD);
   return out;
+}
+
+std::string Comm::firstMessage(const std::string& s) const {
+  int from = s.empty() ? size_ : rank_;
+  MPI_Allreduce(MPI_IN_PLACE, &from, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (from == size_) return std::string();
+  return broadcast(s, from);
 }
 
 namespace {
@@ -115,6 +124,11 @@ std::vector<int> Comm::gather(const std::vector<int>& v, int root) const {
 void* Comm::raw() const {
   static MPI_Comm c = MPI_COMM_WORLD;
   return &c;
+}
+
+void stopRunIfAny(const std::string& message) {
+  const std::string m = Comm::world().firstMessage(message);
+  if (!m.empty()) throw RunError(m, true);
 }
 
 void abortAll(int code) {

@@ -27,6 +27,8 @@ class Comm {
 
   // Root's string on every rank.
   std::string broadcast(const std::string& s, int root = 0) const;
+  // The message of the lowest rank whose `s` is not empty, on every rank ("" when none is).
+  std::string firstMessage(const std::string& s) const;
   // Every rank's items concatenated in rank order on root (empty elsewhere).
   std::vector<double> gather(const std::vector<double>& v, int root = 0) const;
   std::vector<long long> gather(const std::vector<long long>& v, int root = 0) const;
@@ -42,6 +44,10 @@ class Comm {
   Comm();
   int rank_ = 0, size_ = 1;
 };
+
+// A fault found on some ranks: every rank throws the same RunError (allRanks) when any rank's
+// `message` is not empty (the lowest such rank's message); collective, so call it on every rank.
+void stopRunIfAny(const std::string& message);
 
 // Ends every rank (an error found on one rank only).
 [[noreturn]] void abortAll(int code);

@@ -38,6 +38,9 @@ class Component {
   virtual double stableTimeStep(const Model&) const {
     return std::numeric_limits<double>::infinity();
   }
+  // The item (particle or element: id, part, position) that limits this component's step, for
+  // the message when the step collapses below the floor; "" when it cannot say.
+  virtual std::string timeStepItem(const Model&) const { return ""; }
   // True when this component's neighbour data no longer cover the particles' motion (the
   // Verlet skin is used up): the scheduler then migrates, re-sorts and rebuilds on all ranks.
   virtual bool needsRebuild(const Model&) const { return false; }

@@ -15,9 +15,16 @@ class InputError : public std::runtime_error {
 };
 
 // A run that cannot go on (NaN, collapsed time step, lost particle, failed write).
+// `allRanks`: every rank throws it at the same point (the ranks agreed on it with a reduction,
+// core/Fault.hpp), so the run can write a last frame and exit cleanly without MPI_Abort.
 class RunError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit RunError(const std::string& what, bool allRanks = false)
+      : std::runtime_error(what), allRanks_(allRanks) {}
+  bool allRanks() const { return allRanks_; }
+
+ private:
+  bool allRanks_ = false;
 };
 
 // Edit distance, used to suggest the closest valid name for a misspelled one.

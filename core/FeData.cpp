@@ -10,7 +10,7 @@ void NodeData::resize(int n) {
   forEachField([&](auto& view) {
     using V = std::decay_t<decltype(view)>;
     if (view.data() == nullptr)
-      view = V(std::string("nodes.") + std::to_string(k), n);
+      view = V(std::string("nodes.") + kFieldNames[k], n);
     else
       Kokkos::resize(view, n);
     ++k;

@@ -37,6 +37,10 @@ struct NodeData {
     f_(x), f_(v), f_(a), f_(vs), f_(x0), f_(f), f_(fc), f_(m), f_(w), f_(ws), f_(mt), f_(Im), f_(gid),
         f_(counted), f_(body), f_(part), f_(sets);
   }
+  // The names of the views in forEachField's order (view labels "nodes.<name>", messages).
+  static constexpr const char* kFieldNames[] = {"x",  "v",  "a",  "vs",  "x0",      "f",
+                                                "fc", "m",  "w",  "ws",  "mt",      "Im",
+                                                "gid", "counted", "body", "part", "sets"};
   void resize(int n);
 };
 

@@ -11,7 +11,7 @@ void ParticleSet::resize(int n) {
   forEachField([&](auto& view) {
     using V = std::decay_t<decltype(view)>;
     if (view.data() == nullptr)
-      view = V(std::string("particles.") + std::to_string(k), n);
+      view = V(std::string("particles.") + kFieldNames[k], n);
     else
       Kokkos::resize(view, n);
     ++k;

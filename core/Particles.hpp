@@ -59,6 +59,10 @@ struct ParticleSet {
     f(x), f(v), f(a), f(vs), f(x0), f(m), f(rho), f(e), f(h), f(h0), f(p), f(c), f(epsp), f(S);
     f(drho), f(de), f(D), f(W), f(Binv), f(gid), f(material), f(part), f(status), f(neighbours), f(sets);
   }
+  // The names of the views in forEachField's order (view labels "particles.<name>", messages).
+  static constexpr const char* kFieldNames[] = {
+      "x", "v", "a", "vs", "x0", "m", "rho", "e", "h", "h0", "p", "c", "epsp", "S", "drho", "de",
+      "D", "W", "Binv", "gid", "material", "part", "status", "neighbours", "sets"};
 
   template <class F>
   void forEachFieldOf(FieldGroup g, F&& f) {

@@ -1,7 +1,9 @@
 #include "core/Scheduler.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <type_traits>
 #include <sstream>
 
 #include "core/CellGrid.hpp"
@@ -88,13 +90,32 @@ void Scheduler::rebuild(Model& model) {
 
 double Scheduler::stableTimeStep(const Model& model) {
   double dt = maxStep_;
-  for (const auto& c : components_) dt = std::min(dt, c->stableTimeStep(model));
-  dt = Comm::world().minAll(dt * scale_);
+  const Component* limiting = nullptr;
+  for (const auto& c : components_) {
+    const double t = c->stableTimeStep(model);
+    if (t < dt || (limiting == nullptr && !(t >= dt))) dt = t, limiting = c.get();
+  }
+  const double local = dt * scale_;
+  dt = Comm::world().minAll(local);
   if (!(dt >= minStep_) || !std::isfinite(dt)) {
+    // Every rank is here (dt is global); the rank holding the smallest step names its item.
+    std::string item;
+    if (!(local > dt)) {
+      std::ostringstream s;
+      if (limiting) {
+        s << "; the step is limited by " << limiting->name();
+        const std::string what = limiting->timeStepItem(model);
+        if (!what.empty()) s << " at " << what;
+      } else {
+        s << "; the step is 'Max Time Step'";
+      }
+      item = s.str();
+    }
+    item = Comm::world().firstMessage(item);
     std::ostringstream s;
-    s << "time step collapsed to " << dt << " (floor 'Min Time Step' = " << minStep_
-      << ") at step " << model.t.step << ", time " << model.t.time;
-    throw RunError(s.str());
+    s << "time step collapsed to " << dt << " (below Shrike/Time/Min Time Step = " << minStep_
+      << ") at step " << model.t.step << ", time " << model.t.time << item;
+    throw RunError(s.str(), true);
   }
   return dt;
 }
@@ -119,83 +140,229 @@ void Scheduler::computeForces(Model& model) {
     runPhase(p, model);
   }
   assembleNodes(model);
-  checkFinite(model);
+  checkState(model);
 }
 
-// A non-finite value in any particle's kinematics or state stops the run, naming the particle
-// (issue 8 extends this to every field and a last checkpoint).
-void Scheduler::checkFinite(const Model& model) const {
-  const auto& P = model.particles;
-  auto x = P.x;
-  auto v = P.v;
-  auto a = P.a;
-  auto rho = P.rho;
-  auto e = P.e;
-  auto p = P.p;
-  auto h = P.h;
-  int bad = -1;
-  Kokkos::parallel_reduce(
-      "shrike::check_finite", RangePolicy(0, P.numOwned),
-      KOKKOS_LAMBDA(int i, int& b) {
-        bool ok = kmath::isfinite(rho(i)) && kmath::isfinite(e(i)) && kmath::isfinite(p(i)) &&
-                  kmath::isfinite(h(i));
-        for (int d = 0; d < 3; ++d)
-          ok = ok && kmath::isfinite(x(i, d)) && kmath::isfinite(v(i, d)) && kmath::isfinite(a(i, d));
-        if (!ok && b < 0) b = i;
-      },
-      Kokkos::Max<int>(bad));
-  std::string msg;
-  if (bad >= 0) {
-    auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), P.x);
-    auto hg = Kokkos::create_mirror_view_and_copy(HostSpace(), P.gid);
-    auto hp = Kokkos::create_mirror_view_and_copy(HostSpace(), P.part);
-    auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), P.rho);
-    auto he = Kokkos::create_mirror_view_and_copy(HostSpace(), P.e);
-    auto hpr = Kokkos::create_mirror_view_and_copy(HostSpace(), P.p);
-    auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), P.v);
-    auto ha = Kokkos::create_mirror_view_and_copy(HostSpace(), P.a);
-    auto hh = Kokkos::create_mirror_view_and_copy(HostSpace(), P.h);
-    std::ostringstream s;
-    s << "non-finite value at particle " << hg(bad) << " of part '"
-      << model.partNames[size_t(hp(bad))] << "' at step " << model.t.step << ", time "
-      << model.t.time << ": x = (" << hx(bad, 0) << ", " << hx(bad, 1) << ", " << hx(bad, 2)
-      << "), v = (" << hv(bad, 0) << ", " << hv(bad, 1) << ", " << hv(bad, 2) << "), a = ("
-      << ha(bad, 0) << ", " << ha(bad, 1) << ", " << ha(bad, 2) << "), rho = " << hr(bad)
-      << ", e = " << he(bad) << ", p = " << hpr(bad) << ", h = " << hh(bad);
-    msg = s.str();
-  }
-  const auto& N = model.nodes;
-  if (msg.empty() && N.count > 0) {
-    auto nx = N.x;
-    auto nv = N.v;
-    auto na = N.a;
-    auto nw = N.w;
-    int badNode = -1;
+namespace {
+// The first of items 0..n-1 with a non-finite component in `view`, or -1 (integer views: -1).
+template <class V>
+int firstNonFinite(const V& view, int n) {
+  using T = typename V::non_const_value_type;
+  if constexpr (!std::is_floating_point_v<T>) {
+    return -1;
+  } else {
+    if (n <= 0 || view.extent(0) == 0) return -1;
+    int first = INT_MAX;
+    const int m = view.extent(0) < size_t(n) ? int(view.extent(0)) : n;
     Kokkos::parallel_reduce(
-        "shrike::check_finite_nodes", RangePolicy(0, N.count),
+        "shrike::check_finite", RangePolicy(0, m),
         KOKKOS_LAMBDA(int i, int& b) {
           bool ok = true;
-          for (int d = 0; d < 3; ++d)
-            ok = ok && kmath::isfinite(nx(i, d)) && kmath::isfinite(nv(i, d)) &&
-                 kmath::isfinite(na(i, d)) && kmath::isfinite(nw(i, d));
-          if (!ok && b < 0) b = i;
+          if constexpr (int(V::rank) == 1) {
+            ok = kmath::isfinite(view(i));
+          } else {
+            for (size_t k = 0; k < view.extent(1); ++k) ok = ok && kmath::isfinite(view(i, k));
+          }
+          if (!ok && i < b) b = i;
         },
-        Kokkos::Max<int>(badNode));
-    if (badNode >= 0) {
-      auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x);
-      auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), N.v);
-      auto hg = Kokkos::create_mirror_view_and_copy(HostSpace(), N.gid);
-      auto hp = Kokkos::create_mirror_view_and_copy(HostSpace(), N.part);
+        Kokkos::Min<int>(first));
+    return first == INT_MAX ? -1 : first;
+  }
+}
+
+// "nan" / "inf" / "-inf" of the first non-finite component of item i, with the component.
+template <class V>
+std::string badValue(const V& view, int i) {
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), view);
+  std::ostringstream s;
+  if constexpr (int(V::rank) == 1) {
+    s << h(i);
+  } else {
+    for (size_t k = 0; k < h.extent(1); ++k)
+      if (!std::isfinite(h(i, k))) {
+        s << h(i, k) << " in component " << k;
+        break;
+      }
+  }
+  return s.str();
+}
+
+std::string vec(const double* v) {
+  std::ostringstream s;
+  s << "(" << v[0] << ", " << v[1] << ", " << v[2] << ")";
+  return s.str();
+}
+
+template <class V>
+std::array<double, 3> hostVec(const V& view, int i) {
+  auto sub = Kokkos::subview(view, i, Kokkos::ALL());
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), sub);
+  return {h(0), h(1), h(2)};
+}
+
+template <class V>
+auto hostValue(const V& view, int i) {
+  auto sub = Kokkos::subview(view, std::make_pair(i, i + 1));
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), sub);
+  return h(0);
+}
+
+std::string where(const Model& model) {
+  std::ostringstream s;
+  s << " at step " << model.t.step << ", time " << model.t.time;
+  return s.str();
+}
+
+std::string partName(const Model& model, int part) {
+  return part >= 0 && size_t(part) < model.partNames.size() ? model.partNames[size_t(part)]
+                                                              : std::string("?");
+}
+}  // namespace
+
+// The new positions, before the neighbour search bins them: an overflow to inf (from huge but
+// finite velocities) is reported here rather than meeting the cell grid.
+void Scheduler::checkPositions(const Model& model) const {
+  std::string msg;
+  const auto& P = model.particles;
+  int i = firstNonFinite(P.x, P.numOwned);
+  if (i >= 0) {
+    const auto x = hostVec(P.x, i), v = hostVec(P.v, i);
+    std::ostringstream s;
+    s << "non-finite position of particle " << hostValue(P.gid, i) << " of part '"
+      << partName(model, hostValue(P.part, i)) << "': x = " << vec(x.data())
+      << ", v = " << vec(v.data()) << where(model);
+    msg = s.str();
+  } else if (model.nodes.count > 0) {
+    const auto& N = model.nodes;
+    i = firstNonFinite(N.x, N.count);
+    if (i >= 0) {
+      const auto x = hostVec(N.x, i), v = hostVec(N.v, i);
       std::ostringstream s;
-      s << "non-finite value at node " << hg(badNode) << " of part '"
-        << model.partNames[size_t(hp(badNode))] << "' at step " << model.t.step << ", time "
-        << model.t.time << ": x = (" << hx(badNode, 0) << ", " << hx(badNode, 1) << ", "
-        << hx(badNode, 2) << "), v = (" << hv(badNode, 0) << ", " << hv(badNode, 1) << ", "
-        << hv(badNode, 2) << ")";
+      s << "non-finite position of node " << hostValue(N.gid, i) << " of part '"
+        << partName(model, hostValue(N.part, i)) << "': x = " << vec(x.data())
+        << ", v = " << vec(v.data()) << where(model);
       msg = s.str();
     }
   }
-  if (Comm::world().anyAll(!msg.empty())) throw RunError(msg.empty() ? "non-finite value on another rank" : msg);
+  stopRunIfAny(msg);
+}
+
+void Scheduler::setBoundingBox(std::array<double, 3> lower, std::array<double, 3> upper) {
+  boxOn_ = true, boxLo_ = lower, boxHi_ = upper;
+}
+
+// theory.md §8: the state after the forces. A non-finite value in any field of a particle, a
+// node or an element's material points, or a particle or node outside the bounding box
+// (Shrike/Limits) stops the run on every rank, naming the item (issue 8).
+void Scheduler::checkState(const Model& model) const {
+  std::string msg;
+  {
+    ParticleSet P = model.particles;  // shallow: views are reference counted
+    int k = 0;
+    P.forEachField([&](const auto& view) {
+      const char* name = ParticleSet::kFieldNames[k++];
+      if (!msg.empty()) return;
+      const int i = firstNonFinite(view, P.numOwned);
+      if (i < 0) return;
+      const auto x = hostVec(P.x, i);
+      std::ostringstream s;
+      s << "non-finite value (" << badValue(view, i) << ") in field '" << name << "' of particle "
+        << hostValue(P.gid, i) << " of part '" << partName(model, hostValue(P.part, i))
+        << "' at x = " << vec(x.data()) << where(model);
+      msg = s.str();
+    });
+  }
+  if (msg.empty() && model.nodes.count > 0) {
+    NodeData N = model.nodes;
+    int k = 0;
+    N.forEachField([&](const auto& view) {
+      const char* name = NodeData::kFieldNames[k++];
+      if (!msg.empty()) return;
+      const int i = firstNonFinite(view, N.count);
+      if (i < 0) return;
+      const auto x = hostVec(N.x, i);
+      std::ostringstream s;
+      s << "non-finite value (" << badValue(view, i) << ") in field '" << name << "' of node "
+        << hostValue(N.gid, i) << " of part '" << partName(model, hostValue(N.part, i))
+        << "' at x = " << vec(x.data()) << where(model);
+      msg = s.str();
+    });
+  }
+  for (const auto& block : model.elements) {
+    if (!msg.empty() || block.numElements() == 0) break;
+    ElementBlockData E = block;
+    const int per = E.pointsPerElement();
+    auto report = [&](const auto& view, int element, const std::string& what) {
+      const std::string label = view.label();
+      const std::string name = label.substr(label.rfind('.') + 1);
+      double c[3] = {0, 0, 0};
+      auto conn = Kokkos::create_mirror_view_and_copy(HostSpace(), E.connectivity);
+      auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
+      const int npe = int(conn.extent(1));
+      for (int a = 0; a < npe; ++a)
+        for (int d = 0; d < 3; ++d) c[d] += x(conn(element, a), d) / npe;
+      std::ostringstream s;
+      s << "non-finite value (" << what << ") in field '" << name << "' of element "
+        << hostValue(E.gid, element) << " of part '" << partName(model, E.part) << "' (block '"
+        << E.name << "') at centroid " << vec(c) << where(model);
+      msg = s.str();
+    };
+    E.forEachElementField([&](const auto& view) {
+      if (!msg.empty()) return;
+      const int i = firstNonFinite(view, E.numElements());
+      if (i >= 0) report(view, i, badValue(view, i));
+    });
+    E.forEachPointField([&](const auto& view) {
+      if (!msg.empty()) return;
+      const int i = firstNonFinite(view, E.numElements() * per);
+      if (i >= 0)
+        report(view, i / per, badValue(view, i) + (per > 1 ? ", point " + std::to_string(i % per + 1) : ""));
+    });
+  }
+  if (msg.empty() && boxOn_) {
+    const double lo[3] = {boxLo_[0], boxLo_[1], boxLo_[2]};
+    const double hi[3] = {boxHi_[0], boxHi_[1], boxHi_[2]};
+    auto outside = [&](const Vec3View& x, int n, const IntView& status) {
+      int first = INT_MAX;
+      const bool all = status.extent(0) == 0;
+      Kokkos::parallel_reduce(
+          "shrike::check_bounding_box", RangePolicy(0, n),
+          KOKKOS_LAMBDA(int i, int& b) {
+            if (!all && status(i) != kActive) return;
+            bool in = true;
+            for (int d = 0; d < 3; ++d) in = in && x(i, d) >= lo[d] && x(i, d) <= hi[d];
+            if (!in && i < b) b = i;
+          },
+          Kokkos::Min<int>(first));
+      return first == INT_MAX ? -1 : first;
+    };
+    auto box = [&] {
+      return "the bounding box " + vec(lo) + " - " + vec(hi) +
+             " (Shrike/Limits/Bounding Box Lower Corner, Upper Corner)";
+    };
+    const auto& P = model.particles;
+    int i = outside(P.x, P.numOwned, P.status);
+    if (i >= 0) {
+      const auto x = hostVec(P.x, i), v = hostVec(P.v, i);
+      std::ostringstream s;
+      s << "particle " << hostValue(P.gid, i) << " of part '" << partName(model, hostValue(P.part, i))
+        << "' left " << box() << ": x = " << vec(x.data()) << ", v = " << vec(v.data())
+        << where(model);
+      msg = s.str();
+    } else if (model.nodes.count > 0) {
+      const auto& N = model.nodes;
+      i = outside(N.x, N.count, IntView());
+      if (i >= 0) {
+        const auto x = hostVec(N.x, i), v = hostVec(N.v, i);
+        std::ostringstream s;
+        s << "node " << hostValue(N.gid, i) << " of part '" << partName(model, hostValue(N.part, i))
+          << "' left " << box() << ": x = " << vec(x.data()) << ", v = " << vec(v.data())
+          << where(model);
+        msg = s.str();
+      }
+    }
+  }
+  stopRunIfAny(msg);
 }
 
 // theory.md §4.1: the nodal force assembled from every rank's elements and the contact, then
@@ -241,6 +408,7 @@ void Scheduler::step(Model& model) {
   model.t.time += dt;
   model.t.step += 1;
   model.t.dtPrev = dt;
+  checkPositions(model);
   computeForces(model);
   model.t.dt = stableTimeStep(model);
 }

@@ -66,6 +66,8 @@ class Scheduler {
 
   // Time step limits (theory.md eq. 19): dt = min(components' steps, Max Time Step).
   void setTimeStepLimits(double maxStep, double minStep, double scale);
+  // Particles (active ones) and nodes outside [lower, upper] stop the run (Shrike/Limits).
+  void setBoundingBox(std::array<double, 3> lower, std::array<double, 3> upper);
 
   // The state at t = 0: halos, neighbours, rates and forces, so that the first step and the
   // first output see consistent fields.
@@ -88,7 +90,8 @@ class Scheduler {
   void integrateVelocities(Model& model, double dtMid);
   void integratePositions(Model& model, double dt);
   void assembleNodes(Model& model);  // shared-node sums, a = f / m
-  void checkFinite(const Model& model) const;
+  void checkState(const Model& model) const;      // non-finite values, bounding box
+  void checkPositions(const Model& model) const;  // finite positions before the search
   Timer& timer(const std::string& name);
 
   std::vector<std::shared_ptr<Component>> components_;
@@ -100,6 +103,8 @@ class Scheduler {
   MirrorGhosts mirrors_;
   std::vector<Timer> timers_;
   double maxStep_ = 1e30, minStep_ = 0, scale_ = 1;
+  bool boxOn_ = false;
+  std::array<double, 3> boxLo_{}, boxHi_{};
 };
 
 // Wall-clock scope timer.

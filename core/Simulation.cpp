@@ -46,6 +46,17 @@ Spec timeSpec() {
   return s;
 }
 
+Spec limitsSpec() {
+  Spec s("Limits that stop a run which has gone wrong (the run then writes a last frame and "
+         "exits with code 2).");
+  s.vec3("Bounding Box Lower Corner", {0, 0, 0}, "mm",
+         "lower corner of the box every active particle and every node must stay in; the box is "
+         "off unless both corners are given");
+  s.vec3("Bounding Box Upper Corner", {0, 0, 0}, "mm",
+         "upper corner of that box (each component larger than the lower corner's)");
+  return s;
+}
+
 Spec outputSpec() {
   Spec s("Results for ParaView (Exodus II), the time history (CSV) and the progress line.");
   s.string("Directory", "out", "directory for every output file (created when missing)");
@@ -77,6 +88,7 @@ Spec inputSpec() {
               "named contact interfaces between parts, each selected by its Type");
   s.sublist("Time", timeSpec(), true);
   s.sublist("Output", outputSpec());
+  s.sublist("Limits", limitsSpec());
   s.sublist("Parallel", MpiExchange::spec());
   for (const auto& name : Registry::instance().names(kSectionKind))
     s.sublist(name, Registry::instance().find(kSectionKind, name)->spec());
@@ -110,6 +122,7 @@ struct Simulation::Outputs {
   std::unique_ptr<Progress> progress;
   std::vector<std::string> globalNames;
   double interval = 0, historyInterval = 0, nextFrame = 0, nextHistory = 0;
+  std::string writeError;  // the first failed write (a fault then writes nothing more)
   long long lastFrameStep = -1, lastHistoryStep = -1;
 };
 
@@ -181,8 +194,29 @@ void Simulation::setup() {
   }
 
   const Params time = in.sublist("Time");
+  if (time.real("Min Time Step") > time.real("Max Time Step"))
+    time.fail("'Min Time Step' = " + std::to_string(time.real("Min Time Step")) +
+              " exceeds 'Max Time Step' = " + std::to_string(time.real("Max Time Step")) +
+              ": the run could never take a step");
   scheduler_.setTimeStepLimits(time.real("Max Time Step"), time.real("Min Time Step"),
                                time.real("Time Step Scale"));
+  const Params limits = in.sublist("Limits");
+  const bool lower = limits.given("Bounding Box Lower Corner");
+  const bool upper = limits.given("Bounding Box Upper Corner");
+  if (lower != upper)
+    limits.fail(std::string("'Bounding Box ") + (lower ? "Lower" : "Upper") +
+                " Corner' is given without '" + (lower ? "Bounding Box Upper Corner" : "Bounding Box Lower Corner") +
+                "': give both corners, or neither (no bounding box)");
+  if (lower) {
+    const auto lo = limits.vec3("Bounding Box Lower Corner");
+    const auto hi = limits.vec3("Bounding Box Upper Corner");
+    for (int d = 0; d < 3; ++d)
+      if (!(lo[d] < hi[d]))
+        limits.fail("'Bounding Box Upper Corner' must be larger than 'Bounding Box Lower Corner' "
+                    "in every component; component " + std::to_string(d + 1) + " is " +
+                    std::to_string(hi[d]) + " <= " + std::to_string(lo[d]));
+    scheduler_.setBoundingBox(lo, hi);
+  }
   if (options_.checkOnly) return;
 
   // Outputs: the directory must be writable before the run starts, not at its end.
@@ -197,6 +231,7 @@ void Simulation::setup() {
     else {
       std::ofstream resolved(dir / (prefix_ + ".resolved.xml"));
       resolved << toXml(in);
+      resolved.close();  // flushed now: a full disk shows here, not at the end of the run
       if (!resolved) error = "cannot write to the output directory '" + dir.string() + "'";
     }
   }
@@ -209,8 +244,15 @@ void Simulation::setup() {
     if (c != "time" && c != "dt" && c != "step") out_->globalNames.push_back(c);
   std::vector<std::string> extra;
   for (const auto& [n, v] : s.extra) extra.push_back(n), out_->globalNames.push_back(n);
-  out_->results = std::make_unique<Results>(results, model_, out_->globalNames);
-  if (comm.root()) out_->history = std::make_unique<TimeHistory>(historyFile(), extra, false);
+  // Created on rank 0 only (after gathers): every rank learns whether that worked.
+  std::string failed;
+  try {
+    out_->results = std::make_unique<Results>(results, model_, out_->globalNames);
+    if (comm.root()) out_->history = std::make_unique<TimeHistory>(historyFile(), extra, false);
+  } catch (const RunError& e) {
+    failed = e.what();
+  }
+  stopRunIfAny(failed);
   const Params o = in.sublist("Output");
   const double end = time.real("End Time");
   out_->interval = o.real("Interval") > 0 ? o.real("Interval") : end / 20;
@@ -245,8 +287,15 @@ void Simulation::output(bool force) {
   const bool frame = step != out_->lastFrameStep && (force || t + eps >= out_->nextFrame);
   if (!history && !frame) return;
   const GlobalSums s = sums();
+  // Rank 0 writes; a failed write (full disk, ...) is agreed on by every rank and stops the run
+  // at this step rather than losing data silently (or leaving the other ranks waiting).
+  std::string failed;
   if (history) {
-    if (out_->history) out_->history->write(model_.t, s);
+    try {
+      if (out_->history) out_->history->write(model_.t, s);
+    } catch (const RunError& e) {
+      failed = e.what();
+    }
     out_->lastHistoryStep = step;
     if (out_->historyInterval > 0)
       while (out_->nextHistory <= t + eps) out_->nextHistory += out_->historyInterval;
@@ -256,11 +305,45 @@ void Simulation::output(bool force) {
                              s.total(),     s.momentum[0], s.momentum[1], s.momentum[2],
                              s.mass,        double(s.particles)};
     for (const auto& [n, v] : s.extra) g.push_back(v);
-    out_->results->write(model_, g);
+    try {
+      out_->results->write(model_, g);
+    } catch (const RunError& e) {
+      if (failed.empty()) failed = e.what();
+    }
     out_->lastFrameStep = step;
     while (out_->nextFrame <= t + eps) out_->nextFrame += out_->interval;
   }
+  failed = Comm::world().firstMessage(failed);
+  if (!failed.empty()) {
+    out_->writeError = failed;
+    throw RunError(failed, true);
+  }
 }
+
+// A fault every rank agreed on (RunError::allRanks): write what the run has now, then let the
+// error go on to main (exit code 2). A write that fails here is reported with the fault.
+std::string Simulation::onFault() {
+  std::string note;
+  if (!out_) return note;
+  if (!out_->writeError.empty()) {
+    note = "; the last output could not be written (this write failed; earlier frames and rows "
+           "are complete)";
+  } else {
+    try {
+      output(true);
+      note = "; last output frame and history row written at step " +
+             std::to_string(model_.t.step) + " (" + resultsFile() + ", " + historyFile() + ")";
+    } catch (const RunError& e) {
+      note = std::string("; the last output could not be written: ") + e.what();
+    }
+  }
+  note += writeFaultCheckpoint();
+  return note;
+}
+
+// Hook for the checkpoint writer (issue 8, checkpoint/restart): a fault writes a last
+// checkpoint here, after the last output frame. Until the writer exists it writes nothing.
+std::string Simulation::writeFaultCheckpoint() { return ""; }
 
 long long Simulation::run() {
   const Comm& comm = Comm::world();
@@ -273,15 +356,20 @@ long long Simulation::run() {
     if (comm.root() && !options_.quiet && !line.empty()) std::cout << line << std::endl;
   };
   say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items, true));
-  while (model_.t.time < end * (1 - 1e-12) && (maxSteps < 0 || steps < maxSteps)) {
-    // Land exactly on the end time rather than overshooting it.
-    if (model_.t.time + model_.t.dt > end) model_.t.dt = end - model_.t.time;
-    scheduler_.step(model_);
-    ++steps;
-    output(false);
-    say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items));
+  try {
+    while (model_.t.time < end * (1 - 1e-12) && (maxSteps < 0 || steps < maxSteps)) {
+      // Land exactly on the end time rather than overshooting it.
+      if (model_.t.time + model_.t.dt > end) model_.t.dt = end - model_.t.time;
+      scheduler_.step(model_);
+      ++steps;
+      output(false);
+      say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items));
+    }
+    output(true);
+  } catch (const RunError& e) {
+    if (!e.allRanks()) throw;  // found on one rank only: main ends every rank
+    throw RunError(e.what() + onFault(), true);
   }
-  output(true);
   say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items, true));
   if (comm.root() && !options_.quiet) {
     std::cout << "\nphase timers (rank 0):\n";

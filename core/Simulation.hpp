@@ -44,6 +44,8 @@ class Simulation {
 
  private:
   void output(bool force);
+  std::string onFault();               // last frame and history row; what was written
+  std::string writeFaultCheckpoint();  // the checkpoint writer's hook (issue 8)
   struct Outputs;
   RunOptions options_;
   Model model_;

@@ -25,8 +25,12 @@ TimeHistory::TimeHistory(const std::string& file, const std::vector<std::string>
     std::string header;
     for (const auto& c : baseColumns()) header += (header.empty() ? "" : ",") + c;
     for (const auto& c : extra) header += "," + c;
-    std::fprintf(f_, "%s\n", header.c_str());
-    std::fflush(f_);
+    if (std::fprintf(f_, "%s\n", header.c_str()) < 0 || std::fflush(f_) != 0) {
+      const std::string why = std::strerror(errno);
+      std::fclose(f_);
+      f_ = nullptr;
+      throw RunError("writing the time history '" + file + "' failed: " + why);
+    }
   }
 }
 
@@ -35,14 +39,16 @@ TimeHistory::~TimeHistory() {
 }
 
 void TimeHistory::write(const TimeState& t, const GlobalSums& s) {
+  if (!f_) throw RunError("the time history '" + file_ + "' is not open");
   int n = std::fprintf(f_, "%.9e,%.9e,%lld,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e,%lld",
                        t.time, t.dt, t.step, s.kinetic, s.internal, s.hourglass, s.contact,
                        s.total(), s.momentum[0], s.momentum[1], s.momentum[2], s.mass,
                        s.particles);
+  bool ok = n >= 0;
   for (size_t k = 0; k < numExtra_; ++k)
-    n = std::fprintf(f_, ",%.12e", k < s.extra.size() ? s.extra[k].second : 0.0);
-  n = std::fprintf(f_, "\n");
-  if (n < 0 || std::fflush(f_) != 0)
+    ok = std::fprintf(f_, ",%.12e", k < s.extra.size() ? s.extra[k].second : 0.0) >= 0 && ok;
+  ok = std::fprintf(f_, "\n") >= 0 && ok;
+  if (!ok || std::fflush(f_) != 0)
     throw RunError("writing the time history '" + file_ + "' failed: " + std::strerror(errno));
 }
 

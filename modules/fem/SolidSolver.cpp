@@ -3,6 +3,8 @@
 #include <Kokkos_ScatterView.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 
 #include "core/Scheduler.hpp"
 #include "core/Simulation.hpp"
@@ -264,6 +266,46 @@ void SolidSolver::computeForces(Model& model) {
 }
 
 double SolidSolver::stableTimeStep(const Model&) const { return opt_.cfl * dt_; }
+
+// The element with the smallest step of eq. (35), on the host (only when the step has
+// collapsed, for the message): its id, part, centroid, volume and sound speed.
+std::string SolidSolver::timeStepItem(const Model& model) const {
+  const double cl = opt_.linearQ, cq = opt_.quadraticQ;
+  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
+  std::ostringstream s;
+  double best = 0;
+  for (const auto& E : model.elements) {
+    if (!isSolid(E)) continue;
+    auto conn = Kokkos::create_mirror_view_and_copy(HostSpace(), E.connectivity);
+    auto vol = Kokkos::create_mirror_view_and_copy(HostSpace(), E.volume);
+    auto st = Kokkos::create_mirror_view_and_copy(HostSpace(), E.status);
+    auto D = Kokkos::create_mirror_view_and_copy(HostSpace(), E.D);
+    auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), E.c);
+    auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), E.gid);
+    for (int el = 0; el < E.numElements(); ++el) {
+      if (st(el) != 0) continue;
+      double xe[8], ye[8], ze[8], cen[3] = {0, 0, 0};
+      for (int a = 0; a < 8; ++a) {
+        const int n = conn(el, a);
+        xe[a] = x(n, 0), ye[a] = x(n, 1), ze[a] = x(n, 2);
+        for (int d = 0; d < 3; ++d) cen[d] += x(n, d) / 8;
+      }
+      const double l = vol(el) / hex8::largestFaceArea(xe, ye, ze);
+      const double tr = D(el, 0) + D(el, 1) + D(el, 2);
+      const double Q = cl * c(el) + cq * l * (tr < 0 ? -tr : 0.0);
+      const double t = l / (Q + std::sqrt(Q * Q + c(el) * c(el)));
+      if (!s.str().empty() && !(t < best)) continue;
+      best = t;
+      s.str("");
+      s << "element " << gid(el) << " of part '"
+        << (size_t(E.part) < model.partNames.size() ? model.partNames[size_t(E.part)] : "?")
+        << "' (block '" << E.name << "') at centroid (" << cen[0] << ", " << cen[1] << ", "
+        << cen[2] << "): volume " << vol(el) << ", sound speed " << c(el) << ", step "
+        << opt_.cfl * t;
+    }
+  }
+  return s.str();
+}
 
 void SolidSolver::addSums(const Model& model, GlobalSums& s) const {
   double ie = 0;

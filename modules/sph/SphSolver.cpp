@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include <Kokkos_ScatterView.hpp>
@@ -486,6 +487,38 @@ double SphSolver::stableTimeStep(const Model& model) const {
       },
       Kokkos::Min<double>(dt));
   return opt_.cfl * dt;
+}
+
+// The particle with the smallest step of eqs. (18)-(19), on the host (only when the step has
+// collapsed, for the message).
+std::string SphSolver::timeStepItem(const Model& model) const {
+  const auto& P = model.particles;
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), P.h);
+  auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), P.c);
+  auto st = Kokkos::create_mirror_view_and_copy(HostSpace(), P.status);
+  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), P.x);
+  auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), P.gid);
+  auto part = Kokkos::create_mirror_view_and_copy(HostSpace(), P.part);
+  auto divv = Kokkos::create_mirror_view_and_copy(HostSpace(), divv_);
+  const bool haveDiv = int(divv.extent(0)) >= P.numOwned;
+  const double qa = opt_.linearViscosity, qb = opt_.quadraticViscosity;
+  int best = -1;
+  double bestDt = 0;
+  for (int i = 0; i < P.numOwned; ++i) {
+    if (st(i) != kActive) continue;
+    const double dv = haveDiv ? divv(i) : 0.0;
+    const double Q = qa * c(i) + (dv < 0 ? qb * h(i) * (-dv) : 0.0);
+    const double t = h(i) / (Q + std::sqrt(Q * Q + c(i) * c(i)));
+    if (best < 0 || t < bestDt || std::isnan(t)) best = i, bestDt = t;
+    if (std::isnan(t)) break;
+  }
+  if (best < 0) return "";
+  std::ostringstream s;
+  s << "particle " << gid(best) << " of part '"
+    << (size_t(part(best)) < model.partNames.size() ? model.partNames[size_t(part(best))] : "?")
+    << "' at x = (" << x(best, 0) << ", " << x(best, 1) << ", " << x(best, 2)
+    << "): h = " << h(best) << ", c = " << c(best) << ", step " << opt_.cfl * bestDt;
+  return s.str();
 }
 
 }  // namespace shrike

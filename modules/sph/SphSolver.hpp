@@ -38,6 +38,7 @@ class SphSolver : public Component {
             {Phase::Forces, FieldGroup::Stress}};
   }
   double stableTimeStep(const Model& model) const override;
+  std::string timeStepItem(const Model& model) const override;
   bool needsRebuild(const Model& model) const override;
   double interactionRange(const Model& model) const override;
 
