@@ -12,6 +12,14 @@ int Model::partId(const std::string& name) {
   return int(partNames.size()) - 1;
 }
 
+void Model::claimBlock(const std::string& block, const Params& part) {
+  for (const auto& [b, owner] : blockParts)
+    if (b == block && owner != part.name())
+      part.fail("block '" + block + "' is already the part '" + owner +
+                "': each mesh block belongs to one part");
+  blockParts.emplace_back(block, part.name());
+}
+
 int Model::particleSetBit(const std::string& name) const {
   for (size_t i = 0; i < particleSets.size(); ++i)
     if (particleSets[i] == name) return int(i);

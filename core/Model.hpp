@@ -68,6 +68,10 @@ struct Model {
   }
 
   int partId(const std::string& name);  // adds the part when new
+  // Marks mesh block `block` as the items of the part `part` (its list name); an InputError
+  // naming both parts when another part has it already.
+  void claimBlock(const std::string& block, const Params& part);
+  std::vector<std::pair<std::string, std::string>> blockParts;  // mesh block -> part
   // Global reductions for components that need a value over all ranks inside a phase (a rigid
   // body's resultant): core does the communication.
   void sumAll(std::vector<double>& values) const;

@@ -2,9 +2,15 @@
 
 #include <Teuchos_Array.hpp>
 #include <Teuchos_ParameterList.hpp>
+#include <Teuchos_StringInputSource.hpp>
+#include <Teuchos_XMLObject.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
 
+#include <cerrno>
+#include <climits>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -209,11 +215,131 @@ void Params::fail(const std::string& message) const {
 
 // ----------------------------------------------------------------------------- XML input ---
 
+namespace {
+// Teuchos' XML reader accepts "1.0.0" as 1, "many" as an int 0, "{3, three}" as {3, 0} and lets a
+// second parameter of a name replace the first. Every element is checked here first, strictly,
+// so that a message names the list path and the parameter.
+struct XmlScan {
+  std::string file;
+
+  [[noreturn]] void fail(const std::string& path, const std::string& msg) const {
+    throw InputError(file + ": " + path + ": " + msg);
+  }
+
+  static std::string trim(const std::string& v) {
+    const auto a = v.find_first_not_of(" \t\r\n");
+    if (a == std::string::npos) return "";
+    return v.substr(a, v.find_last_not_of(" \t\r\n") - a + 1);
+  }
+  // A whole finite number, nothing before or after it.
+  static bool isDouble(const std::string& text, double& out) {
+    const std::string t = trim(text);
+    if (t.empty()) return false;
+    char* end = nullptr;
+    errno = 0;
+    out = std::strtod(t.c_str(), &end);
+    return end == t.c_str() + t.size();
+  }
+
+  void value(const std::string& path, const std::string& name, const std::string& type,
+             const std::string& v) const {
+    const std::string what = "parameter '" + name + "' (type " + type + ") = '" + v + "'";
+    double x = 0;
+    if (type == "double") {
+      if (!isDouble(v, x)) fail(path, what + " is not a number");
+      if (!std::isfinite(x))
+        fail(path, what + " is not a finite number" + (errno == ERANGE ? " (beyond the range of doubles)" : ""));
+    } else if (type == "int") {
+      const std::string t = trim(v);
+      char* end = nullptr;
+      errno = 0;
+      const long long n = t.empty() ? 0 : std::strtoll(t.c_str(), &end, 10);
+      if (t.empty() || end != t.c_str() + t.size()) fail(path, what + " is not a whole number");
+      if (errno == ERANGE || n < INT_MIN || n > INT_MAX)
+        fail(path, what + " does not fit a 32-bit int");
+    } else if (type == "bool") {
+      std::string t = trim(v);
+      for (auto& c : t) c = char(std::tolower((unsigned char)c));
+      if (t != "true" && t != "false" && t != "yes" && t != "no" && t != "1" && t != "0")
+        fail(path, what + " is not a bool: valid are true, false (also yes, no, 1, 0)");
+    } else if (type == "Array(double)" || type == "Array(string)") {
+      const std::string t = trim(v);
+      if (t.size() < 2 || t.front() != '{' || t.back() != '}')
+        fail(path, what + " is not an array: write it as {a, b, c}");
+      if (type == "Array(double)") {
+        const std::string inner = trim(t.substr(1, t.size() - 2));
+        if (inner.empty()) return;
+        size_t k = 0;
+        int component = 1;
+        while (true) {
+          const size_t comma = inner.find(',', k);
+          const std::string item = inner.substr(k, comma == std::string::npos ? std::string::npos : comma - k);
+          if (!isDouble(item, x))
+            fail(path, what + ": component " + std::to_string(component) + " '" + trim(item) +
+                           "' is not a number");
+          if (!std::isfinite(x))
+            fail(path, "parameter '" + name + "' has a non-finite component " +
+                           std::to_string(component) + " '" + trim(item) + "'");
+          if (comma == std::string::npos) break;
+          k = comma + 1, ++component;
+        }
+      }
+    } else if (type != "string") {
+      fail(path, "parameter '" + name + "' has type '" + type +
+                     "', which Shrike does not use: valid types are double, int, bool, string, "
+                     "Array(double), Array(string)");
+    }
+  }
+
+  void list(const Teuchos::XMLObject& x, const std::string& path) const {
+    std::set<std::string> names;
+    for (int c = 0; c < x.numChildren(); ++c) {
+      const Teuchos::XMLObject& e = x.getChild(c);
+      const std::string& tag = e.getTag();
+      if (tag != "ParameterList" && tag != "Parameter")
+        fail(path, "unexpected element <" + tag + ">: a ParameterList holds only <Parameter> "
+                   "and <ParameterList> elements");
+      if (!e.hasAttribute("name"))
+        fail(path, "a <" + tag + "> without a 'name' attribute (write <" + tag + " name=\"...\"" +
+                       (tag == "Parameter" ? " type=\"...\" value=\"...\"/>)" : ">)"));
+      const std::string& name = e.getAttribute("name");
+      if (!names.insert(name).second)
+        fail(path, "'" + name + "' is given twice: each name may appear once in a list");
+      if (tag == "ParameterList") {
+        list(e, path + "/" + name);
+        continue;
+      }
+      if (!e.hasAttribute("type"))
+        fail(path, "parameter '" + name + "' has no 'type' attribute (valid types: double, int, "
+                   "bool, string, Array(double), Array(string))");
+      if (!e.hasAttribute("value"))
+        fail(path, "parameter '" + name + "' has no 'value' attribute");
+      value(path, name, e.getAttribute("type"), e.getAttribute("value"));
+    }
+  }
+};
+}  // namespace
+
 std::shared_ptr<Teuchos::ParameterList> parseXml(const std::string& text,
                                                  const std::string& file) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError(file + ": the input file is empty (expected a <ParameterList>)");
   Teuchos::RCP<Teuchos::ParameterList> pl;
+  Teuchos::XMLObject xml;
+  try {
+    xml = Teuchos::StringInputSource(text).getObject();
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
+    auto pos = what.rfind('\n');
+    throw InputError(file + ": not a valid Teuchos XML parameter list: " +
+                     (pos == std::string::npos ? what : what.substr(pos + 1)));
+  }
+  if (xml.isEmpty() || xml.getTag() != "ParameterList")
+    throw InputError(file + ": not a valid Teuchos XML parameter list: the root element is <" +
+                     (xml.isEmpty() ? std::string("?") : xml.getTag()) +
+                     ">, expected <ParameterList name=\"Shrike\">");
+  XmlScan{file}.list(xml, "Shrike");
   try {
     pl = Teuchos::getParametersFromXmlString(text);
   } catch (const std::exception& e) {

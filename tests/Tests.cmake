@@ -150,3 +150,48 @@ shrike_gtest(ShellCantilever LABELS verification)
 shrike_gtest(ShellEnergy LABELS verification)
 shrike_gtest(ContactFriction LABELS verification)
 shrike_gtest(FeErosion LABELS verification)
+
+# --- Faults (issue 8): NaN/Inf in any field, the bounding box, the time-step floor, failed
+# writes; every rank stops at once (1 and 2 ranks), after a last frame and history row.
+shrike_gtest(Faults LABELS unit)
+set(shrike_faults ${CMAKE_CURRENT_SOURCE_DIR}/inputs/faults)
+foreach(np 1 2)
+  shrike_expect_error(fault.bounding_box.np${np} EXIT 2 NP ${np} LABELS unit
+    COMMAND ${shrike_exe} ${shrike_faults}/bounding_box.xml --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/faults/box.np${np}
+    MATCH "shrike: run stopped: particle [0-9]+ of part 'block' left the bounding box [(]-10, -10, -10[)] - [(]3[.]2, 10, 10[)]"
+          "x = [(]3[.]2[0-9]*, [0-9.]+, [0-9.]+[)], v = [(]1000, 0, 0[)] at step [0-9]+, time"
+          "last output frame and history row written at step [0-9]+ [(].*box[.]np${np}/bounding_box[.]e, .*bounding_box[.]csv[)]")
+  # A full disk: a file-size limit (SIGXFSZ ignored, so the write fails with EFBIG) that the
+  # results file reaches after a few frames. The run stops at the failing write, naming it.
+  shrike_expect_error(fault.full_disk.np${np} EXIT 2 NP ${np} LABELS unit
+    COMMAND bash -c "trap '' XFSZ && ulimit -f 200 && exec \"$0\" \"$@\"" ${shrike_exe} ${shrike_faults}/full_disk.xml --quiet
+            --output ${CMAKE_CURRENT_BINARY_DIR}/faults/full.np${np}
+    MATCH "shrike: run stopped: Exodus file '.*full[.]np${np}/full_disk[.]e': step [0-9]+: .* failed: .*"
+          "the last output could not be written")
+endforeach()
+
+# --- The bad-input corpus (issue 8): tests/inputs/corpus/NNN_name.xml, each stating the message
+# fragments it must give (tests/corpus/make_corpus.py writes them); its Exodus files are made at
+# test time from a valid mesh (tests/corpus/make_meshes.py). run_case.py checks exit code 1, the
+# messages, no signal, no hang, no stack trace. A few again at 2 ranks (no hang, one report).
+set(corpus_work ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+add_test(NAME corpus.meshes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/make_meshes.py
+         $<TARGET_FILE:shrike-mesh> ${corpus_work})
+set_tests_properties(corpus.meshes PROPERTIES LABELS unit FIXTURES_SETUP shrike_corpus_meshes)
+file(GLOB shrike_corpus CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/inputs/corpus/*.xml)
+foreach(case ${shrike_corpus})
+  get_filename_component(name ${case} NAME_WE)
+  add_test(NAME corpus.${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_case.py
+           --shrike $<TARGET_FILE:shrike> --work ${corpus_work} ${case})
+  set_tests_properties(corpus.${name} PROPERTIES LABELS unit TIMEOUT 120
+    FIXTURES_REQUIRED shrike_corpus_meshes)
+endforeach()
+string(REPLACE ";" " " corpus_np2 "${SHRIKE_MPIEXEC};-np;2")
+foreach(name 001_xml_truncated_mid_tag 043_nan_end_time 127_mesh_truncated_header 157_mesh_block_used_twice
+             122_initial_penetration_error)
+  add_test(NAME corpus.${name}.np2 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_case.py
+           --shrike $<TARGET_FILE:shrike> --work ${corpus_work} --suffix .np2 --launcher "${corpus_np2}"
+           ${CMAKE_CURRENT_SOURCE_DIR}/inputs/corpus/${name}.xml)
+  set_tests_properties(corpus.${name}.np2 PROPERTIES LABELS "unit;np2" TIMEOUT 120 PROCESSORS 2
+    FIXTURES_REQUIRED shrike_corpus_meshes)
+endforeach()

@@ -445,6 +445,7 @@ MeshData readMesh(const std::string& file) {
     std::vector<int64_t> ids(numNodes);
     r.checkLength("node_num_map", numNodes, "the node id map", false);
     if (numNodes > 0) r.check(ex_get_id_map(id, EX_NODE_MAP, ids.data()), "the node id map");
+    checkUniqueIds(r, ids, "node");  // results, sets and messages name nodes by id
     mesh.nodeIds.assign(ids.begin(), ids.end());
   }
 
@@ -461,6 +462,10 @@ MeshData readMesh(const std::string& file) {
     block.id = int(bid);
     block.name = r.name(EX_ELEM_BLOCK, bid);
     if (block.name.empty()) block.name = "block_" + std::to_string(bid);
+    for (const auto& other : mesh.blocks)
+      if (other.name == block.name)
+        r.fail("blocks " + std::to_string(other.id) + " and " + std::to_string(bid) +
+               " have the same name '" + block.name + "': parts name blocks, so names must differ");
     const std::string where = "block " + std::to_string(bid) + " '" + block.name + "'";
 
     char typeName[kNameBuffer];
@@ -533,6 +538,7 @@ MeshData readMesh(const std::string& file) {
     std::vector<int64_t> ids(numElems);
     r.checkLength("elem_num_map", numElems, "the element id map", false);
     if (numElems > 0) r.check(ex_get_id_map(id, EX_ELEM_MAP, ids.data()), "the element id map");
+    checkUniqueIds(r, ids, "element");
     size_t k = 0;
     for (auto& b : mesh.blocks)
       for (int e = 0; e < b.numElements(); ++e) b.elementIds.push_back(ids[k++]);

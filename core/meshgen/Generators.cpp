@@ -141,6 +141,16 @@ std::array<Point3, 3> frameAlong(Point3 axis, const std::string& generator) {
   return {e1, cross(axis, e1), axis};
 }
 
+// The most items (particles, elements, nodes) one generator makes: every rank builds the whole
+// model before the decomposition, and ids are 32-bit; a spacing far too small for the shape
+// would otherwise exhaust the memory (or overflow the counts) instead of giving a message.
+constexpr double kMaxItems = 1e9;
+void checkCount(double n, const std::string& generator, const std::string& what) {
+  if (!(n <= kMaxItems))
+    fail(generator, "would make " + str(n) + " " + what + ", more than the " + str(kMaxItems) +
+                        " one part may have (is the spacing or the cell count much too fine?)");
+}
+
 void checkDx(double dx, const std::string& generator) {
   if (!(dx > 0)) fail(generator, "particle spacing dx must be positive, got " + str(dx));
 }
@@ -176,6 +186,9 @@ template <class Inside>
 std::vector<Point3> symmetricLattice(const Point3& origin, const std::array<Point3, 3>& e,
                                      const Point3& halfExtent, double dx, Inside inside) {
   int n[3];
+  double cells = 1;
+  for (int c = 0; c < 3; ++c) cells *= 2 * (std::ceil(halfExtent[c] / dx) + 1);
+  checkCount(cells, "lattice", "lattice cells");
   for (int c = 0; c < 3; ++c) n[c] = int(std::ceil(halfExtent[c] / dx)) + 1;
   std::vector<Point3> pts;
   for (int k = -n[2]; k < n[2]; ++k)
@@ -198,6 +211,9 @@ MeshData hexBox(const std::string& name, Point3 lo, Point3 hi, std::array<int, 3
   for (int c = 0; c < 3; ++c) {
     if (!(hi[c] > lo[c])) fail("hexBox '" + name + "'", "hi must exceed lo in every direction");
     if (cells[c] < 1) fail("hexBox '" + name + "'", "cell counts must be at least 1");
+    if (c == 2)
+      checkCount((cells[0] + 1.0) * (cells[1] + 1.0) * (cells[2] + 1.0), "hexBox '" + name + "'",
+                 "nodes");
   }
   const int nx = cells[0], ny = cells[1], nz = cells[2];
   auto node = [&](int i, int j, int k) { return (k * (ny + 1) + j) * (nx + 1) + i; };
@@ -241,6 +257,7 @@ MeshData hexBox(const std::string& name, Point3 lo, Point3 hi, std::array<int, 3
 MeshData shellPlate(const std::string& name, Point3 origin, Point3 edgeU, Point3 edgeV, int nu,
                     int nv) {
   if (nu < 1 || nv < 1) fail("shellPlate '" + name + "'", "cell counts must be at least 1");
+  checkCount((nu + 1.0) * (nv + 1.0), "shellPlate '" + name + "'", "nodes");
   if (!(norm(cross(edgeU, edgeV)) > 0))
     fail("shellPlate '" + name + "'", "edgeU and edgeV must be non-zero and not parallel");
   auto node = [&](int i, int j) { return j * (nu + 1) + i; };
@@ -285,8 +302,13 @@ MeshData particleBox(const std::string& name, Point3 lo, Point3 hi, double dx) {
   for (int c = 0; c < 3; ++c) {
     if (!(hi[c] > lo[c])) fail(g, "hi must exceed lo in every direction");
     // Centres lo + (i + 1/2) dx <= hi (+ tolerance).
-    n[c] = int(std::floor((hi[c] - lo[c]) / dx - 0.5 + kLatticeTol)) + 1;
+    if (c == 2) {
+      double count = 1;
+      for (int k = 0; k < 3; ++k) count *= std::floor((hi[k] - lo[k]) / dx - 0.5 + kLatticeTol) + 1;
+      checkCount(count, g, "particles");
+    }
   }
+  for (int c = 0; c < 3; ++c) n[c] = int(std::floor((hi[c] - lo[c]) / dx - 0.5 + kLatticeTol)) + 1;
   std::vector<Point3> pts;
   pts.reserve(size_t(n[0]) * n[1] * n[2]);
   for (int k = 0; k < n[2]; ++k)
@@ -366,6 +388,9 @@ MeshData particleFillHex(const MeshData& hexMesh, const std::string& block, doub
     for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], p[c]), hi[c] = std::max(hi[c], p[c]);
   }
   std::array<long long, 3> count{};
+  checkCount((std::floor((hi[0] - lo[0]) / dx) + 2) * (std::floor((hi[1] - lo[1]) / dx) + 2) *
+                 (std::floor((hi[2] - lo[2]) / dx) + 2),
+             g, "lattice cells");
   for (int c = 0; c < 3; ++c) count[c] = (long long)std::floor((hi[c] - lo[c]) / dx) + 2;
 
   // Lattice keys (k-major, i fastest) of every particle found; sorting and removing duplicates

@@ -122,7 +122,14 @@ class ParticleSurfaceContact : public ContactInterface {
     // Slave parts.
     auto names = p_.strings("Slave Parts");
     slavePart_.assign(model.partNames.size(), names.empty() ? 1 : 0);
-    for (const auto& n : names) slavePart_.at(size_t(partIndex(model, n, "Slave Parts"))) = 1;
+    for (const auto& n : names) {
+      const int part = partIndex(model, n, "Slave Parts");
+      for (const auto& E : model.elements)
+        if (E.part == part)
+          p_.fail("'Slave Parts' names '" + n + "', which is an FE part: slaves are SPH parts "
+                  "(contact between FE parts is not available)");
+      slavePart_.at(size_t(part)) = 1;
+    }
     // Master faces from the blocks of the master parts.
     std::vector<int> masters;
     for (const auto& n : p_.strings("Master Parts")) masters.push_back(partIndex(model, n, "Master Parts"));

@@ -61,15 +61,23 @@ class ShellPart : public Part {
              "' sets 'Erosion Plastic Strain': erosion of shell elements is not implemented");
     beginRigidPart(model, p, mat, o);
     int index;
+    if (p.string("Generate") == "Plate" && !p.string("Block").empty())
+      p.fail("give either 'Block' = '" + p.string("Block") + "' or Generate = 'Plate', not both");
     if (p.string("Generate") == "Plate") {
-      MeshData plate = shellPlate(p.name(), p.vec3("Origin"), p.vec3("Edge U"), p.vec3("Edge V"),
-                                  p.integer("Cells U"), p.integer("Cells V"));
+      MeshData plate;
+      try {
+        plate = shellPlate(p.name(), p.vec3("Origin"), p.vec3("Edge U"), p.vec3("Edge V"),
+                           p.integer("Cells U"), p.integer("Cells V"));
+      } catch (const InputError& e) {
+        p.fail(e.what());  // the generator's message, with the part's path
+      }
       o.shiftIds = true;
       index = addFeBlock(model, plate, 0, p.name(), o, p);
     } else {
       const std::string name = p.string("Block");
       if (name.empty()) p.fail("give either 'Block' (an Exodus SHELL4 block) or Generate = 'Plate'");
       const int b = findMeshBlock(model, name, ElementType::Shell4, p);
+      model.claimBlock(name, p);
       index = addFeBlock(model, model.mesh, b, name, o, p);
     }
     if (rigid) {

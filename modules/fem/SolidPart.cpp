@@ -45,6 +45,8 @@ class SolidPart : public Part {
     beginRigidPart(model, p, mat, o);
     const std::string gen = p.string("Generate");
     int index;
+    if (gen == "Box" && !p.string("Block").empty())
+      p.fail("give either 'Block' = '" + p.string("Block") + "' or Generate = 'Box', not both");
     if (gen == "Box") {
       const auto lo = p.vec3("Lower Corner"), hi = p.vec3("Upper Corner"), c = p.vec3("Cells");
       std::array<int, 3> cells{};
@@ -54,13 +56,19 @@ class SolidPart : public Part {
           p.fail("'Cells' must hold whole numbers >= 1");
         cells[size_t(d)] = int(c[size_t(d)]);
       }
-      MeshData box = hexBox(p.name(), lo, hi, cells);
+      MeshData box;
+      try {
+        box = hexBox(p.name(), lo, hi, cells);
+      } catch (const InputError& e) {
+        p.fail(e.what());  // the generator's message, with the part's path
+      }
       o.shiftIds = true;
       index = addFeBlock(model, box, 0, p.name(), o, p);
     } else {
       const std::string name = p.string("Block");
       if (name.empty()) p.fail("give either 'Block' (an Exodus HEX8 block) or Generate = 'Box'");
       const int b = findMeshBlock(model, name, ElementType::Hex8, p);
+      model.claimBlock(name, p);
       index = addFeBlock(model, model.mesh, b, name, o, p);
     }
     if (rigid) {

@@ -74,8 +74,34 @@ class SphPart : public Part {
       if (name.empty())
         p.fail("give either 'Block' (an Exodus SPHERE block) or 'Generate' (a lattice shape)");
       block = findBlock(model, name, ElementType::Sphere);
+      model.claimBlock(name, p);
     } else {
+      if (gen != "Fill Block" && !p.string("Block").empty())
+        p.fail("give either 'Block' = '" + p.string("Block") + "' or Generate = '" + gen +
+               "', not both");
       needSpacing();
+    }
+    // The generators' messages name the shape; the part's path says where it came from.
+    try {
+      generate(model, gen, dx, lattice);
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      if (what.rfind("mesh generator ", 0) == 0) p.fail(what);
+      throw;
+    }
+    if (gen != "None") {
+      if (lattice.blocks.empty() || lattice.blocks[0].numElements() == 0)
+        p.fail("Generate = '" + gen + "' produced no particles (shape smaller than 'Spacing'?)");
+      block = &lattice.blocks[0];
+      source = &lattice;
+    }
+    addParticles(model, *source, *block, gen == "None" ? p.string("Block") : p.name());
+  }
+
+ private:
+  void generate(Model& model, const std::string& gen, double dx, MeshData& lattice) const {
+    const Params& p = p_;
+    {
       if (gen == "Box") {
         const auto lo = p.vec3("Lower Corner"), hi = p.vec3("Upper Corner");
         for (int d = 0; d < 3; ++d)
@@ -99,15 +125,9 @@ class SphPart : public Part {
         findBlock(model, name, ElementType::Hex8);
         lattice = particleFillHex(model.mesh, name, dx, p.name());
       }
-      if (lattice.blocks.empty() || lattice.blocks[0].numElements() == 0)
-        p.fail("Generate = '" + gen + "' produced no particles (shape smaller than 'Spacing'?)");
-      block = &lattice.blocks[0];
-      source = &lattice;
     }
-    addParticles(model, *source, *block, gen == "None" ? p.string("Block") : p.name());
   }
 
- private:
   void positive(const char* name) const {
     if (!(p_.real(name) > 0)) p_.fail(std::string("'") + name + "' must be positive here");
   }
@@ -143,6 +163,9 @@ class SphPart : public Part {
     MaterialLibrary& lib = materials(model);
     const int mat = lib.id(p.string("Material"), p);
     const Material& material = lib[mat];
+    if (material.rigid())
+      p.fail("material '" + p.string("Material") + "' is Rigid: rigid bodies are FE parts "
+             "(Type 'Solid' or 'Shell'); SPH particles need a deformable material");
     const int part = model.partId(p.name());
     sphSolver(model).setPartLimits(part, p.real("HMIN"), p.real("HMAX"), p.real("Max Velocity"));
     const int n = b.numElements();

@@ -1,0 +1,24 @@
+<!-- Bad input (unknown_material_type): a Material Type that does not exist. -->
+<!-- expect: Shrike/Materials/aluminium: unknown Material Type 'Steel' -->
+<!-- expect: Valid Material types -->
+<ParameterList name="Shrike">
+  <ParameterList name="Materials">
+    <ParameterList name="aluminium">
+      <Parameter name="Type" type="string" value="Steel"/>
+      <Parameter name="Density" type="double" value="1"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Parts">
+    <ParameterList name="block">
+      <Parameter name="Type" type="string" value="SPH"/>
+      <Parameter name="Material" type="string" value="aluminium"/>
+      <Parameter name="Generate" type="string" value="Box"/>
+      <Parameter name="Lower Corner" type="Array(double)" value="{0, 0, 0}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{3, 3, 3}"/>
+      <Parameter name="Spacing" type="double" value="1"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Time">
+    <Parameter name="End Time" type="double" value="0.01"/>
+  </ParameterList>
+</ParameterList>

@@ -1,0 +1,37 @@
+<!-- Bad input (mesh_bc_unknown_nodeset): a Velocity condition on a node set the mesh does not have. -->
+<!-- expect: Shrike/Boundary Conditions/fix: .*'plate_xmn' -->
+<!-- expect: plate_xmin -->
+<ParameterList name="Shrike">
+  <ParameterList name="Mesh">
+    <Parameter name="File" type="string" value="meshes/good.e"/>
+  </ParameterList>
+  <ParameterList name="Materials">
+    <ParameterList name="aluminium">
+      <Parameter name="Type" type="string" value="Elastic"/>
+      <Parameter name="Density" type="double" value="2.7e-6"/>
+      <Parameter name="Young's Modulus" type="double" value="70"/>
+      <Parameter name="Poisson's Ratio" type="double" value="0.3"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Parts">
+    <ParameterList name="block">
+      <Parameter name="Type" type="string" value="SPH"/>
+      <Parameter name="Material" type="string" value="aluminium"/>
+      <Parameter name="Block" type="string" value="ball"/>
+    </ParameterList>
+    <ParameterList name="plate">
+      <Parameter name="Type" type="string" value="Solid"/>
+      <Parameter name="Material" type="string" value="aluminium"/>
+      <Parameter name="Block" type="string" value="plate"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Boundary Conditions">
+    <ParameterList name="fix">
+      <Parameter name="Type" type="string" value="Velocity"/>
+      <Parameter name="Set" type="string" value="plate_xmn"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Time">
+    <Parameter name="End Time" type="double" value="0.01"/>
+  </ParameterList>
+</ParameterList>
