@@ -17,7 +17,9 @@ endif()
 
 option(SHRIKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(SHRIKE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # -O1 -g1 (line tables for the reports): the usual sanitizer build, and it compiles much
+  # faster than -O2 -g, which matters for CI on 2 cores.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

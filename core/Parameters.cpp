@@ -296,6 +296,8 @@ struct XmlScan {
     for (int c = 0; c < x.numChildren(); ++c) {
       const Teuchos::XMLObject& e = x.getChild(c);
       const std::string& tag = e.getTag();
+      // Teuchos writes these next to the parameters (e.g. in the resolved input).
+      if (tag == "Validators" || tag == "Dependencies") continue;
       if (tag != "ParameterList" && tag != "Parameter")
         fail(path, "unexpected element <" + tag + ">: a ParameterList holds only <Parameter> "
                    "and <ParameterList> elements");

@@ -1,5 +1,9 @@
 #include "modules/fem/ShellSolver.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
 #include <Kokkos_ScatterView.hpp>
 #include <cmath>
 
@@ -225,6 +229,46 @@ void ShellSolver::computeForces(Model& model) {
 }
 
 double ShellSolver::stableTimeStep(const Model&) const { return opt_.cfl * dt_; }
+
+// The shell with the smallest step of eq. (44), on the host (only when the step has collapsed,
+// for the message): its id, part, centroid, area and plate wave speed.
+std::string ShellSolver::timeStepItem(const Model& model) const {
+  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
+  std::ostringstream s;
+  double best = 0;
+  for (const auto& E : model.elements) {
+    if (!isShell(E)) continue;
+    auto conn = Kokkos::create_mirror_view_and_copy(HostSpace(), E.connectivity);
+    auto vol = Kokkos::create_mirror_view_and_copy(HostSpace(), E.volume);
+    auto st = Kokkos::create_mirror_view_and_copy(HostSpace(), E.status);
+    auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), E.c);
+    auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), E.gid);
+    const int per = E.pointsPerElement();
+    for (int el = 0; el < E.numElements(); ++el) {
+      if (st(el) != 0) continue;
+      double side = 0, cen[3] = {0, 0, 0};
+      for (int a = 0; a < 4; ++a) {
+        const int n = conn(el, a), m = conn(el, (a + 1) % 4);
+        double s2 = 0;
+        for (int d = 0; d < 3; ++d) {
+          s2 += (x(m, d) - x(n, d)) * (x(m, d) - x(n, d));
+          cen[d] += x(n, d) / 4;
+        }
+        side = std::max(side, s2);
+      }
+      const double A = vol(el) / E.thickness, cp = c(el * per);
+      const double t = A / std::sqrt(side) / cp;
+      if (!s.str().empty() && !(t < best)) continue;
+      best = t;
+      s.str("");
+      s << "element " << gid(el) << " of part '"
+        << (size_t(E.part) < model.partNames.size() ? model.partNames[size_t(E.part)] : "?")
+        << "' (block '" << E.name << "') at centroid (" << cen[0] << ", " << cen[1] << ", "
+        << cen[2] << "): area " << A << ", plate wave speed " << cp << ", step " << opt_.cfl * t;
+    }
+  }
+  return s.str();
+}
 
 void ShellSolver::addSums(const Model& model, GlobalSums& s) const {
   double ie = 0;

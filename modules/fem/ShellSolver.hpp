@@ -25,6 +25,7 @@ class ShellSolver : public Component {
   std::vector<Phase> phases() const override { return {Phase::Forces}; }
   void run(Phase phase, Model& model) override;
   double stableTimeStep(const Model& model) const override;
+  std::string timeStepItem(const Model& model) const override;
   void addSums(const Model& model, GlobalSums& s) const override;
 
   void computeForces(Model& model);

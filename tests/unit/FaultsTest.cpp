@@ -194,6 +194,52 @@ TEST(Faults, TimeStepBelowTheFloorNamesTheLimitingItem) {
   }
 }
 
+// Without particles the elements limit the step: a hex8 plate, then a shell plate.
+TEST(Faults, TimeStepBelowTheFloorNamesTheLimitingElement) {
+  const std::string parts[2][2] = {
+      {"Solid", R"X(<Parameter name="Lower Corner" type="Array(double)" value="{0, 0, 0}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{4, 4, 1}"/>
+      <Parameter name="Cells" type="Array(double)" value="{2, 2, 1}"/>)X"},
+      {"Shell", R"X(<Parameter name="Thickness" type="double" value="0.5"/>
+      <Parameter name="Generate" type="string" value="Plate"/>
+      <Parameter name="Edge U" type="Array(double)" value="{4, 0, 0}"/>
+      <Parameter name="Edge V" type="Array(double)" value="{0, 4, 0}"/>
+      <Parameter name="Cells U" type="int" value="2"/>
+      <Parameter name="Cells V" type="int" value="2"/>)X"}};
+  for (const auto& [type, geometry] : parts) {
+    ScratchDirectory dir("faults-dt-" + type);
+    const std::string file = writeScratchFile(dir, "dt.xml", R"X(<ParameterList name="Shrike">
+  <ParameterList name="Materials"><ParameterList name="aluminium">
+    <Parameter name="Type" type="string" value="Elastic"/>
+    <Parameter name="Density" type="double" value="2.7e-6"/>
+    <Parameter name="Young's Modulus" type="double" value="70"/>
+    <Parameter name="Poisson's Ratio" type="double" value="0.3"/>
+  </ParameterList></ParameterList>
+  <ParameterList name="Parts"><ParameterList name="plate">
+    <Parameter name="Type" type="string" value=")X" + type + R"X("/>
+    <Parameter name="Material" type="string" value="aluminium"/>
+    )X" + (type == "Solid" ? std::string(R"X(<Parameter name="Generate" type="string" value="Box"/>)X") : std::string()) +
+                                                     geometry + R"X(
+  </ParameterList></ParameterList>
+  <ParameterList name="Time"><Parameter name="End Time" type="double" value="0.01"/>
+    <Parameter name="Min Time Step" type="double" value="1e-3"/></ParameterList>
+</ParameterList>)X");
+    Simulation sim(file, quietRun(dir));
+    try {
+      sim.setup();
+      ADD_FAILURE() << type << ": no time step error";
+    } catch (const RunError& e) {
+      const std::string msg = e.what();
+      EXPECT_TRUE(e.allRanks());
+      EXPECT_NE(msg.find(std::string("the step is limited by FE ") +
+                         (type == "Solid" ? "solids" : "shells") + " at element "),
+                std::string::npos)
+          << msg;
+      EXPECT_NE(msg.find("of part 'plate' (block 'plate') at centroid ("), std::string::npos) << msg;
+    }
+  }
+}
+
 TEST(Faults, FullDiskForTheHistoryStopsBeforeTheRun) {
   ScratchDirectory dir("faults-full");
   const std::string file = input(dir, kTime);

@@ -306,8 +306,8 @@ TEST(Parameters, OutOfRangeNamesValueUnitAndAllowedRange) {
   m = checkError(list(R"x(<ParameterList name="Time">
       <Parameter name="End Time" type="double" value="nan"/></ParameterList>)x"),
                  smallSpec());
-  EXPECT_HAS(m, "parameter 'End Time' = nan");
-  EXPECT_HAS(m, "is out of range");
+  // Non-finite values are rejected while the XML is read, before the ranges are checked.
+  EXPECT_HAS(m, "parameter 'End Time' (type double) = 'nan' is not a finite number");
 }
 
 TEST(Parameters, InvalidChoiceSuggestsClosestAndListsChoices) {
@@ -380,6 +380,8 @@ TEST(Parameters, InvalidXmlNamesTheFile) {
   m = inputError([&] { parseXml("this is not XML at all", "prose.xml"); });
   EXPECT_HAS(m, "prose.xml: ");
   m = inputError([&] { parseXml("<ParameterList><Parameter name=\"a\"/></ParameterList>", "x.xml"); });
+  EXPECT_HAS(m, "x.xml: Shrike: parameter 'a' has no 'type' attribute");
+  m = inputError([&] { parseXml("<ParameterList><Parameter name=\"a\"", "x.xml"); });
   EXPECT_HAS(m, "x.xml: not a valid Teuchos XML parameter list");
 }
 
