@@ -50,6 +50,17 @@ Spec timeSpec() {
   return s;
 }
 
+Spec limitsSpec() {
+  Spec s("Limits that stop a run which has gone wrong (the run then writes a last frame and "
+         "exits with code 2).");
+  s.vec3("Bounding Box Lower Corner", {0, 0, 0}, "mm",
+         "lower corner of the box every active particle and every node must stay in; the box is "
+         "off unless both corners are given");
+  s.vec3("Bounding Box Upper Corner", {0, 0, 0}, "mm",
+         "upper corner of that box (each component larger than the lower corner's)");
+  return s;
+}
+
 Spec outputSpec() {
   Spec s("Results for ParaView (Exodus II), the time history (CSV) and the progress line.");
   s.string("Directory", "out", "directory for every output file (created when missing)");
@@ -135,6 +146,7 @@ Spec inputSpec() {
   s.sublist("Time", timeSpec(), true);
   s.sublist("Output", outputSpec());
   s.sublist("Checkpoint", checkpointSpec());
+  s.sublist("Limits", limitsSpec());
   s.sublist("Parallel", MpiExchange::spec());
   for (const auto& name : Registry::instance().names(kSectionKind))
     s.sublist(name, Registry::instance().find(kSectionKind, name)->spec());
@@ -168,6 +180,7 @@ struct Simulation::Outputs {
   std::unique_ptr<Progress> progress;
   std::vector<std::string> globalNames;
   double interval = 0, historyInterval = 0, nextFrame = 0, nextHistory = 0;
+  std::string writeError;  // the first failed write (a fault then writes nothing more)
   long long lastFrameStep = -1, lastHistoryStep = -1;
   double lastFrameTime = -1e300;
   // Checkpoints.
@@ -250,8 +263,29 @@ void Simulation::setup() {
   }
 
   const Params time = in.sublist("Time");
+  if (time.real("Min Time Step") > time.real("Max Time Step"))
+    time.fail("'Min Time Step' = " + std::to_string(time.real("Min Time Step")) +
+              " exceeds 'Max Time Step' = " + std::to_string(time.real("Max Time Step")) +
+              ": the run could never take a step");
   scheduler_.setTimeStepLimits(time.real("Max Time Step"), time.real("Min Time Step"),
                                time.real("Time Step Scale"));
+  const Params limits = in.sublist("Limits");
+  const bool lower = limits.given("Bounding Box Lower Corner");
+  const bool upper = limits.given("Bounding Box Upper Corner");
+  if (lower != upper)
+    limits.fail(std::string("'Bounding Box ") + (lower ? "Lower" : "Upper") +
+                " Corner' is given without '" + (lower ? "Bounding Box Upper Corner" : "Bounding Box Lower Corner") +
+                "': give both corners, or neither (no bounding box)");
+  if (lower) {
+    const auto lo = limits.vec3("Bounding Box Lower Corner");
+    const auto hi = limits.vec3("Bounding Box Upper Corner");
+    for (int d = 0; d < 3; ++d)
+      if (!(lo[d] < hi[d]))
+        limits.fail("'Bounding Box Upper Corner' must be larger than 'Bounding Box Lower Corner' "
+                    "in every component; component " + std::to_string(d + 1) + " is " +
+                    std::to_string(hi[d]) + " <= " + std::to_string(lo[d]));
+    scheduler_.setBoundingBox(lo, hi);
+  }
   if (options_.checkOnly) return;
 
   // Outputs: the directory must be writable before the run starts, not at its end.
@@ -267,6 +301,7 @@ void Simulation::setup() {
     else {
       std::ofstream resolved(dir / (prefix_ + ".resolved.xml"));
       resolved << toXml(in);
+      resolved.close();  // flushed now: a full disk shows here, not at the end of the run
       if (!resolved) error = "cannot write to the output directory '" + dir.string() + "'";
     }
   }
@@ -288,10 +323,19 @@ void Simulation::setup() {
     if (c != "time" && c != "dt" && c != "step") out_->globalNames.push_back(c);
   std::vector<std::string> extra;
   for (const auto& [n, v] : s.extra) extra.push_back(n), out_->globalNames.push_back(n);
+  // Created on rank 0 only (after gathers): every rank learns whether that worked.
+  std::string failed;
+  try {
+    // A restart continues the series: the frames and rows the checkpointed run had written
+    // stay, later ones (of the interrupted continuation) go.
+    out_->results = restart ? std::make_unique<Results>(results, model_, out_->globalNames,
+                                                        out_->lastFrameTime)
+                            : std::make_unique<Results>(results, model_, out_->globalNames);
+  } catch (const RunError& e) {
+    failed = e.what();
+  }
+  stopRunIfAny(failed);
   if (restart) {
-    // Continue the series: the frames and rows the checkpointed run had written stay, later
-    // ones (of the interrupted continuation) go.
-    out_->results = std::make_unique<Results>(results, model_, out_->globalNames, out_->lastFrameTime);
     error.clear();
     if (comm.root()) {
       try {
@@ -307,8 +351,12 @@ void Simulation::setup() {
     error = comm.broadcast(error);
     if (!error.empty()) throw RunError(error);
   } else {
-    out_->results = std::make_unique<Results>(results, model_, out_->globalNames);
-    if (comm.root()) out_->history = std::make_unique<TimeHistory>(historyFile(), extra, false);
+    try {
+      if (comm.root()) out_->history = std::make_unique<TimeHistory>(historyFile(), extra, false);
+    } catch (const RunError& e) {
+      failed = e.what();
+    }
+    stopRunIfAny(failed);
   }
   const Params o = in.sublist("Output");
   const double end = time.real("End Time");
@@ -462,8 +510,15 @@ void Simulation::output(bool force) {
   const bool frame = step != out_->lastFrameStep && (force || t + eps >= out_->nextFrame);
   if (!history && !frame) return;
   const GlobalSums s = sums();
+  // Rank 0 writes; a failed write (full disk, ...) is agreed on by every rank and stops the run
+  // at this step rather than losing data silently (or leaving the other ranks waiting).
+  std::string failed;
   if (history) {
-    if (out_->history) out_->history->write(model_.t, s);
+    try {
+      if (out_->history) out_->history->write(model_.t, s);
+    } catch (const RunError& e) {
+      failed = e.what();
+    }
     out_->lastHistoryStep = step;
     if (out_->historyInterval > 0)
       while (out_->nextHistory <= t + eps) out_->nextHistory += out_->historyInterval;
@@ -473,10 +528,51 @@ void Simulation::output(bool force) {
                              s.total(),     s.momentum[0], s.momentum[1], s.momentum[2],
                              s.mass,        double(s.particles)};
     for (const auto& [n, v] : s.extra) g.push_back(v);
-    out_->results->write(model_, g);
+    try {
+      out_->results->write(model_, g);
+    } catch (const RunError& e) {
+      if (failed.empty()) failed = e.what();
+    }
     out_->lastFrameStep = step;
     out_->lastFrameTime = t;
     while (out_->nextFrame <= t + eps) out_->nextFrame += out_->interval;
+  }
+  failed = Comm::world().firstMessage(failed);
+  if (!failed.empty()) {
+    out_->writeError = failed;
+    throw RunError(failed, true);
+  }
+}
+
+// A fault every rank agreed on (RunError::allRanks): write what the run has now, then let the
+// error go on to main (exit code 2). A write that fails here is reported with the fault.
+std::string Simulation::onFault() {
+  std::string note;
+  if (!out_) return note;
+  if (!out_->writeError.empty()) {
+    note = "; the last output could not be written (this write failed; earlier frames and rows "
+           "are complete)";
+  } else {
+    try {
+      output(true);
+      note = "; last output frame and history row written at step " +
+             std::to_string(model_.t.step) + " (" + resultsFile() + ", " + historyFile() + ")";
+    } catch (const RunError& e) {
+      note = std::string("; the last output could not be written: ") + e.what();
+    }
+  }
+  note += writeFaultCheckpoint();
+  return note;
+}
+
+// A fault writes a last checkpoint after the last output frame (every rank is here: the fault
+// was agreed). The state may hold the non-finite value that stopped the run: it is for
+// inspection and for a restart with changed input, not for continuing as it is.
+std::string Simulation::writeFaultCheckpoint() {
+  try {
+    return "; last checkpoint " + writeCheckpoint();
+  } catch (const std::exception& e) {
+    return std::string("; the last checkpoint could not be written: ") + e.what();
   }
 }
 
@@ -494,35 +590,40 @@ long long Simulation::run() {
   const SignalGuard signals(out_->onSignal);
   const auto wallStart = std::chrono::steady_clock::now();
   double nextWall = out_->checkpointWall;
-  while (model_.t.time < end * (1 - 1e-12) && (maxSteps < 0 || steps < maxSteps)) {
-    // Land exactly on the end time rather than overshooting it.
-    if (model_.t.time + model_.t.dt > end) model_.t.dt = end - model_.t.time;
-    scheduler_.step(model_);
-    ++steps;
-    output(false);
-    say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items));
-    // Checkpoints: every N steps, every T of wall time (rank 0's clock), at a signal on any
-    // rank; the ranks agree in one reduction.
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-    std::vector<double> due = {gSignal != 0 ? 1.0 : 0.0,
-                               comm.root() && out_->checkpointWall > 0 && wall >= nextWall ? 1.0 : 0.0};
-    comm.maxAll(due);
-    const bool byStep = out_->checkpointSteps > 0 && model_.t.step % out_->checkpointSteps == 0;
-    if (due[0] > 0 || byStep || due[1] > 0) {
-      const std::string file = writeCheckpoint();
-      if (due[1] > 0) nextWall = wall + out_->checkpointWall;
-      if (due[0] > 0) {
-        interrupted_ = true;
-        // Said also with --quiet: the run did not reach its end.
-        if (comm.root())
-          std::cout << "stopped by a signal at step " << model_.t.step << "; checkpoint " << file
-                    << " (continue with --restart)" << std::endl;
-        break;
+  try {
+    while (model_.t.time < end * (1 - 1e-12) && (maxSteps < 0 || steps < maxSteps)) {
+      // Land exactly on the end time rather than overshooting it.
+      if (model_.t.time + model_.t.dt > end) model_.t.dt = end - model_.t.time;
+      scheduler_.step(model_);
+      ++steps;
+      output(false);
+      say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items));
+      // Checkpoints: every N steps, every T of wall time (rank 0's clock), at a signal on any
+      // rank; the ranks agree in one reduction.
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+      std::vector<double> due = {gSignal != 0 ? 1.0 : 0.0,
+                                 comm.root() && out_->checkpointWall > 0 && wall >= nextWall ? 1.0 : 0.0};
+      comm.maxAll(due);
+      const bool byStep = out_->checkpointSteps > 0 && model_.t.step % out_->checkpointSteps == 0;
+      if (due[0] > 0 || byStep || due[1] > 0) {
+        const std::string file = writeCheckpoint();
+        if (due[1] > 0) nextWall = wall + out_->checkpointWall;
+        if (due[0] > 0) {
+          interrupted_ = true;
+          // Said also with --quiet: the run did not reach its end.
+          if (comm.root())
+            std::cout << "stopped by a signal at step " << model_.t.step << "; checkpoint " << file
+                      << " (continue with --restart)" << std::endl;
+          break;
+        }
       }
     }
+    output(true);
+  } catch (const RunError& e) {
+    if (!e.allRanks()) throw;  // found on one rank only: main ends every rank
+    throw RunError(e.what() + onFault(), true);
   }
-  output(true);
   say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items, true));
   if (comm.root() && !options_.quiet) {
     std::cout << "\nphase timers (rank 0):\n";

@@ -56,6 +56,8 @@ class Simulation {
  private:
   void output(bool force);
   void restore(const std::string& file);  // the state of a checkpoint, after the model is built
+  std::string onFault();               // last frame and history row; what was written
+  std::string writeFaultCheckpoint();  // the checkpoint writer's hook (issue 8)
   struct Outputs;
   bool interrupted_ = false;
   RunOptions options_;

@@ -54,7 +54,14 @@ class ParticleSurfaceContact : public ContactInterface {
   void setup(Model& model) override {
     auto names = p_.strings("Slave Parts");
     slavePart_.assign(model.partNames.size(), names.empty() ? 1 : 0);
-    for (const auto& n : names) slavePart_.at(size_t(partIndex(model, n, p_, "Slave Parts"))) = 1;
+    for (const auto& n : names) {
+      const int part = partIndex(model, n, p_, "Slave Parts");
+      for (const auto& E : model.elements)
+        if (E.part == part)
+          p_.fail("'Slave Parts' names '" + n + "', which is an FE part: slaves of "
+                  "'Particles to Surface' are SPH parts (FE parts: 'Nodes to Surface')");
+      slavePart_.at(size_t(part)) = 1;
+    }
     std::vector<int> masters;
     for (const auto& n : p_.strings("Master Parts"))
       masters.push_back(partIndex(model, n, p_, "Master Parts"));
