@@ -1,11 +1,18 @@
 #include "core/FeData.hpp"
 
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 
 namespace shrike {
 
 void NodeData::resize(int n) {
+  int count = 0;
+  forEachField([&](auto&) { ++count; });
+  constexpr int names = int(sizeof(kFieldNames) / sizeof(kFieldNames[0]));
+  if (count != names)
+    throw std::logic_error("NodeData: forEachField has " + std::to_string(count) +
+                           " fields but kFieldNames " + std::to_string(names) + " names");
   int k = 0;
   forEachField([&](auto& view) {
     using V = std::decay_t<decltype(view)>;

@@ -7,6 +7,11 @@
 namespace shrike {
 
 void ParticleSet::resize(int n) {
+  int count = 0;
+  forEachField([&](auto&) { ++count; });
+  if (count != kNumFields)
+    throw std::logic_error("ParticleSet: forEachField has " + std::to_string(count) +
+                           " fields but kFieldNames " + std::to_string(kNumFields) + " names");
   int k = 0;
   forEachField([&](auto& view) {
     using V = std::decay_t<decltype(view)>;

@@ -65,8 +65,10 @@ struct ParticleSet {
   }
   // The names of the views in forEachField's order (view labels "particles.<name>", messages).
   static constexpr const char* kFieldNames[] = {
-      "x", "v", "a", "vs", "x0", "m", "rho", "e", "h", "h0", "p", "c", "epsp", "S", "drho", "de",
-      "D", "W", "Binv", "gid", "material", "part", "status", "neighbours", "sets"};
+      "x", "v", "a", "vs", "x0", "xb", "hb", "m", "rho", "e", "h", "h0", "p", "c", "epsp", "S",
+      "drho", "de", "D", "W", "Binv", "gid", "material", "part", "status", "neighbours", "sets"};
+  // One name per field of forEachField (checked by the Particles unit test).
+  static constexpr int kNumFields = int(sizeof(kFieldNames) / sizeof(kFieldNames[0]));
 
   template <class F>
   void forEachFieldOf(FieldGroup g, F&& f) {

@@ -569,6 +569,10 @@ std::string Simulation::onFault() {
 // was agreed). The state may hold the non-finite value that stopped the run: it is for
 // inspection and for a restart with changed input, not for continuing as it is.
 std::string Simulation::writeFaultCheckpoint() {
+  // Not after a failed write (a full disk or a file-size limit): the checkpoint would fail the
+  // same way, and a parallel HDF5 write that fails mid-file leaves MPI-IO in a state that
+  // crashes at MPI_Finalize (seen with Open MPI's ompio under a file-size limit).
+  if (out_ && !out_->writeError.empty()) return "; no last checkpoint (the output could not be written)";
   try {
     return "; last checkpoint " + writeCheckpoint();
   } catch (const std::exception& e) {
