@@ -56,9 +56,6 @@ class ShellPart : public Part {
     if (!rigid && !mat.planeStress(pc))
       p.fail("material '" + mat.name() +
              "' has no plane-stress form for shells: use Elastic, Elastic-Plastic or Rigid");
-    if (!rigid && mat.erosionStrain() > 0)
-      p.fail("material '" + mat.name() +
-             "' sets 'Erosion Plastic Strain': erosion of shell elements is not implemented");
     beginRigidPart(model, p, mat, o);
     int index;
     if (p.string("Generate") == "Plate" && !p.string("Block").empty())

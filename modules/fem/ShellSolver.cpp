@@ -77,6 +77,9 @@ void ShellSolver::computeForces(Model& model) {
     const double Ey = pc.E, nu = pc.nu, G = Ey / (2 * (1 + nu)), kG = opt_.shearFactor * G;
     const double Cp = Ey / (1 - nu * nu);  // plane-stress modulus
     const bool plastic = pc.plastic;
+    // Erosion (theory.md §3): a shell element erodes when the plastic strain of one of its
+    // layers reaches the material's erosion strain (LS-DYNA's default, NUMFIP = 1).
+    const double erode = mat.erosionStrain();
     const double sy0 = pc.sy0, Hh = pc.H;
     const double rho0 = mat.density(), th = E.thickness, qh = E.hourglass;
     const double cPlate = std::sqrt(Cp / rho0);
@@ -161,6 +164,20 @@ void ShellSolver::computeForces(Model& model) {
             Nxx += wt * s[0], Nyy += wt * s[1], Nxy += wt * s[2];
             Mxx += wt * z * s[0], Myy += wt * z * s[1], Mxy += wt * z * s[2];
             Qx += wt * szx, Qy += wt * syz;
+          }
+          if (erode > 0) {
+            bool failed = false;
+            for (int k = 0; k < nl; ++k) failed = failed || ep(el * nl + k) >= erode;
+            if (failed) {
+              // Eroded: no stress and no force from now on (it stays in the output, STATUS 1).
+              st(el) = 1;
+              for (int k = 0; k < nl; ++k) {
+                const int i = el * nl + k;
+                for (int q = 0; q < 6; ++q) S(i, q) = 0;
+                p(i) = 0;
+              }
+              return;
+            }
           }
           // eq. (43): f = -dP/dv, m = -dP/dw with P = A (N : d + M : kappa + Q . gamma).
           double fl[4][3], ml[4][3];

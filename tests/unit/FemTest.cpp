@@ -410,6 +410,49 @@ TEST(FeErosion, ElementsErodeAtThePlasticStrain) {
   EXPECT_EQ(counts[2], 0);
 }
 
+// Shells erode when one layer reaches the erosion strain (LS-DYNA's NUMFIP = 1): a J2 strip
+// (20 x 2 SHELL4, 3 layers) pulled apart. Eroded elements carry no stress in any layer and have
+// a layer at or above the strain; no active element has one.
+TEST(FeErosion, ShellElementsErodeWhenALayerReachesThePlasticStrain) {
+  const ScratchDirectory dir("fe-erosion-shell");
+  Simulation sim(inputFile("fe_erosion_shell.xml"), quietRun(dir));
+  sim.setup();
+  sim.run();
+  Model& model = sim.model();
+  std::vector<double> counts = {0, 0, 0};  // eroded, eroded wrongly, active above the strain
+  for (const auto& E : model.elements) {
+    auto st = Kokkos::create_mirror_view_and_copy(HostSpace(), E.status);
+    auto ep = Kokkos::create_mirror_view_and_copy(HostSpace(), E.epsp);
+    auto S = Kokkos::create_mirror_view_and_copy(HostSpace(), E.S);
+    auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), E.p);
+    const int nl = int(ep.extent(0)) / std::max(1, E.numElements());
+    ASSERT_EQ(nl, 3);
+    for (int e = 0; e < E.numElements(); ++e) {
+      double s2 = 0, epMax = 0;
+      for (int k = 0; k < nl; ++k) {
+        const int i = e * nl + k;
+        s2 += p(i) * p(i);
+        for (int q = 0; q < 6; ++q) s2 += S(i, q) * S(i, q);
+        epMax = std::max(epMax, ep(i));
+      }
+      if (st(e) != 0) {
+        counts[0] += 1;
+        if (s2 > 0 || epMax < 0.05) counts[1] += 1;
+      } else if (epMax >= 0.05) {
+        counts[2] += 1;
+      }
+    }
+  }
+  Comm::world().sumAll(counts);
+  if (Comm::world().root())
+    std::printf("[ FeErosion ] shells: %.0f of 40 eroded; eroded with stress or below 0.05: %.0f; "
+                "active at or above 0.05: %.0f\n", counts[0], counts[1], counts[2]);
+  EXPECT_GT(counts[0], 0);
+  EXPECT_LT(counts[0], 40);
+  EXPECT_EQ(counts[1], 0);
+  EXPECT_EQ(counts[2], 0);
+}
+
 // A rigid shell with a prescribed rotation (ramped): its nodes sit at the exact rotation.
 TEST(RigidBody, PrescribedShellRotationIsExact) {
   const ScratchDirectory dir("rigid-shell");
