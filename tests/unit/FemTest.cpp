@@ -377,30 +377,42 @@ TEST(RigidBody, ConstantForceGivesUniformAcceleration) {
 
 // Element erosion by plastic strain (issue 5): eroded elements carry no stress, stop
 // contributing and are marked; the others stay below the erosion strain.
-TEST(FeErosion, ElementsErodeAtThePlasticStrain) {
-  const ScratchDirectory dir("fe-erosion");
-  Simulation sim(inputFile("fe_erosion.xml"), quietRun(dir));
-  sim.setup();
-  sim.run();
-  Model& model = sim.model();
-  std::vector<double> counts = {0, 0, 0};  // eroded, eroded with stress or below the strain, active above it
+// Over all ranks, per element with its `points` material points (1 for hex8, the layers for a
+// shell): {eroded, eroded but with stress or no point at `strain`, active with a point at it}.
+static std::vector<double> erosionCounts(const Model& model, double strain, int points) {
+  std::vector<double> counts = {0, 0, 0};
   for (const auto& E : model.elements) {
     auto st = Kokkos::create_mirror_view_and_copy(HostSpace(), E.status);
     auto ep = Kokkos::create_mirror_view_and_copy(HostSpace(), E.epsp);
     auto S = Kokkos::create_mirror_view_and_copy(HostSpace(), E.S);
     auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), E.p);
+    EXPECT_EQ(int(ep.extent(0)), points * E.numElements()) << "points per element";
     for (int e = 0; e < E.numElements(); ++e) {
-      double s2 = p(e) * p(e);
-      for (int k = 0; k < 6; ++k) s2 += S(e, k) * S(e, k);
+      double s2 = 0, epMax = 0;
+      for (int k = 0; k < points; ++k) {
+        const int i = e * points + k;
+        s2 += p(i) * p(i);
+        for (int q = 0; q < 6; ++q) s2 += S(i, q) * S(i, q);
+        epMax = std::max(epMax, ep(i));
+      }
       if (st(e) != 0) {
         counts[0] += 1;
-        if (s2 > 0 || ep(e) < 0.05) counts[1] += 1;
-      } else if (ep(e) >= 0.05) {
+        if (s2 > 0 || epMax < strain) counts[1] += 1;
+      } else if (epMax >= strain) {
         counts[2] += 1;
       }
     }
   }
   Comm::world().sumAll(counts);
+  return counts;
+}
+
+TEST(FeErosion, ElementsErodeAtThePlasticStrain) {
+  const ScratchDirectory dir("fe-erosion");
+  Simulation sim(inputFile("fe_erosion.xml"), quietRun(dir));
+  sim.setup();
+  sim.run();
+  const std::vector<double> counts = erosionCounts(sim.model(), 0.05, 1);
   if (Comm::world().root())
     std::printf("[ FeErosion ] %.0f of 80 elements eroded; eroded with stress or below 0.05: %.0f; "
                 "active at or above 0.05: %.0f\n", counts[0], counts[1], counts[2]);
@@ -418,32 +430,7 @@ TEST(FeErosion, ShellElementsErodeWhenALayerReachesThePlasticStrain) {
   Simulation sim(inputFile("fe_erosion_shell.xml"), quietRun(dir));
   sim.setup();
   sim.run();
-  Model& model = sim.model();
-  std::vector<double> counts = {0, 0, 0};  // eroded, eroded wrongly, active above the strain
-  for (const auto& E : model.elements) {
-    auto st = Kokkos::create_mirror_view_and_copy(HostSpace(), E.status);
-    auto ep = Kokkos::create_mirror_view_and_copy(HostSpace(), E.epsp);
-    auto S = Kokkos::create_mirror_view_and_copy(HostSpace(), E.S);
-    auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), E.p);
-    const int nl = int(ep.extent(0)) / std::max(1, E.numElements());
-    ASSERT_EQ(nl, 3);
-    for (int e = 0; e < E.numElements(); ++e) {
-      double s2 = 0, epMax = 0;
-      for (int k = 0; k < nl; ++k) {
-        const int i = e * nl + k;
-        s2 += p(i) * p(i);
-        for (int q = 0; q < 6; ++q) s2 += S(i, q) * S(i, q);
-        epMax = std::max(epMax, ep(i));
-      }
-      if (st(e) != 0) {
-        counts[0] += 1;
-        if (s2 > 0 || epMax < 0.05) counts[1] += 1;
-      } else if (epMax >= 0.05) {
-        counts[2] += 1;
-      }
-    }
-  }
-  Comm::world().sumAll(counts);
+  const std::vector<double> counts = erosionCounts(sim.model(), 0.05, 3);
   if (Comm::world().root())
     std::printf("[ FeErosion ] shells: %.0f of 40 eroded; eroded with stress or below 0.05: %.0f; "
                 "active at or above 0.05: %.0f\n", counts[0], counts[1], counts[2]);
