@@ -8,7 +8,8 @@ target_compile_options(shrike_tests PRIVATE ${SHRIKE_WARNINGS})
 target_compile_definitions(shrike_tests PRIVATE
   SHRIKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHRIKE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-# shrike_gtest(<suite> [LABELS ...] [RANKS 1 2]): registers `<suite>.*` at each rank count.
+# shrike_gtest(<suite> [LABELS ...] [RANKS 1 2]): registers `<suite>.*` (and the parametrised
+# `*/<suite>.*`) at each rank count.
 function(shrike_gtest suite)
   cmake_parse_arguments(T "" "" "LABELS;RANKS" ${ARGN})
   if(NOT T_RANKS)
@@ -17,7 +18,7 @@ function(shrike_gtest suite)
   foreach(np ${T_RANKS})
     set(name "${suite}.np${np}")
     add_test(NAME ${name}
-      COMMAND ${SHRIKE_MPIEXEC} -np ${np} $<TARGET_FILE:shrike_tests> --gtest_filter=${suite}.*
+      COMMAND ${SHRIKE_MPIEXEC} -np ${np} $<TARGET_FILE:shrike_tests> --gtest_filter=${suite}.*:*/${suite}.*
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set(labels ${T_LABELS})
     if(np GREATER 1)

@@ -1,5 +1,6 @@
 // Neighbour lists by the paper's LPOCA search (theory.md §2.6): particles binned in cells of
-// the largest interaction range, 27-cell lookup, no cap on neighbours per particle. The list
+// half the smallest interaction range, each particle testing the rows of cells within its own
+// range, no cap on neighbours per particle. The list
 // holds every pair within the range plus a Verlet skin and is reused until a particle has
 // moved half the skin or its h has grown past the margin.
 #pragma once
@@ -13,6 +14,7 @@ struct NeighbourList {
   IntView offsets;  // numCentres + 1
   IntView list;     // neighbour indices (owned or ghost), centres excluded
   int numCentres = 0;
+  IntView scratch;  // the build's workspace, handed to the next build for reuse
   long long numPairs() const { return numCentres ? (long long)list.extent(0) : 0; }
 };
 
@@ -20,8 +22,10 @@ struct NeighbourList {
 // |x_i - x_k| < 2 max(h_i, h_k) (1 + hMargin) + skin.
 // With `half`, a pair of two centres is listed once (at the smaller index); pairs of a centre
 // and a non-centre (a ghost) are always listed, at the centre.
+// `previous`: the list this one replaces, whose workspace is reused.
 NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
-                                 int numItems, double hMargin, double skin, bool half = false);
+                                 int numItems, double hMargin, double skin, bool half = false,
+                                 const NeighbourList* previous = nullptr);
 
 // The same pairs by testing every pair: the reference for tests.
 NeighbourList bruteForceNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,

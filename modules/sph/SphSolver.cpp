@@ -149,12 +149,16 @@ bool SphSolver::needsRebuild(const Model& model) const {
   auto h = P.h;
   auto xb = P.xb;
   auto hb = P.hb;
+  auto st = P.status;
   const double half2 = 0.25 * skin_ * skin_;
   const double grow = 1 + opt_.hMargin;
   int stale = 0;
+  // Deactivated particles (over the part's Max Velocity) interact with nothing: however far
+  // they fly, they need no new pairs.
   Kokkos::parallel_reduce(
       "shrike::sph_skin_check", RangePolicy(0, P.numOwned),
       KOKKOS_LAMBDA(int i, int& s) {
+        if (st(i) != kActive) return;
         const double dx = x(i, 0) - xb(i, 0), dy = x(i, 1) - xb(i, 1), dz = x(i, 2) - xb(i, 2);
         if (dx * dx + dy * dy + dz * dz > half2 || h(i) > grow * hb(i)) s = 1;
       },
@@ -168,7 +172,7 @@ void SphSolver::buildNeighbours(Model& model) {
   if (skin_ < 0) throw std::logic_error("SPH solver: no part set the neighbour skin");
   if (model.restartExact) {
     // The list of the last rebuild, exactly: from its positions, h and particle order.
-    list_ = buildNeighbourList(P.xb, P.hb, P.numOwned, P.size(), opt_.hMargin, skin_, /*half=*/true);
+    list_ = buildNeighbourList(P.xb, P.hb, P.numOwned, P.size(), opt_.hMargin, skin_, /*half=*/true, &list_);
     builtFor_ = P.numOwned;
     return;
   }
@@ -184,11 +188,11 @@ void SphSolver::buildNeighbours(Model& model) {
     Kokkos::parallel_for(
         "shrike::sph_restart_h", RangePolicy(0, P.size()),
         KOKKOS_LAMBDA(int i) { hr(i) = hb(i) > h(i) ? hb(i) : h(i); });
-    list_ = buildNeighbourList(P.x, hr, P.numOwned, P.size(), opt_.hMargin, 2 * skin_, /*half=*/true);
+    list_ = buildNeighbourList(P.x, hr, P.numOwned, P.size(), opt_.hMargin, 2 * skin_, /*half=*/true, &list_);
     builtFor_ = P.numOwned;  // the particles migrated with their reference
     return;
   }
-  list_ = buildNeighbourList(P.x, P.h, P.numOwned, P.size(), opt_.hMargin, skin_, /*half=*/true);
+  list_ = buildNeighbourList(P.x, P.h, P.numOwned, P.size(), opt_.hMargin, skin_, /*half=*/true, &list_);
   Kokkos::deep_copy(Kokkos::subview(P.xb, std::make_pair(0, P.numOwned), Kokkos::ALL),
                     Kokkos::subview(P.x, std::make_pair(0, P.numOwned), Kokkos::ALL));
   Kokkos::deep_copy(Kokkos::subview(P.hb, std::make_pair(0, P.numOwned)),

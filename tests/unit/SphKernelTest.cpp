@@ -252,12 +252,26 @@ TEST(SphKernel, LinearVelocityGradient) {
 }
 
 // The cell-grid neighbour list equals the brute-force list, as sets per particle, on a random
-// cloud with h varying by a factor 3, with ghosts (centres < items), an h margin and a skin.
-TEST(SphKernel, NeighbourListMatchesBruteForce) {
+// cloud with h varying by a factor 3, and with h varying by 1 % (every range just over an
+// integer number of cells, where the stencil is trimmed by distance), with ghosts
+// (centres < items), an h margin and a skin; full and half lists, and a cloud of more centres
+// than one chunk of the build (8192).
+struct NeighbourCase {
+  double hLo, hHi;
+  int numItems;
+  bool half;
+};
+class SphKernelNeighbours : public ::testing::TestWithParam<NeighbourCase> {};
+
+TEST_P(SphKernelNeighbours, MatchesBruteForce) {
+  const NeighbourCase c = GetParam();
   std::mt19937 gen(12345);
-  std::uniform_real_distribution<double> ux(-3.0, 7.0), uy(0.0, 4.0), uz(-1.0, 2.0);
-  std::uniform_real_distribution<double> uh(0.15, 0.45);  // h_max / h_min = 3
-  const int numItems = 3000, numCentres = 2600;        // the last 400 play ghosts
+  const double scale = std::cbrt(c.numItems / 3000.0);  // the same density
+  std::uniform_real_distribution<double> ux(-3.0 * scale, 7.0 * scale), uy(0.0, 4.0 * scale),
+      uz(-1.0 * scale, 2.0 * scale);
+  std::uniform_real_distribution<double> uh(c.hLo, c.hHi);
+  const int numItems = c.numItems, numCentres = c.numItems - c.numItems / 8;  // the rest: ghosts
+  const bool half = c.half;
   Vec3View x("x", numItems);
   ScalarView h("h", numItems);
   auto hx = Kokkos::create_mirror_view(x);
@@ -269,8 +283,8 @@ TEST(SphKernel, NeighbourListMatchesBruteForce) {
   Kokkos::deep_copy(x, hx), Kokkos::deep_copy(h, hh);
 
   for (auto [margin, skin] : {std::pair{0.0, 0.0}, std::pair{0.05, 0.03}, std::pair{0.2, 0.1}}) {
-    const NeighbourList a = buildNeighbourList(x, h, numCentres, numItems, margin, skin);
-    const NeighbourList b = bruteForceNeighbourList(x, h, numCentres, numItems, margin, skin);
+    const NeighbourList a = buildNeighbourList(x, h, numCentres, numItems, margin, skin, half);
+    const NeighbourList b = bruteForceNeighbourList(x, h, numCentres, numItems, margin, skin, half);
     ASSERT_EQ(a.numCentres, numCentres);
     ASSERT_EQ(b.numCentres, numCentres);
     auto ao = Kokkos::create_mirror_view_and_copy(HostSpace(), a.offsets);
@@ -297,6 +311,12 @@ TEST(SphKernel, NeighbourListMatchesBruteForce) {
     if (Comm::world().root())
       std::printf("[ SphKernel ] neighbour list (margin %.2f, skin %.2f): %lld pairs, %d mismatches\n",
                 margin, skin, pairs, mismatches);
-    EXPECT_GT(pairs, 10LL * numCentres);  // a meaningful density of pairs
+    EXPECT_GT(pairs, (half ? 5LL : 10LL) * numCentres);  // a meaningful density of pairs
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Cases, SphKernelNeighbours,
+                         ::testing::Values(NeighbourCase{0.15, 0.45, 3000, false},  // h ratio 3
+                                           NeighbourCase{0.300, 0.303, 3000, false},  // 1 %
+                                           NeighbourCase{0.15, 0.45, 3000, true},
+                                           NeighbourCase{0.300, 0.303, 20000, true}));
