@@ -321,7 +321,9 @@ void Scheduler::checkState(const Model& model) const {
     });
   }
   for (const auto& block : model.elements) {
-    if (!msg.empty() || block.numElements() == 0) break;
+    if (!msg.empty()) break;
+    // A rigid body's elements carry no state that changes (its nodes are checked above).
+    if (block.numElements() == 0 || block.body >= 0) continue;
     ElementBlockData E = block;
     const int per = E.pointsPerElement();
     auto report = [&](const auto& view, int element, const std::string& what) {
