@@ -18,7 +18,10 @@ Spec MpiExchange::spec() {
   s.real("Imbalance Threshold", 1.10, "",
          "re-partition when the largest rank's work exceeds the mean by this factor")
       .min(1.0);
-  s.integer("Check Interval", 20, "neighbour-list rebuilds between two imbalance checks").min(1);
+  s.integer("Check Interval", 5,
+            "neighbour-list rebuilds between two imbalance checks (a check is one reduction; "
+            "material flowing across a cut can add 1 % of imbalance per rebuild)")
+      .min(1);
   s.integer("Force Rebalance Every", 0,
             "re-partition every N rebuilds whatever the imbalance (0: never; for tests)")
       .min(0);

@@ -15,7 +15,7 @@ namespace shrike {
 
 struct ExchangeOptions {
   double imbalanceThreshold = 1.10;  // re-partition when max/mean work exceeds this
-  int checkInterval = 20;            // rebuilds between imbalance checks
+  int checkInterval = 5;             // rebuilds between imbalance checks
   int forceEvery = 0;                // re-partition every N rebuilds regardless (tests); 0: off
   double tolerance = 1.02;           // Zoltan2's imbalance tolerance
   bool log = true;
