@@ -5,6 +5,7 @@ shrike_gtest(MeshGen LABELS unit RANKS 1)
 # SPH verification cases 1-6 of VERIFICATION.md.
 shrike_gtest(SphKernel LABELS verification)
 shrike_gtest(SphKernelNeighbours LABELS unit)
+shrike_gtest(SphDensityFloor LABELS unit)
 shrike_gtest(SphObjectivity LABELS verification)
 shrike_gtest(SphConservation LABELS verification)
 shrike_gtest(SphWaveSpeed LABELS verification)

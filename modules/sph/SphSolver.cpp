@@ -41,6 +41,12 @@ Spec sphSectionSpec() {
       .oneOf({"Standard", "Fluid", "Renormalized"});
   s.boolean("Gradient Correction", true,
             "normalise the velocity gradient so that linear fields are reproduced exactly");
+  s.real("Min Density Ratio", 1e-3, "",
+         "floor of a particle's density as a fraction of its material's density (theory.md "
+         "eq. 28a): spray particles with a handful of neighbours get meaningless velocity "
+         "divergences, and the density they integrate can underflow to zero (infinite volume)")
+      .positive()
+      .max(1);
   return s;
 }
 const bool kSection = registerSection("SPH", "SPH solver options", sphSectionSpec);
@@ -57,6 +63,7 @@ SphSolver& sphSolver(Model& model) {
     o.gradientCorrection = p.boolean("Gradient Correction");
     o.fluidForm = p.string("Form") == "Fluid";
     o.renormalized = p.string("Form") == "Renormalized";
+    o.minDensityRatio = p.real("Min Density Ratio");
     if (o.renormalized && !o.gradientCorrection)
       p.fail("Form = 'Renormalized' needs 'Gradient Correction' = true");
     return std::make_shared<SphSolver>(o);
@@ -386,13 +393,25 @@ void SphSolver::computeRates(Model& model) {
   Kokkos::deep_copy(lim, hl);
   auto h0 = P.h0;
   auto part = P.part;
+  auto mat = P.material;
+  if (densityFloor_.extent(0) == 0) {
+    const MaterialLibrary& lib = materials(model);
+    densityFloor_ = ScalarView("sph.density_floor", size_t(std::max(lib.size(), 1)));
+    auto hf = Kokkos::create_mirror_view(densityFloor_);
+    for (int k = 0; k < lib.size(); ++k) hf(k) = opt_.minDensityRatio * lib[k].density();
+    Kokkos::deep_copy(densityFloor_, hf);
+  }
+  auto rhoFloor = densityFloor_;
   Kokkos::parallel_for(
       "shrike::sph_advance_density", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
         if (st(i) != kActive) return;
         // drho/dt = -rho div v integrated exactly over the step (rho stays positive in a
         // free expansion, where a forward-Euler step can drive it below zero), and h with it:
-        // dh/dt = -h/(3 rho) drho/dt gives h ~ rho^(-1/3).
-        const double ratio = kmath::exp(dt * drho(i) / rho(i));
+        // dh/dt = -h/(3 rho) drho/dt gives h ~ rho^(-1/3). theory.md eq. (28a): not below the
+        // floor (the exponential of a spray particle's meaningless divergence underflows).
+        double ratio = kmath::exp(dt * drho(i) / rho(i));
+        const double lowest = rhoFloor(mat(i));
+        if (rho(i) * ratio < lowest) ratio = rho(i) > lowest ? lowest / rho(i) : 1.0;
         rho(i) *= ratio;
         const double hn = h(i) / kmath::cbrt(ratio);
         const double lo = lim(part(i), 0) * h0(i), hi = lim(part(i), 1) * h0(i);

@@ -20,6 +20,7 @@ struct SphOptions {
   bool gradientCorrection = true;   // first-order consistent velocity gradient
   bool fluidForm = false;           // (sigma_i + sigma_k)/(rho_i rho_k) instead of /rho^2
   bool renormalized = false;        // B^{-1}-corrected kernel gradients in every sum
+  double minDensityRatio = 1e-3;    // density floor, as a fraction of the material's density
 };
 
 class SphSolver : public Component {
@@ -67,6 +68,7 @@ class SphSolver : public Component {
   double skin_ = -1;
   std::vector<double> hmin_, hmax_, vmax_;
   ScalarView divv_;
+  ScalarView densityFloor_;  // per material: minDensityRatio x its reference density
   // Scratch of the pair passes, shared by the rates and the forces (one is dead when the other
   // runs): a packed record per particle, ghosts included (rates: midpoint position, velocity,
   // h, volume, mass; forces: position, velocity, h, rho, c, m, stress term), and the sums per
