@@ -224,7 +224,11 @@ TEST(FanTitanium, ShortRunIsPhysical) {
                 tipStretch, tipTime);
   EXPECT_TRUE(massKept);
   EXPECT_TRUE(countKept);
-  EXPECT_LT(worstEnergy / s0.total(), 0.02);
+  // Against the bird's kinetic energy (20 kJ), not the total: the deformable blades' rotation
+  // carries 2.5 MJ, 2 % of which would hide an error larger than the whole impact. Measured
+  // 2.5 % to 0.25 ms; the deviation follows the contact energy and grows with it (37 % of the
+  // bird's energy by 3.3 ms, docs/fan_birdstrike.md: open).
+  EXPECT_LT(worstEnergy / birdKe, 0.05);
   EXPECT_LT(angularImpulse * omega, 0) << "the bird must brake the blades";
   EXPECT_GT(sums[0], 0);
   EXPECT_LT(maxes[0], 1e-9) << "the root nodes must follow the hub";
