@@ -10,6 +10,7 @@
 #include <utility>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "core/Error.hpp"
 #include "core/io/Checkpoint.hpp"
@@ -343,11 +344,45 @@ void bucketCandidates(const FaceSet& F, const Vec3View& nodeX, const std::vector
       plo[d] = std::min(plo[d], pts[3 * size_t(i) + size_t(d)]),
       phi[d] = std::max(phi[d], pts[3 * size_t(i) + size_t(d)]);
   }
-  // Bin the faces' grown boxes.
+  // Bin the faces' grown boxes, into the cells that hold a slave only: with the bird spread
+  // over the fan, binning every face into every cell of its box (8 cells each, 177,000 faces)
+  // was most of the contact phase. The cells holding slaves are marked in a dense grid over
+  // the slaves' box (or a hash set if that grid would be large); a cell without slaves is
+  // never looked up, so the candidate lists are those of binning every face.
   const double cell = std::max(F.size + 2 * margin, 1e-12);
   std::unordered_map<long long, std::vector<int>> bins;
   auto key = [](long long i, long long j, long long k) {
     return ((i + (1 << 20)) << 42) ^ ((j + (1 << 20)) << 21) ^ (k + (1 << 20));
+  };
+  long long c0[3] = {0, 0, 0}, nc[3] = {0, 0, 0};
+  bool any = false;
+  for (int i = 0; i < n && !any; ++i) any = active[size_t(i)] != 0;
+  double cells = 1;
+  for (int d = 0; d < 3; ++d) {
+    if (!any) break;
+    c0[d] = (long long)std::floor(plo[d] / cell);
+    nc[d] = (long long)std::floor(phi[d] / cell) - c0[d] + 1;
+    cells *= double(nc[d]);
+  }
+  const bool dense = any && cells <= 8e6;
+  std::vector<char> occupied(dense ? size_t(cells) : 0, 0);
+  std::unordered_set<long long> occupiedSet;
+  for (int i = 0; i < n; ++i) {
+    if (!active[size_t(i)]) continue;
+    const double* p = &pts[3 * size_t(i)];
+    long long c[3];
+    for (int d = 0; d < 3; ++d) c[d] = (long long)std::floor(p[d] / cell);
+    if (dense)
+      occupied[size_t(((c[2] - c0[2]) * nc[1] + (c[1] - c0[1])) * nc[0] + (c[0] - c0[0]))] = 1;
+    else
+      occupiedSet.insert(key(c[0], c[1], c[2]));
+  }
+  auto holdsSlave = [&](long long i, long long j, long long l) {
+    if (!dense) return occupiedSet.count(key(i, j, l)) > 0;
+    if (i < c0[0] || j < c0[1] || l < c0[2] || i >= c0[0] + nc[0] || j >= c0[1] + nc[1] ||
+        l >= c0[2] + nc[2])
+      return false;
+    return occupied[size_t(((l - c0[2]) * nc[1] + (j - c0[1])) * nc[0] + (i - c0[0]))] != 0;
   };
   std::vector<double> boxes(6 * size_t(F.count));
   for (int k = 0; k < F.count; ++k) {
@@ -366,7 +401,8 @@ void bucketCandidates(const FaceSet& F, const Vec3View& nodeX, const std::vector
       a1[d] = (long long)std::floor((hi[d] + margin) / cell);
     for (long long i = a0[0]; i <= a1[0]; ++i)
       for (long long j = a0[1]; j <= a1[1]; ++j)
-        for (long long l = a0[2]; l <= a1[2]; ++l) bins[key(i, j, l)].push_back(k);
+        for (long long l = a0[2]; l <= a1[2]; ++l)
+          if (holdsSlave(i, j, l)) bins[key(i, j, l)].push_back(k);
   }
   // Candidates of each slave: the faces of its bin whose grown box holds it.
   std::vector<int> start(size_t(n) + 1, 0), list;
