@@ -386,6 +386,18 @@ MeshData particleBird(const std::string& name, Point3 centre, Point3 axis, doubl
   return particleMesh(name, pts, dx);
 }
 
+MeshData clipParticles(const MeshData& lattice, Point3 lo, Point3 hi, double dx) {
+  std::vector<Point3> pts;
+  const MeshBlock& b = lattice.blocks.at(0);
+  for (const auto n : b.connectivity) {
+    const Point3 x{lattice.x[n], lattice.y[n], lattice.z[n]};
+    bool inside = true;
+    for (int c = 0; c < 3; ++c) inside = inside && x[c] >= lo[c] && x[c] <= hi[c];
+    if (inside) pts.push_back(x);
+  }
+  return particleMesh(b.name, pts, dx);
+}
+
 MeshData hexBird(const std::string& name, Point3 centre, Point3 axis, double diameter,
                  double totalLength, double size) {
   const std::string g = "hexBird '" + name + "'";

@@ -53,6 +53,10 @@ MeshData particleSphere(const std::string& name, Point3 centre, double radius, d
 MeshData particleBird(const std::string& name, Point3 centre, Point3 axis, double diameter,
                       double totalLength, double dx);
 
+// The particles of a lattice from the functions above (its first block) inside the box
+// [lo, hi], as a new lattice of the same spacing: a part of a symmetric model.
+MeshData clipParticles(const MeshData& lattice, Point3 lo, Point3 hi, double dx);
+
 // Exact volume of that bird: pi D^2 (L - D) / 4 + pi D^3 / 6.
 double birdVolume(double diameter, double totalLength);
 

@@ -35,6 +35,11 @@ class SphPart : public Part {
     s.real("Diameter", 0, "mm", "Bird: diameter").nonNegative();
     s.real("Length", 0, "mm", "Cylinder: length; Bird: total length (hemispheres included)")
         .nonNegative();
+    s.vec3("Clip Lower Corner", {-1e30, -1e30, -1e30}, "mm",
+           "generated particles: keep only those inside the box from this corner to 'Clip "
+           "Upper Corner' (a half or quarter of a symmetric body, with 'Symmetry Plane' "
+           "conditions on the cuts); default: no clip");
+    s.vec3("Clip Upper Corner", {1e30, 1e30, 1e30}, "mm", "generated particles: see 'Clip Lower Corner'");
     s.real("CSLH", 1.2, "", "initial smoothing length h0 = CSLH x particle spacing (LS-DYNA "
                             "*SECTION_SPH CSLH)")
         .positive();
@@ -89,9 +94,21 @@ class SphPart : public Part {
       if (what.rfind("mesh generator ", 0) == 0) p.fail(what);
       throw;
     }
+    const bool clip = p.given("Clip Lower Corner") || p.given("Clip Upper Corner");
+    if (gen == "None" && clip)
+      p.fail("'Clip Lower Corner' and 'Clip Upper Corner' apply to generated particles only "
+             "(this part reads block '" + p.string("Block") + "')");
+    if (gen != "None" && clip && !lattice.blocks.empty()) {
+      const auto lo = p.vec3("Clip Lower Corner"), hi = p.vec3("Clip Upper Corner");
+      for (int d = 0; d < 3; ++d)
+        if (!(hi[d] > lo[d])) p.fail("'Clip Upper Corner' must exceed 'Clip Lower Corner' in x, y and z");
+      lattice = clipParticles(lattice, lo, hi, dx);
+    }
     if (gen != "None") {
       if (lattice.blocks.empty() || lattice.blocks[0].numElements() == 0)
-        p.fail("Generate = '" + gen + "' produced no particles (shape smaller than 'Spacing'?)");
+        p.fail("Generate = '" + gen + "' produced no particles" +
+               (clip ? std::string(" inside the box 'Clip Lower Corner' ... 'Clip Upper Corner'")
+                     : std::string(" (shape smaller than 'Spacing'?)")));
       block = &lattice.blocks[0];
       source = &lattice;
     }

@@ -453,6 +453,18 @@ case("output_prefix_slash", "a Prefix into a directory that does not exist",
      r"Shrike/Output/(Directory|Prefix): ", mode="run")
 
 
+# --- clipped lattices, contact damping ---------------------------------------------------------
+case("sph_clip_inverted", "a clip box whose upper corner is below its lower corner in z",
+     doc(parts=[sph_box(extra=[a("Clip Lower Corner", "{-1, -1, 2}"), a("Clip Upper Corner", "{4, 4, 1}")])]),
+     r"Shrike/Parts/block: 'Clip Upper Corner' must exceed 'Clip Lower Corner' in x, y and z")
+case("sph_clip_empty", "a clip box that holds none of the generated particles",
+     doc(parts=[sph_box(extra=[a("Clip Lower Corner", "{10, 10, 10}")])]),
+     r"Shrike/Parts/block: Generate = 'Box' produced no particles inside the box 'Clip Lower Corner'")
+case("contact_damping_above_one", "contact damping above critical",
+     doc(contacts=[contact(extra=[d("Damping", "1.5")])], **FE),
+     r"Shrike/Contacts/impact.*Damping", r"1\.5")
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     for f in os.listdir(OUT):
