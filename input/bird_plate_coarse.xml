@@ -56,6 +56,9 @@
     <ParameterList name="strike">
       <Parameter name="Type" type="string" value="Particles to Surface"/>
       <Parameter name="Master Parts" type="Array(string)" value="{plate}"/>
+      <!-- Viscous contact damping, 20 % of critical (theory.md eq. 52a): damps the ringing of
+           the particle layer on the penalty spring (the probe's peaks, docs/verification.md). -->
+      <Parameter name="Damping" type="double" value="0.2"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="SPH">

@@ -298,6 +298,12 @@ void addPenaltySpec(Spec& s, const char* softDoc) {
          "keeps a light slave on a stiff face stable")
       .positive()
       .max(4, true);
+  s.real("Damping", 0, "",
+         "viscous damping of the normal contact force as a fraction of critical, "
+         "2 sqrt(k m) (LS-DYNA VDC / 100): damps the ringing of the penalty spring; the "
+         "dissipated work is in the contact energy")
+      .nonNegative()
+      .max(1);
   s.real("Static Friction", 0, "", "Coulomb static friction coefficient").nonNegative();
   s.real("Dynamic Friction", 0, "", "Coulomb dynamic friction coefficient").nonNegative();
   s.real("Decay Coefficient", 0, "ms/mm",
@@ -310,6 +316,7 @@ PenaltyOptions penaltyOptions(const Params& p) {
   PenaltyOptions o;
   o.fs = p.real("Penalty Scale"), o.soft = p.real("Soft Scale"), o.cap = p.real("Stability Cap");
   o.mus = p.real("Static Friction"), o.mud = p.real("Dynamic Friction");
+  o.damping = p.real("Damping");
   o.dc = p.real("Decay Coefficient"), o.interval = p.integer("Search Interval");
   if (o.mud > o.mus && o.mus > 0) p.fail("'Dynamic Friction' must not exceed 'Static Friction'");
   if (o.mus == 0) o.mus = o.mud;

@@ -111,7 +111,7 @@ int partIndex(const Model& model, const std::string& name, const Params& p, cons
 
 // The penalty and friction options every interface declares (theory.md eqs. (51), (53)).
 struct PenaltyOptions {
-  double fs = 0.1, soft = 0.1, cap = 1, mus = 0, mud = 0, dc = 0;
+  double fs = 0.1, soft = 0.1, cap = 1, mus = 0, mud = 0, dc = 0, damping = 0;
   int interval = 10;
 };
 void addPenaltySpec(Spec& s, const char* softDoc);
@@ -231,6 +231,20 @@ KOKKOS_INLINE_FUNCTION double penaltyStiffness(const PenaltyOptions& o, const Fa
   const double kcap = dtk > 0 ? o.cap * m / (dtk * dtk) : kseg;
   const double k = kseg > ksoft ? kseg : ksoft;
   return k < kcap ? k : kcap;
+}
+
+// theory.md eq. (52a): the normal force magnitude on a slave of mass m at gap g < 0 with
+// stiffness k, moving at vr relative to the face (unit normal n): the spring -k g plus viscous
+// damping at the fraction o.damping of critical, 2 sqrt(k m), on the normal speed; never pulling.
+KOKKOS_INLINE_FUNCTION double normalForce(const PenaltyOptions& o, double k, double g, double m,
+                                          const double n[3], const double vr[3]) {
+  double fn = -k * g;
+  if (o.damping > 0) {
+    const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+    fn -= o.damping * 2 * kmath::sqrt(k * m) * vn;
+    if (fn < 0) fn = 0;
+  }
+  return fn;
 }
 
 // theory.md eq. (53): Coulomb friction on the slave (mass m) sliding at vr against the face;

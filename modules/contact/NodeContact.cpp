@@ -478,12 +478,12 @@ class NodeSurfaceContact : public ContactInterface {
             }
           const double mu = m(i) / (1 + m(i) * inv);
           const double k = penaltyStiffness(opt, F, nx, best, mu, dtk);
-          const double fn = -k * hit.g;  // > 0
-          double Fs[3] = {fn * hit.n[0], fn * hit.n[1], fn * hit.n[2]};
-          // Relative velocity of the slave node against the face point (friction).
+          // Relative velocity of the slave node against the face point (damping, friction).
           const double vi[3] = {nvs(i, 0), nvs(i, 1), nvs(i, 2)};
           double vr[3];
           relativeVelocity(vi, nvs, F, best, Nq, vr);
+          const double fn = normalForce(opt, k, hit.g, mu, hit.n, vr);  // >= 0
+          double Fs[3] = {fn * hit.n[0], fn * hit.n[1], fn * hit.n[2]};
           addFriction(opt, fn, hit.n, vr, m(i), dt, Fs);
           auto fa = fnod.access();
           auto fca = fcon.access();

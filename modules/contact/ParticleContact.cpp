@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <unordered_map>
 
 #include "core/Component.hpp"
 #include "core/Error.hpp"
@@ -53,18 +54,24 @@ class ParticleSurfaceContact : public ContactInterface {
            "(columns _probe_pressure, _probe_peak). 0: no probe")
         .nonNegative();
     s.vec3("Probe Center", {0, 0, 0}, "mm", "the pressure probe's centre, a point on the master surface");
+    s.real("Probe Fraction", 1.0, "",
+           "the part of the probe's disc inside the model: its area is this times pi r^2 (0.5 "
+           "for a half model cut through the centre, 0.25 for a quarter model)")
+        .min(0, true)
+        .max(1);
     return s;
   }
 
   explicit ParticleSurfaceContact(const Params& p)
       : p_(p), name_(p.name()), opt_(penaltyOptions(p)), thick_(p.real("Thickness Scale")),
-        probeRadius_(p.real("Probe Radius")), probeCenter_(p.vec3("Probe Center")) {
+        probeRadius_(p.real("Probe Radius")), probeCenter_(p.vec3("Probe Center")),
+        probeFraction_(p.real("Probe Fraction")) {
     if (p.strings("Master Parts").empty() && p.strings("Master Side Sets").empty())
       p.fail("'Master Parts' must name at least one FE part (or 'Master Side Sets' a side set)");
   }
 
   std::string name() const override { return "contact " + name_; }
-  std::vector<Phase> phases() const override { return {Phase::Contact}; }
+  std::vector<Phase> phases() const override { return {Phase::Contact, Phase::Update}; }
 
   void setup(Model& model) override {
     auto names = p_.strings("Slave Parts");
@@ -89,7 +96,8 @@ class ParticleSurfaceContact : public ContactInterface {
     Kokkos::deep_copy(rho0_, hr);
   }
 
-  void run(Phase, Model& model) override {
+  void run(Phase phase, Model& model) override {
+    if (phase == Phase::Update) return addStepWork(model);
     const bool first = !initialised_;
     if (model.rebuild || stepsSinceSearch_ >= opt_.interval || first)
       search(model, model.restartRebuild && stepsSinceSearch_ < opt_.interval);
@@ -107,17 +115,21 @@ class ParticleSurfaceContact : public ContactInterface {
     }
   }
 
-  // Restart: the energy integral and its last power (this rank's shares), the search schedule
-  // and the stiffness step, and the last step's values of the history. Coulomb friction here
-  // keeps no history (it acts on the current sliding velocity), so there is none to save.
-  void saveState(StateWriter& w, const Model&) const override {
+  // Restart: the energy integral (this rank's share), the search schedule and the stiffness
+  // step, the last step's values of the history, and the records of the last step's contacts
+  // whose work the next step completes (addStepWork). The records are gathered to every rank
+  // (a few per contact, none for the free particles) and picked up by particle id at the next
+  // step, when the particles are where the restarted run puts them, on any number of ranks.
+  // Coulomb friction here keeps no history (it acts on the current sliding velocity).
+  void saveState(StateWriter& w, const Model& model) const override {
     diag_.save(w);
-    w.rankValues("power", {lastPower_});
+    w.values("records", gatherRecords(model));
     w.values("schedule", {double(stepsSinceSearch_), stiffnessDt_, maxPressure_, probe_, probePeak_});
   }
   void loadState(const StateReader& r, Model&) override {
     diag_.load(r);
-    lastPower_ = r.rankValues("power").at(0);
+    restartRecords_ = r.values("records");
+    if (restartRecords_.size() % kRecord != 0) r.fail("contact '" + name_ + "': malformed records");
     const auto s = r.values("schedule");
     if (s.size() != 5) r.fail("contact '" + name_ + "': malformed state");
     stepsSinceSearch_ = int(s[0]), stiffnessDt_ = s[1], maxPressure_ = s[2];
@@ -195,21 +207,34 @@ class ParticleSurfaceContact : public ContactInterface {
     // The soft stiffness s m / dt^2 with the step of the last search, not the current one: a
     // step shortened to land on an output or end time must not make the contact stiffer.
     const double dtk = stiffnessDt_ > 0 ? stiffnessDt_ : dt;
-    double fx = 0, fy = 0, fz = 0, power = 0, maxPen = 0, probeForce = 0;
+    double fx = 0, fy = 0, fz = 0, maxPen = 0, probeForce = 0;
     int count = 0;
     const double pr2 = probeRadius_ * probeRadius_;
     const double pc[3] = {probeCenter_[0], probeCenter_[1], probeCenter_[2]};
     if (dt <= 0 && !first) return;
     if (int(pen_.extent(0)) < n) pen_ = ScalarView("contact.penetration", size_t(n));
     if (int(pres_.extent(0)) < n) pres_ = ScalarView("contact.pressure", size_t(n));
+    if (int(recFace_.extent(0)) < n) {
+      recFace_ = IntView("contact.face", size_t(n));
+      recN_ = Kokkos::View<double* [4], Layout, MemSpace>("contact.shape", size_t(n));
+      recF_ = Vec3View("contact.force", size_t(n));
+      recVr_ = Vec3View("contact.vrel", size_t(n));
+    }
+    auto rface = recFace_;
+    auto rN = recN_;
+    auto rF = recF_;
+    auto rV = recVr_;
+    auto vh = P.v;
+    auto nvh = N.v;
     auto penv = pen_;
     auto presv = pres_;
     auto pp = P.p;
     Kokkos::parallel_reduce(
         "shrike::contact_particles_to_surface", RangePolicy(0, n),
-        KOKKOS_LAMBDA(int i, double& sx, double& sy, double& sz, double& pw, double& pf, int& cnt) {
+        KOKKOS_LAMBDA(int i, double& sx, double& sy, double& sz, double& pf, int& cnt) {
           penv(i) = 0;
           presv(i) = -1e300;
+          rface(i) = -1;
           if (st(i) != 0) return;
           const double r = 0.5 * thick * kmath::cbrt(m(i) / rho0(mat(i)));
           const double p[3] = {x(i, 0), x(i, 1), x(i, 2)};
@@ -219,21 +244,27 @@ class ParticleSurfaceContact : public ContactInterface {
           double Nq[4];
           quadShape(hit.xi, hit.eta, Nq);
           const double k = penaltyStiffness(opt, F, nx, best, m(i), dtk);
-          const double fn = -k * hit.g;  // > 0
-          double Fp[3] = {fn * hit.n[0], fn * hit.n[1], fn * hit.n[2]};
           // Relative velocity of the particle against the face point.
           const double vp[3] = {vs(i, 0), vs(i, 1), vs(i, 2)};
           double vr[3];
           relativeVelocity(vp, nvs, F, best, Nq, vr);
+          const double fn = normalForce(opt, k, hit.g, m(i), hit.n, vr);  // >= 0
+          double Fp[3] = {fn * hit.n[0], fn * hit.n[1], fn * hit.n[2]};
           addFriction(opt, fn, hit.n, vr, m(i), dt, Fp);
           for (int d = 0; d < 3; ++d) a(i, d) += Fp[d] / m(i);
           auto fa = fnod.access();
           auto fca = fcon.access();
           addReaction(fa, fca, F, best, Nq, Fp);
           sx -= Fp[0], sy -= Fp[1], sz -= Fp[2];
-          pw += Fp[0] * vr[0] + Fp[1] * vr[1] + Fp[2] * vr[2];
           penv(i) = -hit.g;
           presv(i) = pp(i);
+          // The record for this step's work (addStepWork): face, shape functions, force and
+          // the half-step relative velocity v^{n-1/2}.
+          rface(i) = best;
+          double vh0[3] = {vh(i, 0), vh(i, 1), vh(i, 2)}, vrh[3];
+          relativeVelocity(vh0, nvh, F, best, Nq, vrh);
+          for (int q = 0; q < 4; ++q) rN(i, q) = Nq[q];
+          for (int d = 0; d < 3; ++d) rF(i, d) = Fp[d], rV(i, d) = vrh[d];
           cnt += 1;
           if (pr2 > 0) {
             // The probe: the particle's offset from the centre, in the face's plane.
@@ -243,7 +274,7 @@ class ParticleSurfaceContact : public ContactInterface {
             if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= pr2) pf += fn;
           }
         },
-        fx, fy, fz, power, probeForce, count);
+        fx, fy, fz, probeForce, count);
     Kokkos::parallel_reduce(
         "shrike::contact_largest_penetration", RangePolicy(0, n),
         KOKKOS_LAMBDA(int i, double& mx) { mx = penv(i) > mx ? penv(i) : mx; },
@@ -257,10 +288,9 @@ class ParticleSurfaceContact : public ContactInterface {
     Kokkos::Experimental::contribute(N.f, fnod);
     Kokkos::Experimental::contribute(N.fc, fcon);
     const double f[3] = {fx, fy, fz};
-    // Contact energy: minus the work of the contact forces (trapezoid rule in time, eq. (54)).
-    const double dE = -0.5 * (power + lastPower_) * model.t.dtPrev;
-    lastPower_ = power;
-    diag_.update(model, f, dE, count, maxPen, first);
+    recCount_ = n;
+    // The contact energy (eq. (54)) gets this step's work in addStepWork.
+    diag_.update(model, f, 0.0, count, maxPen, first);
     std::vector<double> mx = {maxP};
     model.maxAll(mx);
     maxPressure_ = mx[0] > -1e299 ? mx[0] : 0.0;
@@ -269,18 +299,121 @@ class ParticleSurfaceContact : public ContactInterface {
       // between output times.
       std::vector<double> pf = {probeForce};
       model.sumAll(pf);
-      probe_ = pf[0] / (M_PI * pr2);
+      probe_ = pf[0] / (probeFraction_ * M_PI * pr2);
       probePeak_ = std::max(probePeak_, probe_);
     }
     if (first) diag_.reportInitial(model, p_, name_, "particle(s)");
   }
 
+  // theory.md eq. (54): the work of this step's contact forces F^n over the step, with the mean
+  // of the half-step relative velocities, (v^{n-1/2} + v^{n+1/2}) / 2 dt^n: the central
+  // difference's exact work (its kinetic energy changes by F^n . (v^{n-1/2} + v^{n+1/2}) / 2
+  // dt^n), run after the positions (Update), when v holds v^{n+1/2}.
+  void addStepWork(Model& model) {
+    if (!restartRecords_.empty()) placeRecords(model);
+    if (!initialised_ || recCount_ == 0) return;
+    const double dtn = 0.5 * (model.t.dtPrev + model.t.dt);
+    auto rface = recFace_;
+    auto rN = recN_;
+    auto rF = recF_;
+    auto rV = recVr_;
+    auto v = model.particles.v;
+    auto nv = model.nodes.v;
+    const FaceSet F = F_;
+    double work = 0;
+    Kokkos::parallel_reduce(
+        "shrike::contact_particles_step_work", RangePolicy(0, recCount_),
+        KOKKOS_LAMBDA(int i, double& w) {
+          const int f = rface(i);
+          if (f < 0) return;
+          const double Nq[4] = {rN(i, 0), rN(i, 1), rN(i, 2), rN(i, 3)};
+          const double vp[3] = {v(i, 0), v(i, 1), v(i, 2)};
+          double vr[3];
+          relativeVelocity(vp, nv, F, f, Nq, vr);
+          for (int d = 0; d < 3; ++d) w += rF(i, d) * 0.5 * (rV(i, d) + vr[d]);
+        },
+        work);
+    diag_.energy -= work * dtn;
+  }
+
+  // The contact records of the owned particles (face >= 0), on every rank: each rank's rows at
+  // its offset, summed over the ranks.
+  std::vector<double> gatherRecords(const Model& model) const {
+    std::vector<double> mine;
+    if (recCount_ > 0) {
+      auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), model.particles.gid);
+      auto rf = Kokkos::create_mirror_view_and_copy(HostSpace(), recFace_);
+      auto rN = Kokkos::create_mirror_view_and_copy(HostSpace(), recN_);
+      auto rF = Kokkos::create_mirror_view_and_copy(HostSpace(), recF_);
+      auto rV = Kokkos::create_mirror_view_and_copy(HostSpace(), recVr_);
+      for (int i = 0; i < recCount_; ++i) {
+        if (rf(i) < 0) continue;
+        mine.push_back(double(gid(i)));
+        mine.push_back(double(rf(i)));
+        for (int q = 0; q < 4; ++q) mine.push_back(rN(i, q));
+        for (int d = 0; d < 3; ++d) mine.push_back(rF(i, d));
+        for (int d = 0; d < 3; ++d) mine.push_back(rV(i, d));
+      }
+    }
+    const int ranks = model.numRanks(), me = model.rank();
+    std::vector<double> counts(size_t(ranks), 0.0);
+    counts[size_t(me)] = double(mine.size());
+    model.sumAll(counts);
+    size_t offset = 0, total = 0;
+    for (int r = 0; r < ranks; ++r) {
+      if (r < me) offset += size_t(counts[size_t(r)]);
+      total += size_t(counts[size_t(r)]);
+    }
+    std::vector<double> all(total, 0.0);
+    std::copy(mine.begin(), mine.end(), all.begin() + long(offset));
+    model.sumAll(all);
+    return all;
+  }
+
+  // After a restart: the records of the particles this rank now owns, by particle id.
+  void placeRecords(Model& model) {
+    const auto& P = model.particles;
+    std::unordered_map<long long, size_t> row;
+    for (size_t k = 0; k < restartRecords_.size(); k += kRecord)
+      row[(long long)restartRecords_[k]] = k;
+    const int n = P.numOwned;
+    recFace_ = IntView("contact.face", size_t(n));
+    recN_ = Kokkos::View<double* [4], Layout, MemSpace>("contact.shape", size_t(n));
+    recF_ = Vec3View("contact.force", size_t(n));
+    recVr_ = Vec3View("contact.vrel", size_t(n));
+    auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), P.gid);
+    auto rf = Kokkos::create_mirror_view(recFace_);
+    auto rN = Kokkos::create_mirror_view(recN_);
+    auto rF = Kokkos::create_mirror_view(recF_);
+    auto rV = Kokkos::create_mirror_view(recVr_);
+    for (int i = 0; i < n; ++i) {
+      rf(i) = -1;
+      const auto it = row.find((long long)gid(i));
+      if (it == row.end()) continue;
+      const double* r = restartRecords_.data() + it->second;
+      rf(i) = int(r[1]);
+      for (int q = 0; q < 4; ++q) rN(i, q) = r[2 + q];
+      for (int d = 0; d < 3; ++d) rF(i, d) = r[6 + d], rV(i, d) = r[9 + d];
+    }
+    Kokkos::deep_copy(recFace_, rf), Kokkos::deep_copy(recN_, rN);
+    Kokkos::deep_copy(recF_, rF), Kokkos::deep_copy(recVr_, rV);
+    recCount_ = n;
+    restartRecords_.clear();
+  }
+
   Params p_;
   std::string name_;
   PenaltyOptions opt_;
+  IntView recFace_;
+  Kokkos::View<double* [4], Layout, MemSpace> recN_;
+  Vec3View recF_, recVr_;
+  int recCount_ = 0;
+  std::vector<double> restartRecords_;  // after a restart, until the next step picks them up
+  static constexpr int kRecord = 12;     // particle id, face, 4 shape functions, F, v_rel
   double thick_;
   double probeRadius_;
   std::array<double, 3> probeCenter_;
+  double probeFraction_;
   double probe_ = 0, probePeak_ = 0;
   std::vector<char> slavePart_;
   FaceSet F_;
@@ -291,7 +424,7 @@ class ParticleSurfaceContact : public ContactInterface {
   int numSlaves_ = 0, stepsSinceSearch_ = 0;
   bool initialised_ = false;
   Diagnostics diag_;
-  double maxPressure_ = 0, lastPower_ = 0;
+  double maxPressure_ = 0;
 };
 
 }  // namespace

@@ -18,16 +18,17 @@ struct Record {
   double worstMomentum = 0, worstEnergy = 0, maxPenetration = 0, finalVz = 0, maxActive = 0;
   double hourglassShare = 0;
   double worstNodalSum = 0, peakForce = 0;  // |sum of CONTACT_FORCE - interface force|, max |F|
+  double finalContactEnergy = 0;
 };
 
-// Runs `input` step by step and records the checks. `iface` names the contact interface's
+// Runs `input` (a path) step by step and records the checks. `iface` names the contact interface's
 // history columns; `masterPart` (empty: every node) the nodes whose CONTACT_FORCE must sum to
 // the interface's force; `fePart` (empty: the SPH particles) the part whose mean vertical
 // velocity is reported at the end.
 Record runCase(const std::string& input, const std::string& scratch, const std::string& iface = "impact",
                const std::string& masterPart = "", const std::string& fePart = "") {
   const ScratchDirectory dir(scratch);
-  Simulation sim(inputFile(input), quietRun(dir));
+  Simulation sim(input, quietRun(dir));
   sim.setup();
   Model& model = sim.model();
   const GlobalSums s0 = sim.sums();
@@ -66,6 +67,7 @@ Record runCase(const std::string& input, const std::string& scratch, const std::
       r.peakForce = std::max(r.peakForce, std::fabs(F));
       r.worstNodalSum = std::max(r.worstNodalSum, std::fabs(sum[size_t(d)] - F));
     }
+    r.finalContactEnergy = s.contact;
   }
   // Mean vertical velocity of the sphere (or of the FE part) at the end.
   std::vector<double> s = {0, 0};
@@ -94,7 +96,7 @@ Record runCase(const std::string& input, const std::string& scratch, const std::
 // Free elastic plate, no supports: momentum of the whole system to 1e-9, total energy (with
 // the contact energy) within 1 %, penetration under the contact thickness (0.5 mm here).
 TEST(ContactSphere, OnFreeElasticPlate) {
-  const Record r = runCase("contact_sphere.xml", "contact-sphere");
+  const Record r = runCase(inputFile("contact_sphere.xml"), "contact-sphere");
   if (Comm::world().root())
     std::printf("[ ContactSphere ] elastic plate: momentum drift %.2e, energy drift %.3f %%, "
                 "largest penetration %.2e mm, up to %.0f contacts, hourglass %.1f %% of the "
@@ -110,7 +112,7 @@ TEST(ContactSphere, OnFreeElasticPlate) {
 
 // Fixed rigid plate: the elastic sphere rebounds; energy within 1 %; penetration bounded.
 TEST(ContactSphere, OnRigidPlate) {
-  const Record r = runCase("contact_sphere_rigid.xml", "contact-sphere-rigid", "impact", "plate");
+  const Record r = runCase(inputFile("contact_sphere_rigid.xml"), "contact-sphere-rigid", "impact", "plate");
   if (Comm::world().root())
     std::printf("[ ContactSphere ] rigid plate: energy drift %.3f %%, largest penetration %.2e mm, "
                 "up to %.0f contacts, sphere vz at the end %.3f mm/ms (impact at -20)\n",
@@ -120,6 +122,31 @@ TEST(ContactSphere, OnRigidPlate) {
   EXPECT_LT(r.worstEnergy, 0.01);
   EXPECT_LT(r.maxPenetration, 0.5);
   EXPECT_GT(r.finalVz, 10.0) << "an elastic sphere must rebound";
+}
+
+// Contact damping (theory.md eq. 52a) at half of critical, the sphere on the rigid plate: once
+// the sphere has left the plate the undamped contact energy is back to about zero (the spring
+// gave back what it took: the step's exact work, theory.md eq. 54), the damped one holds the
+// work the damping took (positive, many times more), the rebound is slower, and the total
+// energy with the contact energy stays within 1 %.
+TEST(ContactSphere, DampingDissipatesIntoContactEnergy) {
+  const ScratchDirectory dir("contact-damping");
+  const Record undamped = runCase(inputFile("contact_sphere_rigid.xml"), "contact-undamped", "impact", "plate");
+  const std::string master = "<Parameter name=\"Master Parts\" type=\"Array(string)\" value=\"{plate}\"/>";
+  const std::string input =
+      editedInput(dir, "damped.xml", inputFile("contact_sphere_rigid.xml"),
+                  {{master, master + "<Parameter name=\"Damping\" type=\"double\" value=\"0.5\"/>"}});
+  const Record r = runCase(input, "contact-damped", "impact", "plate");
+  if (Comm::world().root())
+    std::printf("[ ContactSphere ] damping 0.5: rebound vz %.3f mm/ms (undamped %.3f), contact "
+                "energy at the end %.4e J (undamped %.4e), energy drift %.3f %% (undamped %.3f %%)\n",
+                r.finalVz, undamped.finalVz, r.finalContactEnergy, undamped.finalContactEnergy,
+                100 * r.worstEnergy, 100 * undamped.worstEnergy);
+  EXPECT_GT(r.maxActive, 0);
+  EXPECT_GT(r.finalVz, 0.0) << "the sphere still leaves the plate";
+  EXPECT_LT(r.finalVz, undamped.finalVz) << "the damping took no energy from the rebound";
+  EXPECT_GT(r.finalContactEnergy, 10 * std::fabs(undamped.finalContactEnergy));
+  EXPECT_LT(r.worstEnergy, 0.01);
 }
 
 // The pressure probe (theory.md eq. 57): a disc holding the whole contact patch measures the
@@ -187,6 +214,75 @@ TEST(WilbeckBird, ImpulseAndSteadyForce) {
                 rho0 * Us * u0, 100 * peak / (rho0 * Us * u0));
   EXPECT_NEAR(impulse / (mass * u0), 1.0, 0.03);
   EXPECT_NEAR(Fsteady / (rho0 * A * u0 * u0), 1.0, 0.15);
+}
+
+namespace {
+// Per step: time, the interface's force along x and its probe pressure; and the particle count.
+struct BirdHistory {
+  std::vector<double> t, fx, probe;
+  long long particles = 0;
+};
+BirdHistory birdHistory(const std::string& input, const std::string& scratch) {
+  const ScratchDirectory dir(scratch);
+  Simulation sim(input, quietRun(dir));
+  sim.setup();
+  Model& model = sim.model();
+  const double end = model.input.sublist("Time").real("End Time");
+  BirdHistory h;
+  h.particles = sim.sums().particles;
+  while (model.t.time < end * (1 - 1e-12)) {
+    if (model.t.time + model.t.dt > end) model.t.dt = end - model.t.time;
+    sim.scheduler().step(model);
+    const GlobalSums s = sim.sums();
+    h.t.push_back(model.t.time);
+    h.fx.push_back(historyColumn(s, "contact_strike_force_x"));
+    h.probe.push_back(historyColumn(s, "contact_strike_probe_pressure"));
+  }
+  return h;
+}
+}  // namespace
+
+// The quarter model of input/bird_plate_quarter.xml (particles clipped to y, z >= 0, symmetry
+// planes y = 0 and z = 0, a quarter plate, a quarter probe disc: `Probe Fraction` 0.25) is the
+// whole bird: at the 8 mm lattice and the whole bird's position, over its first 0.1 ms (the nose
+// spread to r = 60 mm over the plate), 4 x its force and its probe pressure on the disc of radius
+// D/4 equal the whole bird's at every step to round-off, with a quarter of the particles.
+TEST(WilbeckBird, QuarterModelIsTheWholeBird) {
+  const ScratchDirectory dir("wilbeck-quarter");
+  const std::string probe = "<Parameter name=\"Probe Radius\" type=\"double\" value=\"27.8\"/>"
+                            "<Parameter name=\"Probe Center\" type=\"Array(double)\" value=\"{0, 0, 0}\"/>";
+  const std::string master = "<Parameter name=\"Master Parts\" type=\"Array(string)\" value=\"{plate}\"/>";
+  const std::string end = "<Parameter name=\"End Time\" type=\"double\" value=\"0.1\"/>";
+  const std::string src = std::string(SHRIKE_SOURCE_DIR) + "/input/";
+  const std::string whole = editedInput(
+      dir, "whole.xml", src + "bird_plate_coarse.xml",
+      {{master, master + probe}, {"<Parameter name=\"End Time\" type=\"double\" value=\"2.6\"/>", end}});
+  const std::string quarter = editedInput(
+      dir, "quarter.xml", src + "bird_plate_quarter.xml",
+      {{"<Parameter name=\"Spacing\" type=\"double\" value=\"2\"/>", "<Parameter name=\"Spacing\" type=\"double\" value=\"8\"/>"},
+       {"value=\"{-113.2, 0, 0}\"", "value=\"{-117, 0, 0}\""},
+       {"<Parameter name=\"Probe Radius\" type=\"double\" value=\"3.6\"/>", "<Parameter name=\"Probe Radius\" type=\"double\" value=\"27.8\"/>"},
+       {"<Parameter name=\"End Time\" type=\"double\" value=\"0.06\"/>", end}});
+  const BirdHistory a = birdHistory(whole, "wilbeck-whole-run"), b = birdHistory(quarter, "wilbeck-quarter-run");
+  ASSERT_EQ(a.t.size(), b.t.size());
+  ASSERT_GT(a.t.size(), 10u);
+  double peakF = 0, peakP = 0, worstF = 0, worstP = 0, worstT = 0;
+  for (size_t k = 0; k < a.t.size(); ++k) {
+    peakF = std::max(peakF, std::fabs(a.fx[k]));
+    peakP = std::max(peakP, a.probe[k]);
+    worstF = std::max(worstF, std::fabs(4 * b.fx[k] - a.fx[k]));
+    worstP = std::max(worstP, std::fabs(b.probe[k] - a.probe[k]));
+    worstT = std::max(worstT, std::fabs(b.t[k] - a.t[k]));
+  }
+  if (Comm::world().root())
+    std::printf("[ WilbeckBird ] quarter model: %lld of %lld particles; over %zu steps |4 F_q - F| "
+                "<= %.2e of the peak %.2f kN, |p_q - p| <= %.2e of the peak probe %.4f GPa\n",
+                b.particles, a.particles, a.t.size(), worstF / peakF, peakF, worstP / peakP, peakP);
+  EXPECT_EQ(4 * b.particles, a.particles);
+  EXPECT_GT(peakF, 10.0) << "the bird never struck the plate";
+  EXPECT_LT(worstT, 1e-12);
+  EXPECT_LT(worstF, 1e-9 * peakF);
+  EXPECT_LT(worstP, 1e-9 * peakP);
 }
 
 namespace {
@@ -265,7 +361,7 @@ TEST(ContactNodes, SlidingHex8BlockDeceleratesAtMuG) {
 // its energy (with the contact energy) within 1 %, penetration under 5 % of the plate's 1 mm
 // element, and the plate's CONTACT_FORCE summing to the interface force.
 TEST(ContactNodes, BlockOnFreeElasticPlate) {
-  const Record r = runCase("contact_fe_block.xml", "contact-fe-block", "impact", "plate", "block");
+  const Record r = runCase(inputFile("contact_fe_block.xml"), "contact-fe-block", "impact", "plate", "block");
   if (Comm::world().root())
     std::printf("[ ContactNodes ] block on elastic plate: momentum drift %.2e, energy drift %.3f %%, "
                 "largest penetration %.2e mm (elements 1 and 2 mm), up to %.0f contacts, hourglass %.2f %% "
@@ -282,7 +378,7 @@ TEST(ContactNodes, BlockOnFreeElasticPlate) {
 
 // The block onto a fixed rigid plate: it rebounds; energy within 1 %; penetration bounded.
 TEST(ContactNodes, BlockOnRigidPlateRebounds) {
-  const Record r = runCase("contact_fe_rigid.xml", "contact-fe-rigid", "impact", "plate", "block");
+  const Record r = runCase(inputFile("contact_fe_rigid.xml"), "contact-fe-rigid", "impact", "plate", "block");
   if (Comm::world().root())
     std::printf("[ ContactNodes ] block on rigid plate: energy drift %.3f %%, largest penetration "
                 "%.2e mm, up to %.0f contacts, block vz at the end %.3f mm/ms (impact at -20)\n",

@@ -20,23 +20,11 @@ using namespace shrike::verification;
 namespace {
 // input/<file> with the end time shortened to `end` and the mesh path made absolute.
 std::string shortenedInput(const ScratchDirectory& dir, const std::string& file, const std::string& end) {
-  const std::string source = std::string(SHRIKE_SOURCE_DIR) + "/input/" + file;
-  std::string text;
-  {
-    std::ifstream in(source);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
-  }
-  const std::string endTag = "<Parameter name=\"End Time\" type=\"double\" value=\"3.3\"/>";
-  EXPECT_NE(text.find(endTag), std::string::npos) << source;
-  if (text.find(endTag) != std::string::npos)
-    text.replace(text.find(endTag), endTag.size(), "<Parameter name=\"End Time\" type=\"double\" value=\"" + end + "\"/>");
-  const std::string meshTag = "value=\"meshes/fan.e\"";
-  EXPECT_NE(text.find(meshTag), std::string::npos) << source;
-  if (text.find(meshTag) != std::string::npos)
-    text.replace(text.find(meshTag), meshTag.size(), "value=\"" + std::string(SHRIKE_SOURCE_DIR) + "/input/meshes/fan.e\"");
-  return writeScratchFile(dir, "short_" + file, text);
+  return editedInput(dir, "short_" + file, std::string(SHRIKE_SOURCE_DIR) + "/input/" + file,
+                     {{"<Parameter name=\"End Time\" type=\"double\" value=\"3.3\"/>",
+                       "<Parameter name=\"End Time\" type=\"double\" value=\"" + end + "\"/>"},
+                      {"value=\"meshes/fan.e\"",
+                       "value=\"" + std::string(SHRIKE_SOURCE_DIR) + "/input/meshes/fan.e\""}});
 }
 
 // The moment about the fan axis (+x through the origin) of the contact forces on the nodes of

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include "core/Comm.hpp"
@@ -84,6 +87,25 @@ inline std::string writeScratchFile(const std::string& dir, const std::string& n
   }
   Comm::world().barrier();
   return path;
+}
+
+// The input file `source` with each (from, to) replacement made once (each `from` must be in
+// it), written to dir/name on rank 0; returns the path.
+inline std::string editedInput(const std::string& dir, const std::string& name, const std::string& source,
+                               const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string text;
+  {
+    std::ifstream in(source);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << source << " has no '" << from << "'";
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return writeScratchFile(dir, name, text);
 }
 
 // Writes `mesh` as the Exodus file dir/name on rank 0 (every rank waits).

@@ -1,0 +1,102 @@
+<ParameterList name="Shrike">
+  <Parameter name="Title" type="string" value="Wilbeck bird strike, quarter model (2 mm lattice, 57,000 particles), the first 60 us: the peak pressure at the centre"/>
+  <!-- Units: mm, ms, kg (velocity m/s = mm/ms, force kN, stress GPa, energy J).
+       The bird: the LOGOS paper's gas-dynamic Mie-Gruneisen model (rho0 = 1e-6 kg/mm^3,
+       C = 1500 m/s, S1 = 2.56, S2 = -1.986, S3 = 0.2268, gamma0 = 0.5), a cylinder with
+       hemispherical ends, L/D = 2, D = 111.2 mm (1.309 D^3 rho0 = 1.8 kg).
+       Wilbeck's theory (VERIFICATION.md): impulse m u0 = 208.8 N s (kN ms), steady force
+       rho0 A u0^2 = 130.7 kN for about L/u0 = 1.92 ms, Hugoniot pressure P_H = rho0 Us u0 =
+       0.2067 GPa (Us = 1782 m/s), stagnation pressure rho0 u0^2 / 2 = 6.7 MPa.
+       This model: the quarter y >= 0, z >= 0 of bird_plate.xml (two symmetry planes through
+       the axis), its nose one spacing from the plate, run for the first 60 us: at a
+       hemispherical nose P_H holds only inside the radius r_c = R u0 / Us = 3.6 mm, where the
+       contact's edge outruns the shock (it then decays within ~1 us), so the probe is a disc
+       of radius 3.6 mm at the centre (a quarter disc here: Probe Fraction 0.25).
+       scripts/wilbeck_resolution.py runs it at several spacings (option quarter). -->
+  <ParameterList name="Materials">
+    <ParameterList name="rigid steel">
+      <Parameter name="Type" type="string" value="Rigid"/>
+      <Parameter name="Density" type="double" value="7.85e-6"/>
+    </ParameterList>
+    <ParameterList name="bird">
+      <Parameter name="Type" type="string" value="Fluid"/>
+      <Parameter name="Density" type="double" value="1.0e-6"/>
+      <!-- A bird does not carry tension: without the cutoff the EOS's tension branch holds
+           the spreading bird together and the kinetic energy ends up as heat. -->
+      <Parameter name="Pressure Cutoff" type="double" value="0"/>
+      <ParameterList name="EOS">
+        <Parameter name="Type" type="string" value="Mie-Gruneisen"/>
+        <Parameter name="C" type="double" value="1500"/>
+        <Parameter name="S1" type="double" value="2.5599999"/>
+        <Parameter name="S2" type="double" value="-1.9859999"/>
+        <Parameter name="S3" type="double" value="0.2268"/>
+        <Parameter name="Gamma0" type="double" value="0.5"/>
+        <Parameter name="A" type="double" value="0"/>
+        <Parameter name="E0" type="double" value="0"/>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Parts">
+    <ParameterList name="bird">
+      <Parameter name="Type" type="string" value="SPH"/>
+      <Parameter name="Material" type="string" value="bird"/>
+      <Parameter name="Generate" type="string" value="Bird"/>
+      <!-- Nose at x = -2 mm (the lattice's first layer a little behind it). -->
+      <Parameter name="Center" type="Array(double)" value="{-113.2, 0, 0}"/>
+      <Parameter name="Axis" type="Array(double)" value="{1, 0, 0}"/>
+      <Parameter name="Diameter" type="double" value="111.2"/>
+      <Parameter name="Length" type="double" value="222.4"/>
+      <Parameter name="Spacing" type="double" value="2"/>
+      <Parameter name="Clip Lower Corner" type="Array(double)" value="{-1000, 0, 0}"/>
+      <Parameter name="Initial Velocity" type="Array(double)" value="{116, 0, 0}"/>
+    </ParameterList>
+    <ParameterList name="plate">
+      <!-- A quarter of a fixed rigid plate 500 x 500 x 20 mm, its struck face at x = 0. -->
+      <Parameter name="Type" type="string" value="Solid"/>
+      <Parameter name="Material" type="string" value="rigid steel"/>
+      <Parameter name="Generate" type="string" value="Box"/>
+      <Parameter name="Lower Corner" type="Array(double)" value="{0, 0, 0}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{20, 250, 250}"/>
+      <Parameter name="Cells" type="Array(double)" value="{1, 10, 10}"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Contacts">
+    <ParameterList name="strike">
+      <Parameter name="Type" type="string" value="Particles to Surface"/>
+      <Parameter name="Master Parts" type="Array(string)" value="{plate}"/>
+      <Parameter name="Probe Radius" type="double" value="3.6"/>
+      <Parameter name="Probe Center" type="Array(double)" value="{0, 0, 0}"/>
+      <Parameter name="Probe Fraction" type="double" value="0.25"/>
+      <!-- Viscous contact damping, 20 % of critical (theory.md eq. 52a): without it the
+           particle layer on the plate rings on the penalty spring and the probe's peaks are
+           the ringing's (the flat-ended cylinder: 1.50 P_H undamped, 1.15 damped). -->
+      <Parameter name="Damping" type="double" value="0.2"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Boundary Conditions">
+    <ParameterList name="y0">
+      <Parameter name="Type" type="string" value="Symmetry Plane"/>
+      <Parameter name="Point" type="Array(double)" value="{0, 0, 0}"/>
+      <Parameter name="Normal" type="Array(double)" value="{0, 1, 0}"/>
+    </ParameterList>
+    <ParameterList name="z0">
+      <Parameter name="Type" type="string" value="Symmetry Plane"/>
+      <Parameter name="Point" type="Array(double)" value="{0, 0, 0}"/>
+      <Parameter name="Normal" type="Array(double)" value="{0, 0, 1}"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="SPH">
+    <!-- Lower artificial viscosity than Monaghan's shock values (a = 1, b = 2): the bird's
+         flow after the initial shock is a smooth stagnation-point flow that a = 1 damps away
+         (Wilbeck steady force -16 %, kinetic energy kept 29 %; with these 13 %, 56 %). -->
+    <Parameter name="Linear Viscosity" type="double" value="0.2"/>
+    <Parameter name="Quadratic Viscosity" type="double" value="1.0"/>
+  </ParameterList>
+  <ParameterList name="Time">
+    <Parameter name="End Time" type="double" value="0.06"/>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Interval" type="double" value="0.01"/>
+    <Parameter name="History Interval" type="double" value="0.0002"/>
+  </ParameterList>
+</ParameterList>
