@@ -161,6 +161,9 @@ shrike_gtest(ShellPatch LABELS verification)
 shrike_gtest(ShellCantilever LABELS verification)
 shrike_gtest(ShellEnergy LABELS verification)
 shrike_gtest(ContactFriction LABELS verification)
+# Robustness: no leak at a rigid cube's corner, edge and four-face junction, none through a thin
+# plate at 1,000 m/s with searches 50 steps apart.
+shrike_gtest(ContactRobustness LABELS verification)
 # FE-FE node-to-face contact (theory.md §5.4): block on an elastic and on a rigid plate,
 # self-contact of a folded shell strip.
 shrike_gtest(ContactNodes LABELS verification)

@@ -2,6 +2,8 @@
 // and on a fixed rigid plate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -214,6 +216,82 @@ TEST(WilbeckBird, ImpulseAndSteadyForce) {
                 rho0 * Us * u0, 100 * peak / (rho0 * Us * u0));
   EXPECT_NEAR(impulse / (mass * u0), 1.0, 0.03);
   EXPECT_NEAR(Fsteady / (rho0 * A * u0 * u0), 1.0, 0.15);
+}
+
+// Robustness (issue 6): water spheres at 200 m/s on a rigid cube's corner, an edge and the node
+// where four faces meet, and one at 1,000 m/s on a rigid plate 1 mm thick, with a search only
+// every 50 steps (input/verification/contact_robustness.xml). At every step no particle is deeper
+// inside the cube than half its element (2.5 mm) or inside the plate deeper than half its
+// thickness (0.5 mm: deeper points belong to the far face, which would push them through), none
+// has passed through the plate, none is inside either at the end, and each sphere was turned:
+// its mean velocity along its approach fell below 60 % of the impact speed (the junction's and
+// the fast one's stop or rebound; at the corner and the edge the water flows on along the faces,
+// which keeps about 45 %).
+TEST(ContactRobustness, NoLeakAtCornersEdgesJunctionsNorThroughAThinPlate) {
+  const ScratchDirectory dir("contact-robustness");
+  Simulation sim(inputFile("contact_robustness.xml"), quietRun(dir));
+  sim.setup();
+  Model& model = sim.model();
+  const double end = model.input.sublist("Time").real("End Time");
+  const std::vector<std::string> parts = {"corner", "edge", "junction", "fast"};
+  const double s3 = 1 / std::sqrt(3.0), s2 = 1 / std::sqrt(2.0);
+  const std::array<std::array<double, 3>, 4> dir3 = {{{-s3, -s3, -s3}, {s2, 0, -s2}, {0, 0, 1}, {1, 0, 0}}};
+  const std::array<double, 4> speed = {200, 200, 200, 1000};
+  std::vector<int> id;
+  for (const auto& n : parts) id.push_back(model.partId(n));
+  // Depth inside the cube [-5, 5]^3 and the plate [20, 21] x [-5, 5]^2 (positive inside).
+  auto depths = [](double x, double y, double z) {
+    const double cube = std::min({5 - std::fabs(x), 5 - std::fabs(y), 5 - std::fabs(z)});
+    const double plate = std::min({x - 20, 21 - x, 5 - std::fabs(y), 5 - std::fabs(z)});
+    return std::array<double, 2>{cube, plate};
+  };
+  double cubeDepth = -1e300, plateDepth = -1e300, endDepth = -1e300;
+  double through = 0;
+  std::vector<double> along(4, 0.0);
+  while (model.t.time < end * (1 - 1e-12)) {
+    if (model.t.time + model.t.dt > end) model.t.dt = end - model.t.time;
+    sim.scheduler().step(model);
+    const auto& P = model.particles;
+    auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), P.x);
+    std::vector<double> w = {-1e300, -1e300, 0};
+    for (int i = 0; i < P.numOwned; ++i) {
+      const auto dd = depths(x(i, 0), x(i, 1), x(i, 2));
+      w[0] = std::max(w[0], dd[0]), w[1] = std::max(w[1], dd[1]);
+      if (x(i, 0) > 21 && std::fabs(x(i, 1)) < 5 && std::fabs(x(i, 2)) < 5) w[2] += 1;
+      if (model.t.time >= end * (1 - 1e-12)) endDepth = std::max(endDepth, std::max(dd[0], dd[1]));
+    }
+    std::vector<double> mx = {w[0], w[1], endDepth};
+    Comm::world().maxAll(mx);
+    std::vector<double> n = {w[2]};
+    Comm::world().sumAll(n);
+    cubeDepth = std::max(cubeDepth, mx[0]), plateDepth = std::max(plateDepth, mx[1]);
+    endDepth = mx[2], through += n[0];
+  }
+  {
+    const auto& P = model.particles;
+    auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), P.vs);
+    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.m);
+    auto pp = Kokkos::create_mirror_view_and_copy(HostSpace(), P.part);
+    std::vector<double> s(8, 0.0);
+    for (int i = 0; i < P.numOwned; ++i)
+      for (size_t k = 0; k < 4; ++k)
+        if (pp(i) == id[k]) {
+          s[2 * k] += m(i) * (vs(i, 0) * dir3[k][0] + vs(i, 1) * dir3[k][1] + vs(i, 2) * dir3[k][2]);
+          s[2 * k + 1] += m(i);
+        }
+    Comm::world().sumAll(s);
+    for (size_t k = 0; k < 4; ++k) along[k] = s[2 * k] / s[2 * k + 1];
+  }
+  if (Comm::world().root())
+    std::printf("[ ContactRobustness ] deepest inside the cube %.3f mm, in the plate %.3f mm "
+                "(negative: outside); particles through the plate %.0f; deepest at the end %.3f mm; "
+                "velocity along the approach at the end: corner %.1f, edge %.1f, junction %.1f, fast "
+                "%.1f mm/ms\n", cubeDepth, plateDepth, through, endDepth, along[0], along[1], along[2], along[3]);
+  EXPECT_LT(cubeDepth, 2.5);
+  EXPECT_LT(plateDepth, 0.5);
+  EXPECT_EQ(through, 0.0);
+  EXPECT_LT(endDepth, 0.0);
+  for (size_t k = 0; k < 4; ++k) EXPECT_LT(along[k], 0.6 * speed[k]) << parts[k] << " was not turned";
 }
 
 namespace {
