@@ -23,6 +23,33 @@ struct Record {
   double finalContactEnergy = 0;
 };
 
+// The mean velocity along the unit vector `dir` of part `part` (its particles, or with `fe`
+// its counted nodes), over all ranks.
+double meanVelocity(Model& model, int part, bool fe, const std::array<double, 3>& dir = {1, 0, 0}) {
+  std::vector<double> s = {0, 0};
+  auto add = [&](const auto& vs, const auto& m, int i) {
+    s[0] += m(i) * (vs(i, 0) * dir[0] + vs(i, 1) * dir[1] + vs(i, 2) * dir[2]), s[1] += m(i);
+  };
+  if (!fe) {
+    const auto& P = model.particles;
+    auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), P.vs);
+    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.m);
+    auto pp = Kokkos::create_mirror_view_and_copy(HostSpace(), P.part);
+    for (int i = 0; i < P.numOwned; ++i)
+      if (pp(i) == part) add(vs, m, i);
+  } else {
+    const auto& N = model.nodes;
+    auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), N.vs);
+    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), N.m);
+    auto pp = Kokkos::create_mirror_view_and_copy(HostSpace(), N.part);
+    auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
+    for (int i = 0; i < N.count; ++i)
+      if (counted(i) && pp(i) == part) add(vs, m, i);
+  }
+  Comm::world().sumAll(s);
+  return s[0] / s[1];
+}
+
 // Runs `input` (a path) step by step and records the checks. `iface` names the contact interface's
 // history columns; `masterPart` (empty: every node) the nodes whose CONTACT_FORCE must sum to
 // the interface's force; `fePart` (empty: the SPH particles) the part whose mean vertical
@@ -232,7 +259,6 @@ TEST(ContactRobustness, NoLeakAtCornersEdgesJunctionsNorThroughAThinPlate) {
   Simulation sim(inputFile("contact_robustness.xml"), quietRun(dir));
   sim.setup();
   Model& model = sim.model();
-  const double end = model.input.sublist("Time").real("End Time");
   const std::vector<std::string> parts = {"corner", "edge", "junction", "fast"};
   const double s3 = 1 / std::sqrt(3.0), s2 = 1 / std::sqrt(2.0);
   const std::array<std::array<double, 3>, 4> dir3 = {{{-s3, -s3, -s3}, {s2, 0, -s2}, {0, 0, 1}, {1, 0, 0}}};
@@ -248,40 +274,23 @@ TEST(ContactRobustness, NoLeakAtCornersEdgesJunctionsNorThroughAThinPlate) {
   double cubeDepth = -1e300, plateDepth = -1e300, endDepth = -1e300;
   double through = 0;
   std::vector<double> along(4, 0.0);
-  while (model.t.time < end * (1 - 1e-12)) {
-    if (model.t.time + model.t.dt > end) model.t.dt = end - model.t.time;
-    sim.scheduler().step(model);
+  stepToEnd(sim, [&](Model&) {
     const auto& P = model.particles;
     auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), P.x);
-    std::vector<double> w = {-1e300, -1e300, 0};
+    std::vector<double> w = {-1e300, -1e300, 0, -1e300};  // cube, plate, through, now
     for (int i = 0; i < P.numOwned; ++i) {
       const auto dd = depths(x(i, 0), x(i, 1), x(i, 2));
-      w[0] = std::max(w[0], dd[0]), w[1] = std::max(w[1], dd[1]);
+      w[0] = std::max(w[0], dd[0]), w[1] = std::max(w[1], dd[1]), w[3] = std::max({w[3], dd[0], dd[1]});
       if (x(i, 0) > 21 && std::fabs(x(i, 1)) < 5 && std::fabs(x(i, 2)) < 5) w[2] += 1;
-      if (model.t.time >= end * (1 - 1e-12)) endDepth = std::max(endDepth, std::max(dd[0], dd[1]));
     }
-    std::vector<double> mx = {w[0], w[1], endDepth};
+    std::vector<double> mx = {w[0], w[1], w[3]};
     Comm::world().maxAll(mx);
     std::vector<double> n = {w[2]};
     Comm::world().sumAll(n);
     cubeDepth = std::max(cubeDepth, mx[0]), plateDepth = std::max(plateDepth, mx[1]);
-    endDepth = mx[2], through += n[0];
-  }
-  {
-    const auto& P = model.particles;
-    auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), P.vs);
-    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.m);
-    auto pp = Kokkos::create_mirror_view_and_copy(HostSpace(), P.part);
-    std::vector<double> s(8, 0.0);
-    for (int i = 0; i < P.numOwned; ++i)
-      for (size_t k = 0; k < 4; ++k)
-        if (pp(i) == id[k]) {
-          s[2 * k] += m(i) * (vs(i, 0) * dir3[k][0] + vs(i, 1) * dir3[k][1] + vs(i, 2) * dir3[k][2]);
-          s[2 * k + 1] += m(i);
-        }
-    Comm::world().sumAll(s);
-    for (size_t k = 0; k < 4; ++k) along[k] = s[2 * k] / s[2 * k + 1];
-  }
+    endDepth = mx[2], through += n[0];  // endDepth: the last step's
+  });
+  for (size_t k = 0; k < 4; ++k) along[k] = meanVelocity(model, id[k], false, dir3[k]);
   if (Comm::world().root())
     std::printf("[ ContactRobustness ] deepest inside the cube %.3f mm, in the plate %.3f mm "
                 "(negative: outside); particles through the plate %.0f; deepest at the end %.3f mm; "
@@ -304,18 +313,14 @@ BirdHistory birdHistory(const std::string& input, const std::string& scratch) {
   const ScratchDirectory dir(scratch);
   Simulation sim(input, quietRun(dir));
   sim.setup();
-  Model& model = sim.model();
-  const double end = model.input.sublist("Time").real("End Time");
   BirdHistory h;
   h.particles = sim.sums().particles;
-  while (model.t.time < end * (1 - 1e-12)) {
-    if (model.t.time + model.t.dt > end) model.t.dt = end - model.t.time;
-    sim.scheduler().step(model);
+  stepToEnd(sim, [&](Model& model) {
     const GlobalSums s = sim.sums();
     h.t.push_back(model.t.time);
     h.fx.push_back(historyColumn(s, "contact_strike_force_x"));
     h.probe.push_back(historyColumn(s, "contact_strike_probe_pressure"));
-  }
+  });
   return h;
 }
 }  // namespace
@@ -364,29 +369,6 @@ TEST(WilbeckBird, QuarterModelIsTheWholeBird) {
 }
 
 namespace {
-// The mean x velocity of part `name` (its particles, or with `fe` its counted nodes).
-double meanVelocityX(Model& model, int part, bool fe) {
-  std::vector<double> s = {0, 0};
-  if (!fe) {
-    const auto& P = model.particles;
-    auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), P.vs);
-    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.m);
-    auto pp = Kokkos::create_mirror_view_and_copy(HostSpace(), P.part);
-    for (int i = 0; i < P.numOwned; ++i)
-      if (pp(i) == part) s[0] += m(i) * vs(i, 0), s[1] += m(i);
-  } else {
-    const auto& N = model.nodes;
-    auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), N.vs);
-    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), N.m);
-    auto pp = Kokkos::create_mirror_view_and_copy(HostSpace(), N.part);
-    auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
-    for (int i = 0; i < N.count; ++i)
-      if (counted(i) && pp(i) == part) s[0] += m(i) * vs(i, 0), s[1] += m(i);
-  }
-  Comm::world().sumAll(s);
-  return s[0] / s[1];
-}
-
 // A block sliding on a held shell plate under gravity with mu = 0.3: the slope of its velocity
 // over [1, 14] ms (the deceleration) and its velocity at the end.
 std::array<double, 2> slide(const std::string& input, const std::string& scratch, bool fe) {
@@ -400,7 +382,7 @@ std::array<double, 2> slide(const std::string& input, const std::string& scratch
   while (model.t.time < end * (1 - 1e-12)) {
     if (model.t.time + model.t.dt > end) model.t.dt = end - model.t.time;
     sim.scheduler().step(model);
-    const double v = meanVelocityX(model, block, fe), t = model.t.time;
+    const double v = meanVelocity(model, block, fe), t = model.t.time;
     if (t > 1 && t < 14) st += t, sv += v, stt += t * t, stv += t * v, n += 1;
     vEnd = v;
   }

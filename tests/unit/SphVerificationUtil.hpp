@@ -108,6 +108,19 @@ inline std::string editedInput(const std::string& dir, const std::string& name, 
   return writeScratchFile(dir, name, text);
 }
 
+// Steps `sim` to its input's End Time (the last step shortened to land on it), calling
+// afterStep(model) after each step.
+template <class F>
+void stepToEnd(Simulation& sim, F&& afterStep) {
+  Model& model = sim.model();
+  const double end = model.input.sublist("Time").real("End Time");
+  while (model.t.time < end * (1 - 1e-12)) {
+    if (model.t.time + model.t.dt > end) model.t.dt = end - model.t.time;
+    sim.scheduler().step(model);
+    afterStep(model);
+  }
+}
+
 // Writes `mesh` as the Exodus file dir/name on rank 0 (every rank waits).
 inline void writeScratchMesh(const std::string& dir, const std::string& name, const MeshData& mesh) {
   if (Comm::world().root()) {
