@@ -211,7 +211,10 @@ class ParticleSurfaceContact : public ContactInterface {
     int count = 0;
     const double pr2 = probeRadius_ * probeRadius_;
     const double pc[3] = {probeCenter_[0], probeCenter_[1], probeCenter_[2]};
-    if (dt <= 0 && !first) return;
+    if (dt <= 0 && !first) {
+      recCount_ = 0;  // no forces this step: no work for addStepWork
+      return;
+    }
     if (int(pen_.extent(0)) < n) pen_ = ScalarView("contact.penetration", size_t(n));
     if (int(pres_.extent(0)) < n) pres_ = ScalarView("contact.pressure", size_t(n));
     if (int(recFace_.extent(0)) < n) {
