@@ -50,6 +50,9 @@ int Model::addNodeSet(const std::string& name) {
 
 namespace shrike {
 void Model::sumAll(std::vector<double>& values) const { Comm::world().sumAll(values); }
+std::vector<double> Model::allGather(const std::vector<double>& values) const {
+  return Comm::world().allGather(values);
+}
 void Model::maxAll(std::vector<double>& values) const {
   Comm::world().maxAll(values);
 }

@@ -85,6 +85,7 @@ struct Model {
   // body's resultant): core does the communication.
   void sumAll(std::vector<double>& values) const;
   void maxAll(std::vector<double>& values) const;
+  std::vector<double> allGather(const std::vector<double>& values) const;  // rank order
   bool rootRank() const;
   int rank() const;      // this rank's index, 0 ... numRanks() - 1
   int numRanks() const;

@@ -362,8 +362,7 @@ void bucketCandidates(const FaceSet& F, const Vec3View& nodeX, const std::vector
     return ((i + (1 << 20)) << 42) ^ ((j + (1 << 20)) << 21) ^ (k + (1 << 20));
   };
   long long c0[3] = {0, 0, 0}, nc[3] = {0, 0, 0};
-  bool any = false;
-  for (int i = 0; i < n && !any; ++i) any = active[size_t(i)] != 0;
+  const bool any = plo[0] <= phi[0];  // some slave is active
   double cells = 1;
   for (int d = 0; d < 3; ++d) {
     if (!any) break;

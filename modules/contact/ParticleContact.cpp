@@ -217,12 +217,7 @@ class ParticleSurfaceContact : public ContactInterface {
     }
     if (int(pen_.extent(0)) < n) pen_ = ScalarView("contact.penetration", size_t(n));
     if (int(pres_.extent(0)) < n) pres_ = ScalarView("contact.pressure", size_t(n));
-    if (int(recFace_.extent(0)) < n) {
-      recFace_ = IntView("contact.face", size_t(n));
-      recN_ = Kokkos::View<double* [4], Layout, MemSpace>("contact.shape", size_t(n));
-      recF_ = Vec3View("contact.force", size_t(n));
-      recVr_ = Vec3View("contact.vrel", size_t(n));
-    }
+    if (int(recFace_.extent(0)) < n) allocateRecords(n);
     auto rface = recFace_;
     auto rN = recN_;
     auto rF = recF_;
@@ -264,7 +259,8 @@ class ParticleSurfaceContact : public ContactInterface {
           // The record for this step's work (addStepWork): face, shape functions, force and
           // the half-step relative velocity v^{n-1/2}.
           rface(i) = best;
-          double vh0[3] = {vh(i, 0), vh(i, 1), vh(i, 2)}, vrh[3];
+          const double vh0[3] = {vh(i, 0), vh(i, 1), vh(i, 2)};
+          double vrh[3];
           relativeVelocity(vh0, nvh, F, best, Nq, vrh);
           for (int q = 0; q < 4; ++q) rN(i, q) = Nq[q];
           for (int d = 0; d < 3; ++d) rF(i, d) = Fp[d], rV(i, d) = vrh[d];
@@ -339,8 +335,7 @@ class ParticleSurfaceContact : public ContactInterface {
     diag_.energy -= work * dtn;
   }
 
-  // The contact records of the owned particles (face >= 0), on every rank: each rank's rows at
-  // its offset, summed over the ranks.
+  // The contact records of the owned particles (face >= 0), every rank's, on every rank.
   std::vector<double> gatherRecords(const Model& model) const {
     std::vector<double> mine;
     if (recCount_ > 0) {
@@ -358,19 +353,14 @@ class ParticleSurfaceContact : public ContactInterface {
         for (int d = 0; d < 3; ++d) mine.push_back(rV(i, d));
       }
     }
-    const int ranks = model.numRanks(), me = model.rank();
-    std::vector<double> counts(size_t(ranks), 0.0);
-    counts[size_t(me)] = double(mine.size());
-    model.sumAll(counts);
-    size_t offset = 0, total = 0;
-    for (int r = 0; r < ranks; ++r) {
-      if (r < me) offset += size_t(counts[size_t(r)]);
-      total += size_t(counts[size_t(r)]);
-    }
-    std::vector<double> all(total, 0.0);
-    std::copy(mine.begin(), mine.end(), all.begin() + long(offset));
-    model.sumAll(all);
-    return all;
+    return model.allGather(mine);
+  }
+
+  void allocateRecords(int n) {
+    recFace_ = IntView("contact.face", size_t(n));
+    recN_ = Kokkos::View<double* [4], Layout, MemSpace>("contact.shape", size_t(n));
+    recF_ = Vec3View("contact.force", size_t(n));
+    recVr_ = Vec3View("contact.vrel", size_t(n));
   }
 
   // After a restart: the records of the particles this rank now owns, by particle id.
@@ -380,10 +370,7 @@ class ParticleSurfaceContact : public ContactInterface {
     for (size_t k = 0; k < restartRecords_.size(); k += kRecord)
       row[(long long)restartRecords_[k]] = k;
     const int n = P.numOwned;
-    recFace_ = IntView("contact.face", size_t(n));
-    recN_ = Kokkos::View<double* [4], Layout, MemSpace>("contact.shape", size_t(n));
-    recF_ = Vec3View("contact.force", size_t(n));
-    recVr_ = Vec3View("contact.vrel", size_t(n));
+    allocateRecords(n);
     auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), P.gid);
     auto rf = Kokkos::create_mirror_view(recFace_);
     auto rN = Kokkos::create_mirror_view(recN_);
