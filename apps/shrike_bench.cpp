@@ -1,7 +1,9 @@
-// shrike-bench [--particles N[,N...]] [--steps S] : the SPH throughput benchmark.
+// shrike-bench [--particles N[,N...]] [--steps S] [--weak] : the SPH throughput benchmark.
 // A cube of elastic-plastic particles on a lattice (h = 1.2 x spacing, ~57 neighbours) striking
 // a rigid wall; reports particle-steps per second, neighbour interactions per second per core
 // (particle-steps/s x mean neighbours / cores), time per phase and memory per particle.
+// With --weak, N is per rank and the run holds one cube per rank side by side (weak scaling:
+// each rank's share is the 1-rank problem, plus the halo between the copies).
 //
 // shrike-bench --fe [--elements N[,N...]] [--steps S] : the FE throughput benchmark. A hex8
 // cantilever block (elastic, then J2) and a shell plate (elastic, then J2 with 5 layers),
@@ -24,7 +26,9 @@
 
 namespace {
 
-std::string input(int perSide, int steps) {
+// `copies` cubes of perSide^3 particles side by side along y (one per rank for weak scaling: the
+// RCB cut then falls between copies, which see the same impact).
+std::string input(int perSide, int steps, int copies) {
   const double dx = 1.0;
   const double L = perSide * dx;
   std::ostringstream s;
@@ -42,7 +46,7 @@ std::string input(int perSide, int steps) {
     <Parameter name="Material" type="string" value="steel"/>
     <Parameter name="Generate" type="string" value="Box"/>
     <Parameter name="Lower Corner" type="Array(double)" value="{)X" << -L - 0.5 << R"X(, 0, 0}"/>
-    <Parameter name="Upper Corner" type="Array(double)" value="{-0.5, )X" << L << ", " << L << R"X(}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{-0.5, )X" << copies * L << ", " << L << R"X(}"/>
     <Parameter name="Spacing" type="double" value=")X" << dx << R"X("/>
     <Parameter name="Initial Velocity" type="Array(double)" value="{200, 0, 0}"/>
   </ParameterList></ParameterList>
@@ -194,7 +198,7 @@ int main(int argc, char** argv) {
   const shrike::Comm& comm = shrike::Comm::world();
   std::vector<long> sizes = {30000, 100000, 300000};
   int steps = 100;
-  bool fe = false;
+  bool fe = false, weak = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--fe") {
@@ -205,11 +209,13 @@ int main(int argc, char** argv) {
       std::stringstream ss(argv[++i]);
       std::string item;
       while (std::getline(ss, item, ',')) sizes.push_back(std::stol(item));
+    } else if (a == "--weak") {
+      weak = true;
     } else if (a == "--steps" && i + 1 < argc) {
       steps = std::stoi(argv[++i]);
     } else {
       if (comm.root())
-        std::fprintf(stderr, "usage: shrike-bench [--particles N,...] [--steps S]\n"
+        std::fprintf(stderr, "usage: shrike-bench [--particles N,...] [--steps S] [--weak]\n"
                              "       shrike-bench --fe [--elements N,...] [--steps S]\n");
       return 64;
     }
@@ -223,8 +229,10 @@ int main(int argc, char** argv) {
                 "p-steps/s", "interact/s/core", "mean neighb.", "B/particle");
   for (long n : sizes) {
     const int side = std::max(2, int(std::lround(std::cbrt(double(n)))));
-    const std::string file = (dir / ("cube" + std::to_string(side) + ".xml")).string();
-    if (comm.root()) std::ofstream(file) << input(side, steps);
+    const int copies = weak ? comm.size() : 1;
+    const std::string file =
+        (dir / ("cube" + std::to_string(side) + "x" + std::to_string(copies) + ".xml")).string();
+    if (comm.root()) std::ofstream(file) << input(side, steps, copies);
     comm.barrier();
     try {
       shrike::RunOptions opt;
@@ -249,12 +257,27 @@ int main(int argc, char** argv) {
       bytes += bytesOf(nl.list) + bytesOf(nl.offsets) + sph.scratchBytes();
       bytes = comm.sumAll(bytes) / double(total);
       const double rate = double(total) * double(taken) / wall;
+      // Every rank's phase times: the spread between the fastest and slowest rank is where the
+      // parallel loss shows (a rank waiting for another spends it in the next collective).
+      std::vector<double> tmax, tmin;
+      for (const auto& t : sim.scheduler().timers())
+        tmax.push_back(t.seconds), tmin.push_back(-t.seconds);
+      comm.maxAll(tmax);
+      comm.maxAll(tmin);
       if (comm.root()) {
         std::printf("%10lld %8d %7lld %12.4g %14.4g %14.1f %9.0f\n", total, comm.size(), taken,
                     rate, rate * meanNb / comm.size(), meanNb, bytes);
-        std::printf("           phase seconds (rank 0):");
-        for (const auto& t : sim.scheduler().timers())
-          if (t.seconds > 0.005) std::printf(" %s %.2f", t.name.c_str(), t.seconds);
+        std::printf("           phase seconds%s:", comm.size() > 1 ? " (min-max over ranks)" : "");
+        size_t k = 0;
+        for (const auto& t : sim.scheduler().timers()) {
+          if (tmax[k] > 0.005) {
+            if (comm.size() > 1)
+              std::printf(" %s %.2f-%.2f", t.name.c_str(), -tmin[k], tmax[k]);
+            else
+              std::printf(" %s %.2f", t.name.c_str(), t.seconds);
+          }
+          ++k;
+        }
         std::printf("\n");
         std::fflush(stdout);
       }

@@ -137,6 +137,12 @@ void abortAll(int code) {
 }
 
 Session::Session(int& argc, char**& argv) {
+  // Open MPI's shared-memory transport copies a message above its eager limit with a system call
+  // reading the sender's memory (CMA); on the virtual machine of docs/performance.md that took
+  // 90 us for a halo block of 80 kB, copying through the transport's shared buffers 40 us (1.5 %
+  // of a step at 10k particles per rank). A setting of the user's (environment, mpirun --mca)
+  // wins; other MPI libraries ignore the variable.
+  setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", /*overwrite=*/0);
   MPI_Init(&argc, &argv);
   Kokkos::initialize(argc, argv);
 }

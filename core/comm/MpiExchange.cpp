@@ -51,96 +51,97 @@ constexpr int componentsOf(const V& v) {
     return int(v.extent(1));
 }
 
-// Packs the fields of `f`'s group for items idx into buf, field-major; returns doubles/item.
-template <class ForFields>
-int pack(ForFields&& forFields, const std::vector<int>& idx, std::vector<double>& buf) {
+// The doubles one item of group g takes in a transfer buffer.
+int perItem(ParticleSet& P, FieldGroup g) {
   int per = 0;
-  forFields([&](auto& view) { per += componentsOf(view); });
-  buf.resize(idx.size() * size_t(per));
-  size_t o = 0;
-  forFields([&](auto& view) {
-    auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), view);
-    const int nc = componentsOf(view);
-    for (int c = 0; c < nc; ++c)
-      for (int i : idx) {
-        if constexpr (std::decay_t<decltype(view)>::rank == 1)
-          buf[o++] = double(h(i));
-        else
-          buf[o++] = double(h(i, c));
-      }
-  });
+  P.forEachFieldOf(g, [&](auto& view) { per += componentsOf(view); });
   return per;
 }
 
-// Unpacks n items from buf into rows first..first+n-1.
-template <class ForFields>
-void unpack(ForFields&& forFields, const std::vector<double>& buf, int first, int n) {
-  size_t o = 0;
-  forFields([&](auto& view) {
+// Packs group g's fields of the items idx(0..n-1) into buf, item-major (item j's fields side by
+// side from j * per, in forEachFieldOf's order): items grouped by destination give one
+// contiguous block per destination. One kernel per field.
+void packGroup(ParticleSet& P, FieldGroup g, const IntView& idx, int n, const ScalarView& buf,
+               int per) {
+  int offset = 0;
+  P.forEachFieldOf(g, [&](auto& view) {
     using V = std::decay_t<decltype(view)>;
-    using T = typename V::non_const_value_type;
-    auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), view);
-    const int nc = componentsOf(view);
-    for (int c = 0; c < nc; ++c)
-      for (int k = 0; k < n; ++k) {
-        if constexpr (V::rank == 1)
-          h(first + k) = T(buf[o++]);
-        else
-          h(first + k, c) = T(buf[o++]);
-      }
-    Kokkos::deep_copy(view, h);
+    const V f = view;
+    const int nc = componentsOf(view), o = offset;
+    Kokkos::parallel_for(
+        "shrike::halo_pack", RangePolicy(0, n), KOKKOS_LAMBDA(int j) {
+          const int i = idx(j);
+          if constexpr (V::rank == 1)
+            buf(size_t(j) * per + o) = double(f(i));
+          else
+            for (int c = 0; c < nc; ++c) buf(size_t(j) * per + o + c) = double(f(i, c));
+        });
+    offset += nc;
   });
 }
 
-// All-to-all of doubles: sendCounts items of `per` doubles to each rank.
-std::vector<double> exchange(const std::vector<double>& send, const std::vector<int>& sendCounts,
-                             std::vector<int>& recvCounts, int per) {
-  const int size = int(sendCounts.size());
-  recvCounts.assign(size_t(size), 0);
-  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  std::vector<int> sc(static_cast<size_t>(size)), rc(static_cast<size_t>(size)), sd(static_cast<size_t>(size)), rd(static_cast<size_t>(size));
-  int st = 0, rt = 0;
-  for (int r = 0; r < size; ++r) {
-    sc[size_t(r)] = sendCounts[size_t(r)] * per, sd[size_t(r)] = st, st += sc[size_t(r)];
-    rc[size_t(r)] = recvCounts[size_t(r)] * per, rd[size_t(r)] = rt, rt += rc[size_t(r)];
-  }
-  std::vector<double> recv(static_cast<size_t>(rt));
-  MPI_Alltoallv(send.data(), sc.data(), sd.data(), MPI_DOUBLE, recv.data(), rc.data(), rd.data(),
-                MPI_DOUBLE, MPI_COMM_WORLD);
+// Unpacks n items of buf (packGroup's layout) into rows first .. first + n - 1.
+void unpackGroup(ParticleSet& P, FieldGroup g, const ScalarView& buf, int first, int n, int per) {
+  int offset = 0;
+  P.forEachFieldOf(g, [&](auto& view) {
+    using V = std::decay_t<decltype(view)>;
+    using T = typename V::non_const_value_type;
+    const V f = view;
+    const int nc = componentsOf(view), o = offset;
+    Kokkos::parallel_for(
+        "shrike::halo_unpack", RangePolicy(0, n), KOKKOS_LAMBDA(int j) {
+          if constexpr (V::rank == 1)
+            f(first + j) = T(buf(size_t(j) * per + o));
+          else
+            for (int c = 0; c < nc; ++c) f(first + j, c) = T(buf(size_t(j) * per + o + c));
+        });
+    offset += nc;
+  });
+}
+
+// The number of items each rank sends to this one, from the numbers this one sends to each.
+std::vector<int> receiveCounts(const std::vector<int>& sendCounts) {
+  std::vector<int> recv(sendCounts.size(), 0);
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recv.data(), 1, MPI_INT, MPI_COMM_WORLD);
   return recv;
 }
 
-// Field-major buffers are per destination; reorder a field-major pack of all items into
-// per-destination blocks: we simply pack each destination's list separately.
-std::vector<double> packByDest(ParticleSet& P, FieldGroup g, const std::vector<int>& idx,
-                               const std::vector<int>& counts, int& per) {
-  std::vector<double> all, part;
-  size_t start = 0;
-  per = 0;
-  for (int c : counts) {
-    std::vector<int> sub(idx.begin() + long(start), idx.begin() + long(start + size_t(c)));
-    per = pack([&](auto&& f) { P.forEachFieldOf(g, f); }, sub, part);
-    all.insert(all.end(), part.begin(), part.end());
-    start += size_t(c);
+// Point-to-point exchange of per-rank blocks (ranks with nothing to send or receive exchange no
+// message): sendCounts[r] items of `per` doubles to rank r, recvCounts[r] from it, in rank order.
+void exchangeBlocks(const ScalarView& send, const std::vector<int>& sendCounts,
+                    const ScalarView& recv, const std::vector<int>& recvCounts, int per) {
+  auto hs = Kokkos::create_mirror_view(HostSpace(), send);
+  auto hr = Kokkos::create_mirror_view(HostSpace(), recv);
+  Kokkos::deep_copy(hs, send);  // a no-op where the views live on the host
+  std::vector<MPI_Request> requests;
+  size_t o = 0;
+  for (int r = 0; r < int(recvCounts.size()); ++r) {
+    const int n = recvCounts[size_t(r)] * per;
+    if (n == 0) continue;
+    requests.emplace_back();
+    MPI_Irecv(hr.data() + o, n, MPI_DOUBLE, r, 7, MPI_COMM_WORLD, &requests.back());
+    o += size_t(n);
   }
-  if (counts.empty() || per == 0) {
-    std::vector<int> none;
-    per = pack([&](auto&& f) { P.forEachFieldOf(g, f); }, none, part);
+  o = 0;
+  for (int r = 0; r < int(sendCounts.size()); ++r) {
+    const int n = sendCounts[size_t(r)] * per;
+    if (n == 0) continue;
+    requests.emplace_back();
+    MPI_Isend(hs.data() + o, n, MPI_DOUBLE, r, 7, MPI_COMM_WORLD, &requests.back());
+    o += size_t(n);
   }
-  return all;
+  MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  Kokkos::deep_copy(recv, hr);
 }
 
-// Unpacks per-source blocks (each field-major) into consecutive rows from `first`.
-void unpackBySource(ParticleSet& P, FieldGroup g, const std::vector<double>& buf,
-                    const std::vector<int>& counts, int per, int first) {
-  size_t o = 0;
-  int row = first;
-  for (int c : counts) {
-    std::vector<double> part(buf.begin() + long(o), buf.begin() + long(o + size_t(c) * size_t(per)));
-    unpack([&](auto&& f) { P.forEachFieldOf(g, f); }, part, row, c);
-    o += size_t(c) * size_t(per);
-    row += c;
-  }
+int total(const std::vector<int>& counts) { return std::accumulate(counts.begin(), counts.end(), 0); }
+
+IntView deviceIndices(const std::vector<int>& idx, const char* label) {
+  IntView v(Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing), idx.size());
+  auto h = Kokkos::create_mirror_view(v);
+  for (size_t k = 0; k < idx.size(); ++k) h(k) = idx[k];
+  Kokkos::deep_copy(v, h);
+  return v;
 }
 
 }  // namespace
@@ -155,10 +156,11 @@ void MpiExchange::send(Model& model, const std::vector<int>& dest) {
       if (dest[size_t(i)] == r && r != me) idx.push_back(i), counts[size_t(r)]++;
   for (int i = 0; i < P.numOwned; ++i)
     if (dest[size_t(i)] == me) keep.push_back(i);
-  int per = 0;
-  const std::vector<double> out = packByDest(P, FieldGroup::All, idx, counts, per);
-  std::vector<int> recvCounts;
-  const std::vector<double> in = exchange(out, counts, recvCounts, per);
+  const std::vector<int> recvCounts = receiveCounts(counts);
+  const int per = perItem(P, FieldGroup::All), arrivals = total(recvCounts);
+  reserveBuffers(idx.size() * size_t(per), size_t(arrivals) * size_t(per));
+  packGroup(P, FieldGroup::All, deviceIndices(idx, "migrate.idx"), int(idx.size()), sendBuf_, per);
+  exchangeBlocks(sendBuf_, counts, recvBuf_, recvCounts, per);
   // Compact the particles that stay, then append the arrivals.
   if (keep.size() != size_t(P.numOwned)) {
     IntView perm("migrate.perm", P.numOwned);
@@ -167,11 +169,10 @@ void MpiExchange::send(Model& model, const std::vector<int>& dest) {
     Kokkos::deep_copy(perm, hp);
     P.permuteOwned(perm);
   }
-  const int arrivals = std::accumulate(recvCounts.begin(), recvCounts.end(), 0);
   P.numOwned = int(keep.size());
   if (P.numOwned + arrivals > P.capacity())
     P.resize(std::max(P.numOwned + arrivals, int(1.2 * (P.numOwned + arrivals)) + 16));
-  unpackBySource(P, FieldGroup::All, in, recvCounts, per, P.numOwned);
+  unpackGroup(P, FieldGroup::All, recvBuf_, P.numOwned, arrivals, per);
   P.numOwned += arrivals;
 }
 
@@ -330,24 +331,34 @@ void MpiExchange::buildHalo(Model& model, double range) {
       if (inside) sendIdx_.push_back(i), sendCounts_[size_t(r)]++;
     }
   }
-  int per = 0;
-  const std::vector<double> out = packByDest(P, FieldGroup::All, sendIdx_, sendCounts_, per);
-  const std::vector<double> in = exchange(out, sendCounts_, recvCounts_, per);
-  const int ghosts = std::accumulate(recvCounts_.begin(), recvCounts_.end(), 0);
+  recvCounts_ = receiveCounts(sendCounts_);
+  sendIdxView_ = deviceIndices(sendIdx_, "halo.idx");
+  const int ghosts = total(recvCounts_);
   if (P.numOwned + ghosts > P.capacity())
     P.resize(std::max(P.numOwned + ghosts, int(1.2 * (P.numOwned + ghosts)) + 16));
-  unpackBySource(P, FieldGroup::All, in, recvCounts_, per, P.numOwned);
   P.numGhost = ghosts;
+  transfer(FieldGroup::All, P);
 }
 
-void MpiExchange::refresh(FieldGroup group, Model& model) {
-  auto& P = model.particles;
-  int per = 0;
-  const std::vector<double> out = packByDest(P, group, sendIdx_, sendCounts_, per);
-  std::vector<int> recv;
-  const std::vector<double> in = exchange(out, sendCounts_, recv, per);
-  if (recv != recvCounts_) throw std::logic_error("halo refresh: receive counts changed");
-  unpackBySource(P, group, in, recvCounts_, per, P.numOwned);
+void MpiExchange::refresh(FieldGroup group, Model& model) { transfer(group, model.particles); }
+
+// The halo plan applied to one field group: the owners' values into their ghosts' rows.
+void MpiExchange::transfer(FieldGroup group, ParticleSet& P) {
+  const int per = perItem(P, group), ghosts = total(recvCounts_);
+  if (P.numGhost < ghosts) throw std::logic_error("halo refresh: ghost rows missing");
+  reserveBuffers(sendIdx_.size() * size_t(per), size_t(ghosts) * size_t(per));
+  packGroup(P, group, sendIdxView_, int(sendIdx_.size()), sendBuf_, per);
+  exchangeBlocks(sendBuf_, sendCounts_, recvBuf_, recvCounts_, per);
+  unpackGroup(P, group, recvBuf_, P.numOwned, ghosts, per);
+}
+
+void MpiExchange::reserveBuffers(size_t send, size_t recv) {
+  if (sendBuf_.extent(0) < send)
+    sendBuf_ = ScalarView(Kokkos::view_alloc("exchange.send", Kokkos::WithoutInitializing),
+                          send + send / 4);
+  if (recvBuf_.extent(0) < recv)
+    recvBuf_ = ScalarView(Kokkos::view_alloc("exchange.recv", Kokkos::WithoutInitializing),
+                          recv + recv / 4);
 }
 
 int MpiExchange::numGhostsSent() const { return int(sendIdx_.size()); }

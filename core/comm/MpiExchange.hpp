@@ -58,6 +58,8 @@ class MpiExchange : public ParticleExchange {
  private:
   void send(Model& model, const std::vector<int>& dest);  // moves owned particles to dest ranks
   void updateRegions(const Model& model);
+  void transfer(FieldGroup group, ParticleSet& P);  // the halo plan applied to one group
+  void reserveBuffers(size_t sendDoubles, size_t recvDoubles);
 
   ExchangeOptions opt_;
   RegionTree regions_;
@@ -67,6 +69,8 @@ class MpiExchange : public ParticleExchange {
   std::vector<RebalanceRecord> log_;
   // Halo plan: owned indices to send, grouped by destination rank; receive counts by source.
   std::vector<int> sendIdx_, sendCounts_, recvCounts_;
+  IntView sendIdxView_;          // sendIdx_ where the kernels run
+  ScalarView sendBuf_, recvBuf_;  // transfer buffers, kept between exchanges
 };
 
 }  // namespace shrike
