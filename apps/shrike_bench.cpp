@@ -3,7 +3,9 @@
 // a rigid wall; reports particle-steps per second, neighbour interactions per second per core
 // (particle-steps/s x mean neighbours / cores), time per phase and memory per particle.
 // With --weak, N is per rank and the run holds one cube per rank side by side (weak scaling:
-// each rank's share is the 1-rank problem, plus the halo between the copies).
+// each rank's share is the 1-rank problem, plus the halo between the copies). With --paired K,
+// the weak-scaling efficiency against 1-rank runs of the same cube interleaved with it in K
+// rounds (pairedBench).
 //
 // shrike-bench --fe [--elements N[,N...]] [--steps S] : the FE throughput benchmark. A hex8
 // cantilever block (elastic, then J2) and a shell plate (elastic, then J2 with 5 layers),
@@ -14,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -137,6 +140,31 @@ std::string feInput(const std::string& kind, bool j2, long n, int steps) {
   return s.str();
 }
 
+// Prints every rank's phase times (the range over ranks where there are several).
+void printTimers(const char* label, shrike::Simulation& sim) {
+  const shrike::Comm& comm = shrike::Comm::world();
+  std::vector<double> tmax, tmin;
+  for (const auto& t : sim.scheduler().timers()) tmax.push_back(t.seconds), tmin.push_back(-t.seconds);
+  comm.maxAll(tmax);
+  comm.maxAll(tmin);
+  if (!comm.root()) return;
+  std::printf("           %s%s:", label, comm.size() > 1 ? " (min-max over ranks)" : "");
+  size_t k = 0;
+  for (const auto& t : sim.scheduler().timers()) {
+    if (tmax[k] > 0.005) {
+      if (comm.size() > 1)
+        std::printf(" %s %.2f-%.2f", t.name.c_str(), -tmin[k], tmax[k]);
+      else
+        std::printf(" %s %.2f", t.name.c_str(), t.seconds);
+    }
+    ++k;
+  }
+  for (const auto& t : sim.scheduler().timers())
+    if (t.name == "migrate") std::printf(" (%lld rebuilds)", t.calls);
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
 int feBench(const std::vector<long>& sizes, int steps, const std::filesystem::path& dir) {
   const shrike::Comm& comm = shrike::Comm::world();
   if (comm.root())
@@ -169,20 +197,94 @@ int feBench(const std::vector<long>& sizes, int steps, const std::filesystem::pa
           }
           points = comm.sumAll(points), yielded = comm.sumAll(yielded);
           const double rate = double(ne) * double(taken) / wall;
-          if (comm.root()) {
+          if (comm.root())
             std::printf("%-12s %10lld %6d %7lld %14.4g %16.4g %9.1f%%\n", name.c_str(), ne,
                         comm.size(), taken, rate, rate / comm.size(), 100.0 * yielded / points);
-            std::printf("             phase seconds (rank 0):");
-            for (const auto& t : sim.scheduler().timers())
-              if (t.seconds > 0.005) std::printf(" %s %.2f", t.name.c_str(), t.seconds);
-            std::printf("\n");
-            std::fflush(stdout);
-          }
+          printTimers("phase seconds", sim);
         } catch (const std::exception& e) {
           if (comm.root()) std::fprintf(stderr, "shrike-bench: %s\n", e.what());
           return 2;
         }
       }
+  return 0;
+}
+
+// --paired K: the weak-scaling efficiency, measured so that this VM's cores (whose speed changes
+// within seconds) are the same for the baseline and the parallel run. Every rank builds the
+// 1-rank problem of n particles alone (SoloScope: no collective) and all ranks together the
+// problem of n per rank (`--weak`'s layout); the two are stepped alternately, K rounds of S/K
+// steps each, in the same processes. Reported: the parallel rate per rank against the slower
+// rank's 1-rank rate in the same rounds (a parallel job moves at its slowest rank's pace: the
+// loss that remains is Shrike's) and against the ranks' mean 1-rank rate (the machine's
+// capacity: this also counts cores of unequal speed).
+int pairedBench(const std::vector<long>& sizes, int steps, int rounds,
+                const std::filesystem::path& dir) {
+  const shrike::Comm& comm = shrike::Comm::world();
+  if (comm.root())
+    std::printf("%10s %6s %7s %14s %14s %14s %11s %11s\n", "per rank", "ranks", "steps",
+                "1 rank, slower", "1 rank, mean", "n ranks/rank", "eff. slower", "eff. mean");
+  for (long n : sizes) {
+    const int side = std::max(2, int(std::lround(std::cbrt(double(n)))));
+    const int chunk = std::max(1, steps / rounds);
+    const std::string file =
+        (dir / ("paired" + std::to_string(side) + "x" + std::to_string(comm.size()) + ".xml"))
+            .string();
+    const std::filesystem::path mine = dir / ("solo-rank" + std::to_string(comm.rank()));
+    std::filesystem::create_directories(mine);
+    const std::string soloFile = (mine / ("cube" + std::to_string(side) + ".xml")).string();
+    std::ofstream(soloFile) << input(side, steps, 1);
+    if (comm.root()) std::ofstream(file) << input(side, steps, comm.size());
+    comm.barrier();
+    try {
+      shrike::RunOptions opt;
+      opt.quiet = true;
+      opt.outputDirectory = (dir / "out").string();
+      shrike::Simulation sim(file, opt);
+      sim.setup();
+      std::unique_ptr<shrike::Simulation> solo;
+      {
+        const shrike::SoloScope alone;
+        shrike::RunOptions o = opt;
+        o.outputDirectory = (mine / "out").string();
+        solo = std::make_unique<shrike::Simulation>(soloFile, o);
+        solo->setup();
+      }
+      const long long total = comm.sumAll((long long)sim.model().particles.numOwned);
+      double tSlow = 0, tMean = 0, tPar = 0;
+      for (int k = 0; k < rounds; ++k) {
+        comm.barrier();
+        double t = 0;
+        {
+          const shrike::SoloScope alone;
+          shrike::Progress clock(1, 1e9);
+          for (int j = 0; j < chunk; ++j) solo->scheduler().step(solo->model());
+          t = clock.elapsed();
+        }
+        tSlow += comm.maxAll(t), tMean += comm.sumAll(t) / comm.size();
+        comm.barrier();
+        shrike::Progress clock(1, 1e9);
+        for (int j = 0; j < chunk; ++j) sim.scheduler().step(sim.model());
+        tPar += comm.maxAll(clock.elapsed());
+      }
+      const double done = double(chunk) * rounds;
+      const double one = double(side) * side * side;
+      const double rSlow = one * done / tSlow, rMean = one * done / tMean;
+      const double rPar = double(total) / comm.size() * done / tPar;
+      if (comm.root()) {
+        std::printf("%10.0f %6d %7.0f %14.4g %14.4g %14.4g %10.1f%% %10.1f%%\n", one, comm.size(),
+                    done, rSlow, rMean, rPar, 100 * rPar / rSlow, 100 * rPar / rMean);
+        std::fflush(stdout);
+      }
+      // The 1-rank runs' timers, over the ranks that ran them side by side, then the parallel's.
+      printTimers("1-rank phase seconds", *solo);
+      printTimers("phase seconds", sim);
+      const shrike::SoloScope alone;  // the 1-rank model ends on its own communicator
+      solo.reset();
+    } catch (const std::exception& e) {
+      if (comm.root()) std::fprintf(stderr, "shrike-bench: %s\n", e.what());
+      return 2;
+    }
+  }
   return 0;
 }
 
@@ -199,6 +301,7 @@ int main(int argc, char** argv) {
   std::vector<long> sizes = {30000, 100000, 300000};
   int steps = 100;
   bool fe = false, weak = false;
+  int paired = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--fe") {
@@ -211,11 +314,13 @@ int main(int argc, char** argv) {
       while (std::getline(ss, item, ',')) sizes.push_back(std::stol(item));
     } else if (a == "--weak") {
       weak = true;
+    } else if (a == "--paired" && i + 1 < argc) {
+      paired = std::max(1, std::stoi(argv[++i]));
     } else if (a == "--steps" && i + 1 < argc) {
       steps = std::stoi(argv[++i]);
     } else {
       if (comm.root())
-        std::fprintf(stderr, "usage: shrike-bench [--particles N,...] [--steps S] [--weak]\n"
+        std::fprintf(stderr, "usage: shrike-bench [--particles N,...] [--steps S] [--weak | --paired K]\n"
                              "       shrike-bench --fe [--elements N,...] [--steps S]\n");
       return 64;
     }
@@ -224,6 +329,7 @@ int main(int argc, char** argv) {
   if (comm.root()) std::filesystem::create_directories(dir);
   comm.barrier();
   if (fe) return feBench(sizes, steps, dir);
+  if (paired > 0) return pairedBench(sizes, steps, paired, dir);
   if (comm.root())
     std::printf("%10s %8s %7s %12s %14s %14s %9s\n", "particles", "ranks", "steps",
                 "p-steps/s", "interact/s/core", "mean neighb.", "B/particle");
@@ -257,30 +363,12 @@ int main(int argc, char** argv) {
       bytes += bytesOf(nl.list) + bytesOf(nl.offsets) + sph.scratchBytes();
       bytes = comm.sumAll(bytes) / double(total);
       const double rate = double(total) * double(taken) / wall;
-      // Every rank's phase times: the spread between the fastest and slowest rank is where the
-      // parallel loss shows (a rank waiting for another spends it in the next collective).
-      std::vector<double> tmax, tmin;
-      for (const auto& t : sim.scheduler().timers())
-        tmax.push_back(t.seconds), tmin.push_back(-t.seconds);
-      comm.maxAll(tmax);
-      comm.maxAll(tmin);
-      if (comm.root()) {
+      if (comm.root())
         std::printf("%10lld %8d %7lld %12.4g %14.4g %14.1f %9.0f\n", total, comm.size(), taken,
                     rate, rate * meanNb / comm.size(), meanNb, bytes);
-        std::printf("           phase seconds%s:", comm.size() > 1 ? " (min-max over ranks)" : "");
-        size_t k = 0;
-        for (const auto& t : sim.scheduler().timers()) {
-          if (tmax[k] > 0.005) {
-            if (comm.size() > 1)
-              std::printf(" %s %.2f-%.2f", t.name.c_str(), -tmin[k], tmax[k]);
-            else
-              std::printf(" %s %.2f", t.name.c_str(), t.seconds);
-          }
-          ++k;
-        }
-        std::printf("\n");
-        std::fflush(stdout);
-      }
+      // The spread between the fastest and slowest rank is where the parallel loss shows (a
+      // rank waiting for another spends it in the next collective).
+      printTimers("phase seconds", sim);
     } catch (const std::exception& e) {
       if (comm.root()) std::fprintf(stderr, "shrike-bench: %s\n", e.what());
       return 2;

@@ -10,73 +10,89 @@
 
 namespace shrike {
 
-Comm::Comm() {
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+namespace {
+// The communicator a Comm stands for.
+MPI_Comm handle(const Comm& c) { return *static_cast<MPI_Comm*>(c.raw()); }
+}  // namespace
+
+namespace {
+int soloDepth = 0;  // open SoloScopes
+}  // namespace
+
+Comm::Comm(bool solo) : solo_(solo) {
+  MPI_Comm_rank(handle(*this), &rank_);
+  MPI_Comm_size(handle(*this), &size_);
 }
 
 Comm& Comm::world() {
-  static Comm c;
-  return c;
+  static Comm all(false);
+  if (soloDepth > 0) {
+    static Comm self(true);
+    return self;
+  }
+  return all;
 }
 
+SoloScope::SoloScope() { ++soloDepth; }
+SoloScope::~SoloScope() { --soloDepth; }
+
 double Comm::minAll(double v) const {
-  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MIN, handle(*this));
   return v;
 }
 double Comm::maxAll(double v) const {
-  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MAX, handle(*this));
   return v;
 }
 double Comm::sumAll(double v) const {
-  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_SUM, handle(*this));
   return v;
 }
 long long Comm::sumAll(long long v) const {
-  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_LONG_LONG, MPI_SUM, handle(*this));
   return v;
 }
 long long Comm::maxAll(long long v) const {
-  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_LONG_LONG, MPI_MAX, handle(*this));
   return v;
 }
 void Comm::sumAll(std::vector<double>& v) const {
   if (!v.empty())
-    MPI_Allreduce(MPI_IN_PLACE, v.data(), int(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), int(v.size()), MPI_DOUBLE, MPI_SUM, handle(*this));
 }
 void Comm::maxAll(std::vector<double>& v) const {
   if (!v.empty())
-    MPI_Allreduce(MPI_IN_PLACE, v.data(), int(v.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), int(v.size()), MPI_DOUBLE, MPI_MAX, handle(*this));
 }
 bool Comm::anyAll(bool v) const {
   int i = v ? 1 : 0;
-  MPI_Allreduce(MPI_IN_PLACE, &i, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &i, 1, MPI_INT, MPI_MAX, handle(*this));
   return i != 0;
 }
-void Comm::barrier() const { MPI_Barrier(MPI_COMM_WORLD); }
+void Comm::barrier() const { MPI_Barrier(handle(*this)); }
 
 std::string Comm::broadcast(const std::string& s, int root) const {
   long long n = (long long)s.size();
-  MPI_Bcast(&n, 1, MPI_LONG_LONG, root, MPI_COMM_WORLD);
+  MPI_Bcast(&n, 1, MPI_LONG_LONG, root, handle(*this));
   std::string out = rank_ == root ? s : std::string(size_t(n), '\0');
-  if (n > 0) MPI_Bcast(out.data(), int(n), MPI_CHAR, root, MPI_COMM_WORLD);
+  if (n > 0) MPI_Bcast(out.data(), int(n), MPI_CHAR, root, handle(*this));
   return out;
 }
 
 std::string Comm::firstMessage(const std::string& s) const {
   int from = s.empty() ? size_ : rank_;
-  MPI_Allreduce(MPI_IN_PLACE, &from, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &from, 1, MPI_INT, MPI_MIN, handle(*this));
   if (from == size_) return std::string();
   return broadcast(s, from);
 }
 
 namespace {
 template <class T>
-std::vector<T> gatherImpl(const std::vector<T>& v, int root, MPI_Datatype type, int rank,
-                          int size) {
+std::vector<T> gatherImpl(MPI_Comm comm, const std::vector<T>& v, int root, MPI_Datatype type,
+                          int rank, int size) {
   int n = int(v.size());
   std::vector<int> counts(size), displs(size);
-  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, root, MPI_COMM_WORLD);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm);
   std::vector<T> out;
   if (rank == root) {
     int total = 0;
@@ -84,46 +100,46 @@ std::vector<T> gatherImpl(const std::vector<T>& v, int root, MPI_Datatype type, 
     out.resize(size_t(total));
   }
   MPI_Gatherv(v.data(), n, type, out.data(), counts.data(), displs.data(), type, root,
-              MPI_COMM_WORLD);
+              comm);
   return out;
 }
 template <class T>
-std::vector<T> allGatherImpl(const std::vector<T>& v, MPI_Datatype type, int size) {
+std::vector<T> allGatherImpl(MPI_Comm comm, const std::vector<T>& v, MPI_Datatype type, int size) {
   int n = int(v.size());
   std::vector<int> counts(size), displs(size);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
   int total = 0;
   for (int r = 0; r < size; ++r) displs[r] = total, total += counts[r];
   std::vector<T> out(static_cast<size_t>(total));
   MPI_Allgatherv(v.data(), n, type, out.data(), counts.data(), displs.data(), type,
-                 MPI_COMM_WORLD);
+                 comm);
   return out;
 }
 }  // namespace
 
 std::vector<double> Comm::allGather(const std::vector<double>& v) const {
-  return allGatherImpl(v, MPI_DOUBLE, size_);
+  return allGatherImpl(handle(*this), v, MPI_DOUBLE, size_);
 }
 std::vector<long long> Comm::allGather(const std::vector<long long>& v) const {
-  return allGatherImpl(v, MPI_LONG_LONG, size_);
+  return allGatherImpl(handle(*this), v, MPI_LONG_LONG, size_);
 }
 std::vector<int> Comm::allGather(const std::vector<int>& v) const {
-  return allGatherImpl(v, MPI_INT, size_);
+  return allGatherImpl(handle(*this), v, MPI_INT, size_);
 }
 
 std::vector<double> Comm::gather(const std::vector<double>& v, int root) const {
-  return gatherImpl(v, root, MPI_DOUBLE, rank_, size_);
+  return gatherImpl(handle(*this), v, root, MPI_DOUBLE, rank_, size_);
 }
 std::vector<long long> Comm::gather(const std::vector<long long>& v, int root) const {
-  return gatherImpl(v, root, MPI_LONG_LONG, rank_, size_);
+  return gatherImpl(handle(*this), v, root, MPI_LONG_LONG, rank_, size_);
 }
 std::vector<int> Comm::gather(const std::vector<int>& v, int root) const {
-  return gatherImpl(v, root, MPI_INT, rank_, size_);
+  return gatherImpl(handle(*this), v, root, MPI_INT, rank_, size_);
 }
 
 void* Comm::raw() const {
-  static MPI_Comm c = MPI_COMM_WORLD;
-  return &c;
+  static MPI_Comm all = MPI_COMM_WORLD, self = MPI_COMM_SELF;
+  return solo_ ? &self : &all;
 }
 
 void stopRunIfAny(const std::string& message) {

@@ -41,8 +41,20 @@ class Comm {
   void* raw() const;  // the MPI_Comm, for core/ code that hands it to Trilinos
 
  private:
-  Comm();
+  explicit Comm(bool solo);
+  bool solo_ = false;  // this process alone (MPI_COMM_SELF)
   int rank_ = 0, size_ = 1;
+};
+
+// While one is alive, Comm::world() is this process alone (MPI_COMM_SELF): every rank can run a
+// 1-rank model of its own, concurrently and without a collective. shrike-bench runs the 1-rank
+// baseline of its efficiency measure so, in the processes and on the cores of the parallel run.
+class SoloScope {
+ public:
+  SoloScope();
+  ~SoloScope();
+  SoloScope(const SoloScope&) = delete;
+  SoloScope& operator=(const SoloScope&) = delete;
 };
 
 // A fault found on some ranks: every rank throws the same RunError (allRanks) when any rank's

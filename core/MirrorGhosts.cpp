@@ -73,7 +73,7 @@ void MirrorGhosts::refresh(FieldGroup g, ParticleSet& P) const {
     // ...then the geometric fields reflected: positions, velocities, the deviatoric stress.
     const bool kin = g == FieldGroup::Kinematics || g == FieldGroup::All;
     const bool stress = g == FieldGroup::Stress || g == FieldGroup::All;
-    const bool state = g == FieldGroup::State || g == FieldGroup::All;
+    const bool state = g == FieldGroup::Correction || g == FieldGroup::All;
     auto Bv = P.Binv;
     auto x = P.x;
     auto v = P.v;

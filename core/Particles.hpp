@@ -18,7 +18,8 @@ enum ParticleStatus : int { kActive = 0, kEroded = 1, kDeactivated = 2 };
 // just before the phase that reads it on ghosts.
 enum class FieldGroup {
   Kinematics,  // x, v, vs, h: before the neighbour search and the rates
-  State,       // rho, h, Binv: after the rates advanced them, before the forces
+  State,       // rho, h: after the rates advanced them, before the forces
+  Correction,  // Binv: after the rates, before forces that read the partner's (renormalized form)
   Stress,      // p, c, S, status: after the materials, before the momentum sum
   All,         // every field: when a ghost is created
 };
@@ -74,7 +75,8 @@ struct ParticleSet {
   void forEachFieldOf(FieldGroup g, F&& f) {
     switch (g) {
       case FieldGroup::Kinematics: f(x), f(v), f(vs), f(h); break;
-      case FieldGroup::State: f(rho), f(h), f(Binv); break;
+      case FieldGroup::State: f(rho), f(h); break;
+      case FieldGroup::Correction: f(Binv); break;
       case FieldGroup::Stress: f(p), f(c), f(S), f(status); break;
       case FieldGroup::All: forEachField(f); break;
     }

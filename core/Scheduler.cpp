@@ -58,15 +58,15 @@ void Scheduler::runPhase(Phase p, Model& model) {
   for (Component* c : byPhase_[int(p)]) c->run(p, model);
 }
 
-void Scheduler::refresh(FieldGroup g, Model& model) {
-  if (!exchange_ && mirrors_.empty()) return;
-  ScopedTimer t(timer("halo"));
-  if (exchange_) exchange_->refresh(g, model);
-  if (!mirrors_.empty()) mirrors_.refresh(g, model.particles);
-}
-
+// Every group a phase reads on ghosts in one exchange: the State and Stress groups the forces
+// need travel together (one message and one wait per step fewer than a group at a time).
 void Scheduler::refreshFor(Phase p, Model& model) {
-  for (FieldGroup g : ghostNeeds_[int(p)]) refresh(g, model);
+  const std::vector<FieldGroup>& groups = ghostNeeds_[int(p)];
+  if (groups.empty() || (!exchange_ && mirrors_.empty())) return;
+  ScopedTimer t(timer("halo"));
+  if (exchange_) exchange_->refresh(groups, model);
+  for (FieldGroup g : groups)
+    if (!mirrors_.empty()) mirrors_.refresh(g, model.particles);
 }
 
 // theory.md §6: migrate, sort the owned particles by cell code (the LPOCA order), rebuild the

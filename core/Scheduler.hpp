@@ -23,8 +23,8 @@ class ParticleExchange {
   virtual void migrate(Model& model) = 0;
   // Builds the ghost set for interaction range `range` and fills the ghosts' fields.
   virtual void buildHalo(Model& model, double range) = 0;
-  // Ghosts get the fields of `group` from their owners.
-  virtual void refresh(FieldGroup group, Model& model) = 0;
+  // Ghosts get the fields of `groups` from their owners (one message per neighbouring rank).
+  virtual void refresh(const std::vector<FieldGroup>& groups, Model& model) = 0;
   // Owned particle i moves to rank dest[i] (a restart puts particles back where they were).
   virtual void sendTo(Model& model, const std::vector<int>& dest) = 0;
   // Checkpoint: what decides future migrations (regions, rebuild count); read back only on as
@@ -98,7 +98,6 @@ class Scheduler {
 
  private:
   void runPhase(Phase p, Model& model);
-  void refresh(FieldGroup g, Model& model);
   void refreshFor(Phase p, Model& model);  // the groups components declared for phase p
   void rebuild(Model& model);
   void integrateVelocities(Model& model, double dtMid);

@@ -13,6 +13,11 @@
 
 namespace shrike {
 
+namespace {
+// The communicator of Comm::world().
+MPI_Comm mpiWorld() { return *static_cast<MPI_Comm*>(Comm::world().raw()); }
+}  // namespace
+
 Spec MpiExchange::spec() {
   Spec s("Decomposition of the particles over MPI ranks (Zoltan2 RCB) and its re-balancing.");
   s.real("Imbalance Threshold", 1.10, "",
@@ -58,12 +63,12 @@ int perItem(ParticleSet& P, FieldGroup g) {
   return per;
 }
 
-// Packs group g's fields of the items idx(0..n-1) into buf, item-major (item j's fields side by
-// side from j * per, in forEachFieldOf's order): items grouped by destination give one
-// contiguous block per destination. One kernel per field.
-void packGroup(ParticleSet& P, FieldGroup g, const IntView& idx, int n, const ScalarView& buf,
-               int per) {
-  int offset = 0;
+// Packs group g's fields of the items idx(0..n-1) into buf, item-major (item j's record of `per`
+// doubles from j * per, g's fields from `offset` within it, in forEachFieldOf's order): items
+// grouped by destination give one contiguous block per destination. One kernel per field;
+// returns the offset after g's fields.
+int packGroup(ParticleSet& P, FieldGroup g, const IntView& idx, int n, const ScalarView& buf,
+              int per, int offset = 0) {
   P.forEachFieldOf(g, [&](auto& view) {
     using V = std::decay_t<decltype(view)>;
     const V f = view;
@@ -78,11 +83,12 @@ void packGroup(ParticleSet& P, FieldGroup g, const IntView& idx, int n, const Sc
         });
     offset += nc;
   });
+  return offset;
 }
 
 // Unpacks n items of buf (packGroup's layout) into rows first .. first + n - 1.
-void unpackGroup(ParticleSet& P, FieldGroup g, const ScalarView& buf, int first, int n, int per) {
-  int offset = 0;
+int unpackGroup(ParticleSet& P, FieldGroup g, const ScalarView& buf, int first, int n, int per,
+                int offset = 0) {
   P.forEachFieldOf(g, [&](auto& view) {
     using V = std::decay_t<decltype(view)>;
     using T = typename V::non_const_value_type;
@@ -97,12 +103,13 @@ void unpackGroup(ParticleSet& P, FieldGroup g, const ScalarView& buf, int first,
         });
     offset += nc;
   });
+  return offset;
 }
 
 // The number of items each rank sends to this one, from the numbers this one sends to each.
 std::vector<int> receiveCounts(const std::vector<int>& sendCounts) {
   std::vector<int> recv(sendCounts.size(), 0);
-  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recv.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recv.data(), 1, MPI_INT, mpiWorld());
   return recv;
 }
 
@@ -119,7 +126,7 @@ void exchangeBlocks(const ScalarView& send, const std::vector<int>& sendCounts,
     const int n = recvCounts[size_t(r)] * per;
     if (n == 0) continue;
     requests.emplace_back();
-    MPI_Irecv(hr.data() + o, n, MPI_DOUBLE, r, 7, MPI_COMM_WORLD, &requests.back());
+    MPI_Irecv(hr.data() + o, n, MPI_DOUBLE, r, 7, mpiWorld(), &requests.back());
     o += size_t(n);
   }
   o = 0;
@@ -127,7 +134,7 @@ void exchangeBlocks(const ScalarView& send, const std::vector<int>& sendCounts,
     const int n = sendCounts[size_t(r)] * per;
     if (n == 0) continue;
     requests.emplace_back();
-    MPI_Isend(hs.data() + o, n, MPI_DOUBLE, r, 7, MPI_COMM_WORLD, &requests.back());
+    MPI_Isend(hs.data() + o, n, MPI_DOUBLE, r, 7, mpiWorld(), &requests.back());
     o += size_t(n);
   }
   MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
@@ -200,7 +207,7 @@ void MpiExchange::updateRegions(const Model& model) {
   const int size = Comm::world().size();
   std::vector<double> all(size_t(size) * 6);
   double b[6] = {mine.lo[0], mine.lo[1], mine.lo[2], mine.hi[0], mine.hi[1], mine.hi[2]};
-  MPI_Allgather(b, 6, MPI_DOUBLE, all.data(), 6, MPI_DOUBLE, MPI_COMM_WORLD);
+  MPI_Allgather(b, 6, MPI_DOUBLE, all.data(), 6, MPI_DOUBLE, mpiWorld());
   std::vector<Box> boxes(static_cast<size_t>(size));
   for (int r = 0; r < size; ++r)
     for (int d = 0; d < 3; ++d)
@@ -319,7 +326,7 @@ void MpiExchange::buildHalo(Model& model, double range) {
   std::vector<double> all(size_t(size) * 6);
   double b[6] = {mine.lo[0] - range, mine.lo[1] - range, mine.lo[2] - range,
                  mine.hi[0] + range, mine.hi[1] + range, mine.hi[2] + range};
-  MPI_Allgather(b, 6, MPI_DOUBLE, all.data(), 6, MPI_DOUBLE, MPI_COMM_WORLD);
+  MPI_Allgather(b, 6, MPI_DOUBLE, all.data(), 6, MPI_DOUBLE, mpiWorld());
   sendIdx_.clear();
   sendCounts_.assign(size_t(size), 0);
   for (int r = 0; r < size; ++r) {
@@ -337,19 +344,26 @@ void MpiExchange::buildHalo(Model& model, double range) {
   if (P.numOwned + ghosts > P.capacity())
     P.resize(std::max(P.numOwned + ghosts, int(1.2 * (P.numOwned + ghosts)) + 16));
   P.numGhost = ghosts;
-  transfer(FieldGroup::All, P);
+  transfer({FieldGroup::All}, P);
 }
 
-void MpiExchange::refresh(FieldGroup group, Model& model) { transfer(group, model.particles); }
+void MpiExchange::refresh(const std::vector<FieldGroup>& groups, Model& model) {
+  transfer(groups, model.particles);
+}
 
-// The halo plan applied to one field group: the owners' values into their ghosts' rows.
-void MpiExchange::transfer(FieldGroup group, ParticleSet& P) {
-  const int per = perItem(P, group), ghosts = total(recvCounts_);
+// The halo plan applied to field groups: the owners' values into their ghosts' rows, every
+// group in one record per ghost and one message per neighbouring rank.
+void MpiExchange::transfer(const std::vector<FieldGroup>& groups, ParticleSet& P) {
+  int per = 0;
+  for (FieldGroup g : groups) per += perItem(P, g);
+  const int ghosts = total(recvCounts_), sent = int(sendIdx_.size());
   if (P.numGhost < ghosts) throw std::logic_error("halo refresh: ghost rows missing");
-  reserveBuffers(sendIdx_.size() * size_t(per), size_t(ghosts) * size_t(per));
-  packGroup(P, group, sendIdxView_, int(sendIdx_.size()), sendBuf_, per);
+  reserveBuffers(size_t(sent) * size_t(per), size_t(ghosts) * size_t(per));
+  int o = 0;
+  for (FieldGroup g : groups) o = packGroup(P, g, sendIdxView_, sent, sendBuf_, per, o);
   exchangeBlocks(sendBuf_, sendCounts_, recvBuf_, recvCounts_, per);
-  unpackGroup(P, group, recvBuf_, P.numOwned, ghosts, per);
+  o = 0;
+  for (FieldGroup g : groups) o = unpackGroup(P, g, recvBuf_, P.numOwned, ghosts, per, o);
 }
 
 void MpiExchange::reserveBuffers(size_t send, size_t recv) {

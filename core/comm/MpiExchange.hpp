@@ -37,7 +37,7 @@ class MpiExchange : public ParticleExchange {
   void distribute(Model& model);
   void migrate(Model& model) override;
   void buildHalo(Model& model, double range) override;
-  void refresh(FieldGroup group, Model& model) override;
+  void refresh(const std::vector<FieldGroup>& groups, Model& model) override;
   void sendTo(Model& model, const std::vector<int>& dest) override { send(model, dest); }
   void saveState(StateWriter& w) const override;
   void loadState(const StateReader& r) override;
@@ -58,7 +58,7 @@ class MpiExchange : public ParticleExchange {
  private:
   void send(Model& model, const std::vector<int>& dest);  // moves owned particles to dest ranks
   void updateRegions(const Model& model);
-  void transfer(FieldGroup group, ParticleSet& P);  // the halo plan applied to one group
+  void transfer(const std::vector<FieldGroup>& groups, ParticleSet& P);  // the halo plan
   void reserveBuffers(size_t sendDoubles, size_t recvDoubles);
 
   ExchangeOptions opt_;

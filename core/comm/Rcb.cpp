@@ -1,5 +1,7 @@
 #include "core/comm/Rcb.hpp"
 
+#include "core/Comm.hpp"
+
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Zoltan2_BasicVectorAdapter.hpp>
 #include <Zoltan2_PartitioningProblem.hpp>
@@ -10,18 +12,23 @@
 
 namespace shrike {
 
+namespace {
+// The communicator of Comm::world().
+MPI_Comm mpiWorld() { return *static_cast<MPI_Comm*>(Comm::world().raw()); }
+}  // namespace
+
 std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<double>& weights,
                               const std::vector<long long>& gids, double imbalanceTolerance) {
   using Types = Zoltan2::BasicUserTypes<double, int, long long>;
   using Adapter = Zoltan2::BasicVectorAdapter<Types>;
   const int n = int(gids.size());
   int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  MPI_Comm_size(mpiWorld(), &size);
   if (size == 1) return std::vector<int>(size_t(n), 0);
   // Zoltan fails on an empty problem (a model without particles, or without deformable
   // elements): nothing to partition.
   long long local = n, total = 0;
-  MPI_Allreduce(&local, &total, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(&local, &total, 1, MPI_LONG_LONG, MPI_SUM, mpiWorld());
   if (total == 0) return {};
   // Zoltan2 reads x, y, z with a stride of 3 from one interleaved array.
   static const double dummy[3] = {0, 0, 0};
@@ -39,7 +46,7 @@ std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<
   // moves one half back, undoing the balance (found by tests/unit/ParallelTest.cpp).
   params.sublist("zoltan_parameters").set("RCB_RECTILINEAR_BLOCKS", "1");
   Teuchos::RCP<const Teuchos::Comm<int>> comm =
-      Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_WORLD));
+      Teuchos::rcp(new Teuchos::MpiComm<int>(mpiWorld()));
   Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, comm);
   problem.solve();
   const int* parts = problem.getSolution().getPartListView();

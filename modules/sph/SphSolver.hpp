@@ -34,9 +34,12 @@ class SphSolver : public Component {
   // Ghosts need positions and velocities for the search and the rates, the density and h
   // that the rates advanced, and the stress, for the momentum sum.
   std::vector<std::pair<Phase, FieldGroup>> ghostFields() const override {
-    return {{Phase::Neighbours, FieldGroup::Kinematics},
-            {Phase::Forces, FieldGroup::State},
-            {Phase::Forces, FieldGroup::Stress}};
+    // The partners' B^{-1} only where the forces read it (the renormalized form, eq. 13c).
+    std::vector<std::pair<Phase, FieldGroup>> g = {{Phase::Neighbours, FieldGroup::Kinematics},
+                                                   {Phase::Forces, FieldGroup::State},
+                                                   {Phase::Forces, FieldGroup::Stress}};
+    if (opt_.renormalized) g.push_back({Phase::Forces, FieldGroup::Correction});
+    return g;
   }
   double stableTimeStep(const Model& model) const override;
   std::string timeStepItem(const Model& model) const override;

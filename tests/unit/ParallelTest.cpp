@@ -525,19 +525,20 @@ TEST(Parallel, HaloEqualsBruteForce) {
 
 // ------------------------------------------------------------------------ ghost fields ---
 
-TEST(Parallel, GhostFieldsRefreshed) {
+namespace {
+
+// Steps `file`, comparing every ghost's fields with its owner's after every step. B^{-1} is
+// compared where the solver reads it on ghosts (`withCorrection`: the renormalized form).
+void checkGhostFields(const std::string& file, bool withCorrection) {
   const Comm& comm = Comm::world();
   const ScratchDirectory dir("parallel-ghosts");
-  // Two blocks colliding: density and pressure change at every step near the interface, where
-  // the RCB cut runs, and the neighbours are rebuilt only now and then, so most steps see the
-  // ghosts through the field-group refreshes alone.
-  Simulation sim(inputFile("collision.xml"), quietRun(dir));
+  Simulation sim(file, quietRun(dir));
   sim.setup();
   Model& model = sim.model();
   const char* names[] = {"x", "v", "vs", "h", "rho", "p", "c", "S", "status", "Binv"};
-  constexpr int kFields = 10;
+  const int kFields = withCorrection ? 10 : 9;
   const int kSteps = 60;
-  long long bad[kFields] = {}, ghostsSeen = 0, missingOwner = 0, rebuilds = 0, refreshOnly = 0;
+  long long bad[10] = {}, ghostsSeen = 0, missingOwner = 0, rebuilds = 0, refreshOnly = 0;
   long long changedRho = 0, changedP = 0;
   std::unordered_map<long long, Item> previous;  // ghosts of the previous step, by gid
   for (int s = 1; s <= kSteps; ++s) {
@@ -557,7 +558,7 @@ TEST(Parallel, GhostFieldsRefreshed) {
         continue;
       }
       const Item& o = *it->second;
-      bool diff[kFields] = {};
+      bool diff[10] = {};
       for (int d = 0; d < 3; ++d) {
         diff[0] |= g.x[d] != o.x[d];
         diff[1] |= g.v[d] != o.v[d];
@@ -599,4 +600,21 @@ TEST(Parallel, GhostFieldsRefreshed) {
   } else {
     EXPECT_EQ(ghostsSeen, 0) << "one rank, no symmetry planes: no ghosts";
   }
+}
+
+}  // namespace
+
+TEST(Parallel, GhostFieldsRefreshed) {
+  // Two blocks colliding: density and pressure change at every step near the interface, where
+  // the RCB cut runs, and the neighbours are rebuilt only now and then, so most steps see the
+  // ghosts through the field-group refreshes alone. The standard form reads no partner's
+  // B^{-1}; the renormalized form does, and then the ghosts' must be their owners'.
+  checkGhostFields(inputFile("collision.xml"), false);
+  const ScratchDirectory dir("parallel-ghosts-renormalized");
+  checkGhostFields(editedInput(dir, "collision_renormalized.xml", inputFile("collision.xml"),
+                               {{"<ParameterList name=\"Time\">",
+                                 "<ParameterList name=\"SPH\"><Parameter name=\"Form\" "
+                                 "type=\"string\" value=\"Renormalized\"/></ParameterList>"
+                                 "<ParameterList name=\"Time\">"}}),
+                   true);
 }
