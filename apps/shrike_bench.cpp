@@ -140,6 +140,14 @@ std::string feInput(const std::string& kind, bool j2, long n, int steps) {
   return s.str();
 }
 
+// A quiet run writing into `out`.
+shrike::RunOptions benchRun(const std::filesystem::path& out) {
+  shrike::RunOptions o;
+  o.quiet = true;
+  o.outputDirectory = out.string();
+  return o;
+}
+
 // Prints every rank's phase times (the range over ranks where there are several).
 void printTimers(const char* label, shrike::Simulation& sim) {
   const shrike::Comm& comm = shrike::Comm::world();
@@ -178,10 +186,7 @@ int feBench(const std::vector<long>& sizes, int steps, const std::filesystem::pa
         if (comm.root()) std::ofstream(file) << feInput(kind, j2, n, steps);
         comm.barrier();
         try {
-          shrike::RunOptions opt;
-          opt.quiet = true;
-          opt.outputDirectory = (dir / "out").string();
-          shrike::Simulation sim(file, opt);
+          shrike::Simulation sim(file, benchRun(dir / "out"));
           sim.setup();
           long long ne = 0, points = 0, yielded = 0;
           for (const auto& E : sim.model().elements) ne += E.numElements();
@@ -236,17 +241,12 @@ int pairedBench(const std::vector<long>& sizes, int steps, int rounds,
     if (comm.root()) std::ofstream(file) << input(side, steps, comm.size());
     comm.barrier();
     try {
-      shrike::RunOptions opt;
-      opt.quiet = true;
-      opt.outputDirectory = (dir / "out").string();
-      shrike::Simulation sim(file, opt);
+      shrike::Simulation sim(file, benchRun(dir / "out"));
       sim.setup();
       std::unique_ptr<shrike::Simulation> solo;
       {
         const shrike::SoloScope alone;
-        shrike::RunOptions o = opt;
-        o.outputDirectory = (mine / "out").string();
-        solo = std::make_unique<shrike::Simulation>(soloFile, o);
+        solo = std::make_unique<shrike::Simulation>(soloFile, benchRun(mine / "out"));
         solo->setup();
       }
       const long long total = comm.sumAll((long long)sim.model().particles.numOwned);
@@ -341,10 +341,7 @@ int main(int argc, char** argv) {
     if (comm.root()) std::ofstream(file) << input(side, steps, copies);
     comm.barrier();
     try {
-      shrike::RunOptions opt;
-      opt.quiet = true;
-      opt.outputDirectory = (dir / "out").string();
-      shrike::Simulation sim(file, opt);
+      shrike::Simulation sim(file, benchRun(dir / "out"));
       sim.setup();
       auto& P = sim.model().particles;
       const long long total = comm.sumAll((long long)P.numOwned);

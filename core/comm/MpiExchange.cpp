@@ -121,22 +121,22 @@ void exchangeBlocks(const ScalarView& send, const std::vector<int>& sendCounts,
   auto hr = Kokkos::create_mirror_view(HostSpace(), recv);
   Kokkos::deep_copy(hs, send);  // a no-op where the views live on the host
   std::vector<MPI_Request> requests;
-  size_t o = 0;
-  for (int r = 0; r < int(recvCounts.size()); ++r) {
-    const int n = recvCounts[size_t(r)] * per;
-    if (n == 0) continue;
-    requests.emplace_back();
-    MPI_Irecv(hr.data() + o, n, MPI_DOUBLE, r, 7, mpiWorld(), &requests.back());
-    o += size_t(n);
-  }
-  o = 0;
-  for (int r = 0; r < int(sendCounts.size()); ++r) {
-    const int n = sendCounts[size_t(r)] * per;
-    if (n == 0) continue;
-    requests.emplace_back();
-    MPI_Isend(hs.data() + o, n, MPI_DOUBLE, r, 7, mpiWorld(), &requests.back());
-    o += size_t(n);
-  }
+  // One message per rank with a non-empty block, receives posted first.
+  auto post = [&](const std::vector<int>& counts, double* data, bool receive) {
+    size_t o = 0;
+    for (int r = 0; r < int(counts.size()); ++r) {
+      const int n = counts[size_t(r)] * per;
+      if (n == 0) continue;
+      requests.emplace_back();
+      if (receive)
+        MPI_Irecv(data + o, n, MPI_DOUBLE, r, 7, mpiWorld(), &requests.back());
+      else
+        MPI_Isend(data + o, n, MPI_DOUBLE, r, 7, mpiWorld(), &requests.back());
+      o += size_t(n);
+    }
+  };
+  post(recvCounts, hr.data(), true);
+  post(sendCounts, hs.data(), false);
   MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
   Kokkos::deep_copy(recv, hr);
 }
