@@ -5,7 +5,7 @@
 // With --weak, N is per rank and the run holds one cube per rank side by side (weak scaling:
 // each rank's share is the 1-rank problem, plus the halo between the copies). With --paired K,
 // the weak-scaling efficiency against 1-rank runs of the same cube interleaved with it in K
-// rounds (pairedBench).
+// rounds (pairedBench). --by-time: the parallel run balances by measured time (Balance By).
 //
 // shrike-bench --fe [--elements N[,N...]] [--steps S] : the FE throughput benchmark. A hex8
 // cantilever block (elastic, then J2) and a shell plate (elastic, then J2 with 5 layers),
@@ -31,7 +31,7 @@ namespace {
 
 // `copies` cubes of perSide^3 particles side by side along y (one per rank for weak scaling: the
 // RCB cut then falls between copies, which see the same impact).
-std::string input(int perSide, int steps, int copies) {
+std::string input(int perSide, int steps, int copies, bool byTime = false) {
   const double dx = 1.0;
   const double L = perSide * dx;
   std::ostringstream s;
@@ -66,7 +66,13 @@ std::string input(int perSide, int steps, int copies) {
     <Parameter name="Interval" type="double" value="10.0"/>
     <Parameter name="History Interval" type="double" value="10.0"/>
     <Parameter name="Progress Interval" type="double" value="1e6"/>
-  </ParameterList>
+  </ParameterList>)X";
+  if (byTime)
+    s << R"X(
+  <ParameterList name="Parallel">
+    <Parameter name="Balance By" type="string" value="Time"/>
+  </ParameterList>)X";
+  s << R"X(
 </ParameterList>
 )X";
   return s.str();
@@ -222,7 +228,7 @@ int feBench(const std::vector<long>& sizes, int steps, const std::filesystem::pa
 // rank's 1-rank rate in the same rounds (a parallel job moves at its slowest rank's pace: the
 // loss that remains is Shrike's) and against the ranks' mean 1-rank rate (the machine's
 // capacity: this also counts cores of unequal speed).
-int pairedBench(const std::vector<long>& sizes, int steps, int rounds,
+int pairedBench(const std::vector<long>& sizes, int steps, int rounds, bool byTime,
                 const std::filesystem::path& dir) {
   const shrike::Comm& comm = shrike::Comm::world();
   if (comm.root())
@@ -238,7 +244,7 @@ int pairedBench(const std::vector<long>& sizes, int steps, int rounds,
     std::filesystem::create_directories(mine);
     const std::string soloFile = (mine / ("cube" + std::to_string(side) + ".xml")).string();
     std::ofstream(soloFile) << input(side, steps, 1);
-    if (comm.root()) std::ofstream(file) << input(side, steps, comm.size());
+    if (comm.root()) std::ofstream(file) << input(side, steps, comm.size(), byTime);
     comm.barrier();
     try {
       shrike::Simulation sim(file, benchRun(dir / "out"));
@@ -300,7 +306,7 @@ int main(int argc, char** argv) {
   const shrike::Comm& comm = shrike::Comm::world();
   std::vector<long> sizes = {30000, 100000, 300000};
   int steps = 100;
-  bool fe = false, weak = false;
+  bool fe = false, weak = false, byTime = false;
   int paired = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -314,13 +320,15 @@ int main(int argc, char** argv) {
       while (std::getline(ss, item, ',')) sizes.push_back(std::stol(item));
     } else if (a == "--weak") {
       weak = true;
+    } else if (a == "--by-time") {
+      byTime = true;
     } else if (a == "--paired" && i + 1 < argc) {
       paired = std::max(1, std::stoi(argv[++i]));
     } else if (a == "--steps" && i + 1 < argc) {
       steps = std::stoi(argv[++i]);
     } else {
       if (comm.root())
-        std::fprintf(stderr, "usage: shrike-bench [--particles N,...] [--steps S] [--weak | --paired K]\n"
+        std::fprintf(stderr, "usage: shrike-bench [--particles N,...] [--steps S] [--weak | --paired K] [--by-time]\n"
                              "       shrike-bench --fe [--elements N,...] [--steps S]\n");
       return 64;
     }
@@ -329,7 +337,7 @@ int main(int argc, char** argv) {
   if (comm.root()) std::filesystem::create_directories(dir);
   comm.barrier();
   if (fe) return feBench(sizes, steps, dir);
-  if (paired > 0) return pairedBench(sizes, steps, paired, dir);
+  if (paired > 0) return pairedBench(sizes, steps, paired, byTime, dir);
   if (comm.root())
     std::printf("%10s %8s %7s %12s %14s %14s %9s\n", "particles", "ranks", "steps",
                 "p-steps/s", "interact/s/core", "mean neighb.", "B/particle");
@@ -338,7 +346,7 @@ int main(int argc, char** argv) {
     const int copies = weak ? comm.size() : 1;
     const std::string file =
         (dir / ("cube" + std::to_string(side) + "x" + std::to_string(copies) + ".xml")).string();
-    if (comm.root()) std::ofstream(file) << input(side, steps, copies);
+    if (comm.root()) std::ofstream(file) << input(side, steps, copies, byTime);
     comm.barrier();
     try {
       shrike::Simulation sim(file, benchRun(dir / "out"));

@@ -76,7 +76,13 @@ void Scheduler::rebuild(Model& model) {
   double range = 0;
   for (const auto& c : components_) range = std::max(range, c->interactionRange(model));
   range = Comm::world().maxAll(range);
-  if (exchange_) exchange_->migrate(model);
+  if (exchange_) {
+    double compute = 0;
+    for (const Timer& c : timers_)
+      if (c.name != "halo" && c.name != "migrate") compute += c.seconds;
+    exchange_->noteComputeSeconds(compute);
+    exchange_->migrate(model);
+  }
   auto& P = model.particles;
   P.numGhost = 0;
   if (P.numOwned > 1 && range > 0) {

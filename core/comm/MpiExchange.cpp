@@ -32,6 +32,14 @@ Spec MpiExchange::spec() {
       .min(0);
   s.real("Zoltan2 Imbalance Tolerance", 1.02, "", "imbalance_tolerance handed to Zoltan2")
       .min(1.0);
+  s.string("Balance By", "Work",
+           "'Work': the imbalance is max/mean of the ranks' neighbour work and the partition "
+           "equalises it (deterministic: runs repeat bitwise); 'Time': the imbalance is "
+           "max/mean of the ranks' measured compute time since the last check, and the "
+           "partition gives each rank work in proportion to its measured speed (cores of "
+           "unequal speed, work the neighbour counts miss; the partition, and so the round-off, "
+           "then differs from run to run)")
+      .oneOf({"Work", "Time"});
   s.boolean("Log", true, "print a line for every re-partition (step, imbalance, moved)");
   return s;
 }
@@ -42,6 +50,7 @@ ExchangeOptions MpiExchange::options(const Params& p) {
   o.checkInterval = p.integer("Check Interval");
   o.forceEvery = p.integer("Force Rebalance Every");
   o.tolerance = p.real("Zoltan2 Imbalance Tolerance");
+  o.byTime = p.string("Balance By") == "Time";
   o.log = p.boolean("Log");
   return o;
 }
@@ -183,17 +192,33 @@ void MpiExchange::send(Model& model, const std::vector<int>& dest) {
   P.numOwned += arrivals;
 }
 
-double MpiExchange::imbalance(const Model& model) const {
-  const auto& P = model.particles;
+namespace {
+double ownedWork(const ParticleSet& P) {
   auto nb = P.neighbours;
   double work = 0;
   Kokkos::parallel_reduce(
       "shrike::exchange_work", RangePolicy(0, P.numOwned),
       KOKKOS_LAMBDA(int i, double& w) { w += 1.0 + nb(i); }, work);
+  return work;
+}
+}  // namespace
+
+double MpiExchange::imbalance(const Model& model, const std::vector<double>& speeds) const {
   const Comm& comm = Comm::world();
-  const double mx = comm.maxAll(work), total = comm.sumAll(work);
-  const double mean = total / comm.size();
+  double load = ownedWork(model.particles);
+  if (!speeds.empty()) load /= speeds[size_t(comm.rank())];
+  const double mx = comm.maxAll(load), mean = comm.sumAll(load) / comm.size();
   return mean > 0 ? mx / mean : 1.0;
+}
+
+std::vector<double> MpiExchange::speeds(const Model& model) {
+  const double seconds = computeSeconds_ - windowStart_;
+  windowStart_ = computeSeconds_;
+  const double work = ownedWork(model.particles);
+  std::vector<double> s = Comm::world().allGather(std::vector<double>{seconds > 0 ? work / seconds : 0.0});
+  for (double v : s)
+    if (!(v > 0)) return {};
+  return s;
 }
 
 void MpiExchange::updateRegions(const Model& model) {
@@ -236,10 +261,10 @@ void MpiExchange::loadState(const StateReader& r) {
   rebuilds_ = int(r.values("rebuilds").at(0));
 }
 
-void MpiExchange::rebalance(Model& model) {
+void MpiExchange::rebalance(Model& model, const std::vector<double>& speeds) {
   auto& P = model.particles;
   P.numGhost = 0;
-  const double before = imbalance(model);
+  const double before = imbalance(model, speeds);
   auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), P.x);
   auto hg = Kokkos::create_mirror_view_and_copy(HostSpace(), P.gid);
   auto hn = Kokkos::create_mirror_view_and_copy(HostSpace(), P.neighbours);
@@ -250,17 +275,18 @@ void MpiExchange::rebalance(Model& model) {
     w[size_t(i)] = 1.0 + hn(i);
     gids[size_t(i)] = hg(i);
   }
-  const std::vector<int> parts = rcbPartition(xyz, w, gids, opt_.tolerance);
+  // theory.md §6: each rank's share of the work in proportion to its speed (equal without).
+  const std::vector<int> parts = rcbPartition(xyz, w, gids, opt_.tolerance, speeds);
   long long moved = 0;
   for (int i = 0; i < P.numOwned; ++i) moved += parts[size_t(i)] != Comm::world().rank();
   moved = Comm::world().sumAll(moved);
   send(model, parts);
   updateRegions(model);
-  const double after = imbalance(model);
+  const double after = imbalance(model, speeds);
   log_.push_back({model.t.step, before, after, moved});
   if (opt_.log && Comm::world().root())
-    std::printf("rebalance at step %lld: imbalance %.3f -> %.3f, %lld particles moved\n",
-                model.t.step, before, after, moved);
+    std::printf("rebalance at step %lld: %simbalance %.3f -> %.3f, %lld particles moved\n",
+                model.t.step, speeds.empty() ? "" : "time ", before, after, moved);
 }
 
 void MpiExchange::distribute(Model& model) {
@@ -293,9 +319,14 @@ void MpiExchange::migrate(Model& model) {
   ++rebuilds_;
   const bool forced = opt_.forceEvery > 0 && rebuilds_ % opt_.forceEvery == 0;
   const bool check = rebuilds_ % opt_.checkInterval == 0;
-  if (forced || (check && imbalance(model) > opt_.imbalanceThreshold)) {
-    rebalance(model);
-    return;
+  if (forced || check) {
+    // Balance By = Time: the time imbalance of the window since the last check (after a
+    // re-partition the window starts anew), and the speeds that re-partition by.
+    const std::vector<double> s = opt_.byTime ? speeds(model) : std::vector<double>();
+    if (forced || imbalance(model, s) > opt_.imbalanceThreshold) {
+      rebalance(model, s);
+      return;
+    }
   }
   auto& P = model.particles;
   P.numGhost = 0;

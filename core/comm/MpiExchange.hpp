@@ -18,6 +18,7 @@ struct ExchangeOptions {
   int checkInterval = 5;             // rebuilds between imbalance checks
   int forceEvery = 0;                // re-partition every N rebuilds regardless (tests); 0: off
   double tolerance = 1.02;           // Zoltan2's imbalance tolerance
+  bool byTime = false;               // balance measured compute time instead of neighbour work
   bool log = true;
 };
 
@@ -39,13 +40,21 @@ class MpiExchange : public ParticleExchange {
   void buildHalo(Model& model, double range) override;
   void refresh(const std::vector<FieldGroup>& groups, Model& model) override;
   void sendTo(Model& model, const std::vector<int>& dest) override { send(model, dest); }
+  void noteComputeSeconds(double s) override { computeSeconds_ = s; }
   void saveState(StateWriter& w) const override;
   void loadState(const StateReader& r) override;
 
-  // Re-partitions now (Zoltan2 RCB, weighted by work) and migrates. Collective.
-  void rebalance(Model& model);
-  // max/mean over ranks of the owned particles' work (neighbours + 1).
-  double imbalance(const Model& model) const;
+  // Re-partitions now (Zoltan2 RCB, weighted by work) and migrates. With `speeds` (work per
+  // second of each rank; empty: all equal) each rank's share of the work is proportional to
+  // its speed. Collective.
+  void rebalance(Model& model, const std::vector<double>& speeds = {});
+  // max/mean over ranks of the owned particles' work (neighbours + 1), each rank's divided by
+  // its speed where `speeds` are given (then: of the ranks' times for that work). Collective.
+  double imbalance(const Model& model, const std::vector<double>& speeds = {}) const;
+  // Balance By = Time: every rank's speed, its work (neighbours + 1) per compute second since
+  // the last check (so imbalance(model, speeds) is max/mean of those seconds), and starts the
+  // next window; empty when a rank measured no time. Collective.
+  std::vector<double> speeds(const Model& model);
   const std::vector<RebalanceRecord>& rebalances() const { return log_; }
   int numGhostsSent() const;
   // The interaction range the current halo plan was built for (tests).
@@ -65,6 +74,7 @@ class MpiExchange : public ParticleExchange {
   RegionTree regions_;
   std::vector<double> boxes_;  // the parts' boxes the regions were built from (6 per rank)
   int rebuilds_ = 0;
+  double computeSeconds_ = 0, windowStart_ = 0;  // compute time told, and at the last check
   double range_ = 0;  // of the current halo plan
   std::vector<RebalanceRecord> log_;
   // Halo plan: owned indices to send, grouped by destination rank; receive counts by source.

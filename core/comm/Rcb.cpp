@@ -18,7 +18,8 @@ MPI_Comm mpiWorld() { return *static_cast<MPI_Comm*>(Comm::world().raw()); }
 }  // namespace
 
 std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<double>& weights,
-                              const std::vector<long long>& gids, double imbalanceTolerance) {
+                              const std::vector<long long>& gids, double imbalanceTolerance,
+                              const std::vector<double>& partSizes) {
   using Types = Zoltan2::BasicUserTypes<double, int, long long>;
   using Adapter = Zoltan2::BasicVectorAdapter<Types>;
   const int n = int(gids.size());
@@ -48,6 +49,13 @@ std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<
   Teuchos::RCP<const Teuchos::Comm<int>> comm =
       Teuchos::rcp(new Teuchos::MpiComm<int>(mpiWorld()));
   Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, comm);
+  // Every rank passes every part's size (Zoltan takes each part id once over all ranks: root
+  // gives them, the others none).
+  std::vector<int> ids;
+  std::vector<double> sizes;
+  if (!partSizes.empty() && Comm::world().root())
+    for (int r = 0; r < size; ++r) ids.push_back(r), sizes.push_back(partSizes[size_t(r)]);
+  if (!partSizes.empty()) problem.setPartSizes(int(ids.size()), ids.data(), sizes.data());
   problem.solve();
   const int* parts = problem.getSolution().getPartListView();
   return std::vector<int>(parts, parts + n);

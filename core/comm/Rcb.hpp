@@ -39,8 +39,10 @@ class RegionTree {
 };
 
 // Zoltan2 PartitioningProblem with algorithm "rcb" over the given points and weights:
-// returns the part (rank) of every point. Collective.
+// returns the part (rank) of every point. partSizes (one per rank, any positive scale; empty:
+// equal) are the shares of the total weight the parts should get. Collective.
 std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<double>& weights,
-                              const std::vector<long long>& gids, double imbalanceTolerance);
+                              const std::vector<long long>& gids, double imbalanceTolerance,
+                              const std::vector<double>& partSizes = {});
 
 }  // namespace shrike

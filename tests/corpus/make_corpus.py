@@ -464,6 +464,11 @@ case("contact_damping_above_one", "contact damping above critical",
      doc(contacts=[contact(extra=[d("Damping", "1.5")])], **FE),
      r"Shrike/Contacts/impact.*Damping", r"1\.5")
 
+# --- parallel ------------------------------------------------------------------------------------
+case("parallel_balance_by_unknown", "a re-balancing criterion that does not exist",
+     doc(extra=[L("Parallel", s("Balance By", "Speed"))]),
+     r"Shrike/Parallel.*Balance By", r"Speed", r"Work", r"Time")
+
 
 def main():
     os.makedirs(OUT, exist_ok=True)

@@ -371,6 +371,59 @@ TEST(Parallel, BalanceAfterRebalance) {
   EXPECT_LT(worstNextStep, threshold);
 }
 
+// Balance By = Time: the partition gives each rank work in proportion to its speed. The speeds
+// are given here (1 and 3: rank 1 three times as fast), so the check is deterministic; the run
+// afterwards re-partitions by the measured speeds and must conserve the particles as always.
+TEST(Parallel, BalanceBySpeed) {
+  const Comm& comm = Comm::world();
+  if (comm.size() != 2) GTEST_SKIP() << "two ranks of different speeds";
+  const ScratchDirectory dir("parallel-balance-time");
+  const std::string file = editedInput(
+      dir, "parallel_balance_time.xml", inputFile("parallel_balance.xml"),
+      {{"<Parameter name=\"Log\" type=\"bool\" value=\"false\"/>",
+        "<Parameter name=\"Log\" type=\"bool\" value=\"false\"/>"
+        "<Parameter name=\"Balance By\" type=\"string\" value=\"Time\"/>"}});
+  Simulation sim(file, quietRun(dir));
+  sim.setup();
+  Model& model = sim.model();
+  MpiExchange* exchange = mpiExchange(sim);
+  ASSERT_NE(exchange, nullptr);
+  auto work = [&] {
+    auto nb = Kokkos::create_mirror_view_and_copy(HostSpace(), model.particles.neighbours);
+    double w = 0;
+    for (int i = 0; i < model.particles.numOwned; ++i) w += 1.0 + nb(i);
+    return w;
+  };
+  const std::vector<double> speeds = {1.0, 3.0};
+  // Equal work: rank 0 needs three times as long as rank 1, max/mean = 1 / (2/3) = 1.5 (to the
+  // lattice layer the equal split can be off by).
+  const double shareBefore = work() / comm.sumAll(work());
+  const double timeBefore = exchange->imbalance(model, speeds);
+  exchange->rebalance(model, speeds);
+  const double shareAfter = work() / comm.sumAll(work());
+  const double timeAfter = exchange->imbalance(model, speeds);
+  if (comm.root())
+    std::printf("[ Parallel ] speeds 1 : 3: rank 0's share of the work %.3f -> %.3f, time "
+                "imbalance %.3f -> %.3f\n",
+                shareBefore, shareAfter, timeBefore, timeAfter);
+  if (comm.rank() == 0) {
+    EXPECT_NEAR(shareBefore, 0.5, 0.03);
+    EXPECT_NEAR(shareAfter, 0.25, 0.03) << "a quarter of the work for the slower rank";
+  }
+  EXPECT_NEAR(timeBefore, 1.5, 0.1);
+  EXPECT_LT(timeAfter, 1.10);
+  // Stepping with the measured speeds (forced re-partitions every 25th rebuild): nothing lost.
+  const long long n0 = comm.sumAll((long long)model.particles.numOwned);
+  const double m0 = sim.sums().mass;
+  const size_t before = exchange->rebalances().size();
+  for (int s = 1; s <= 60; ++s) {
+    sim.scheduler().step(model);
+    ASSERT_EQ(census(model, n0).error, "") << "step " << s;
+    ASSERT_NEAR(sim.sums().mass, m0, 1e-12 * m0) << "step " << s;
+  }
+  EXPECT_GE(exchange->rebalances().size(), before + 2);
+}
+
 // -------------------------------------------------------------------------------- halo ---
 
 namespace {
