@@ -86,6 +86,9 @@ struct Model {
   void sumAll(std::vector<double>& values) const;
   void maxAll(std::vector<double>& values) const;
   std::vector<double> allGather(const std::vector<double>& values) const;  // rank order
+  // Seconds spent in those reductions (waiting for other ranks included): the scheduler takes
+  // them out of the phases' compute time that balancing by time measures.
+  double reductionSeconds() const { return reductionSeconds_; }
   bool rootRank() const;
   int rank() const;      // this rank's index, 0 ... numRanks() - 1
   int numRanks() const;
@@ -95,6 +98,9 @@ struct Model {
 
  private:
   std::map<std::type_index, std::shared_ptr<void>> services_;
+
+ private:
+  mutable double reductionSeconds_ = 0;
 };
 
 }  // namespace shrike

@@ -77,7 +77,9 @@ void Scheduler::rebuild(Model& model) {
   for (const auto& c : components_) range = std::max(range, c->interactionRange(model));
   range = Comm::world().maxAll(range);
   if (exchange_) {
-    double compute = 0;
+    // The phases' time without the exchanges and the components' reductions, which hold the
+    // waiting for other ranks.
+    double compute = -model.reductionSeconds();
     for (const Timer& c : timers_)
       if (c.name != "halo" && c.name != "migrate") compute += c.seconds;
     exchange_->noteComputeSeconds(compute);

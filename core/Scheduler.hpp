@@ -27,8 +27,9 @@ class ParticleExchange {
   virtual void refresh(const std::vector<FieldGroup>& groups, Model& model) = 0;
   // Owned particle i moves to rank dest[i] (a restart puts particles back where they were).
   virtual void sendTo(Model& model, const std::vector<int>& dest) = 0;
-  // This rank's compute time so far (seconds, the phases without the halo and the migration,
-  // which hold the waiting for other ranks): told at every rebuild, for balancing by time.
+  // This rank's compute time so far (seconds, the phases without the halo, the migration and
+  // the components' reductions, which hold the waiting for other ranks): told at every
+  // rebuild, for balancing by time.
   virtual void noteComputeSeconds(double) {}
   // Checkpoint: what decides future migrations (regions, rebuild count); read back only on as
   // many ranks as wrote it.

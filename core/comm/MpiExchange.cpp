@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include "core/Comm.hpp"
@@ -115,6 +118,8 @@ int unpackGroup(ParticleSet& P, FieldGroup g, const ScalarView& buf, int first, 
   return offset;
 }
 
+int total(const std::vector<int>& counts) { return std::accumulate(counts.begin(), counts.end(), 0); }
+
 // The number of items each rank sends to this one, from the numbers this one sends to each.
 std::vector<int> receiveCounts(const std::vector<int>& sendCounts) {
   std::vector<int> recv(sendCounts.size(), 0);
@@ -124,8 +129,20 @@ std::vector<int> receiveCounts(const std::vector<int>& sendCounts) {
 
 // Point-to-point exchange of per-rank blocks (ranks with nothing to send or receive exchange no
 // message): sendCounts[r] items of `per` doubles to rank r, recvCounts[r] from it, in rank order.
-void exchangeBlocks(const ScalarView& send, const std::vector<int>& sendCounts,
-                    const ScalarView& recv, const std::vector<int>& recvCounts, int per) {
+void exchangeBlocks(const ScalarView& sendBuf, const std::vector<int>& sendCounts,
+                    const ScalarView& recvBuf, const std::vector<int>& recvCounts, int per) {
+  // MPI counts are ints: a block of more doubles (a migration of tens of millions of particles
+  // from one rank to another) would need to be split.
+  for (const auto* counts : {&sendCounts, &recvCounts})
+    for (int c : *counts)
+      if (double(c) * per > double(std::numeric_limits<int>::max()))
+        throw std::runtime_error("particle exchange: a message of " + std::to_string(c) +
+                                 " particles exceeds MPI's count limit; use more ranks");
+  // The used parts of the buffers (kept larger between exchanges) where MPI reads and writes.
+  const auto used = [&](const ScalarView& v, const std::vector<int>& counts) {
+    return Kokkos::subview(v, std::make_pair(size_t(0), size_t(total(counts)) * size_t(per)));
+  };
+  const auto send = used(sendBuf, sendCounts), recv = used(recvBuf, recvCounts);
   auto hs = Kokkos::create_mirror_view(HostSpace(), send);
   auto hr = Kokkos::create_mirror_view(HostSpace(), recv);
   Kokkos::deep_copy(hs, send);  // a no-op where the views live on the host
@@ -150,8 +167,6 @@ void exchangeBlocks(const ScalarView& send, const std::vector<int>& sendCounts,
   Kokkos::deep_copy(recv, hr);
 }
 
-int total(const std::vector<int>& counts) { return std::accumulate(counts.begin(), counts.end(), 0); }
-
 IntView deviceIndices(const std::vector<int>& idx, const char* label) {
   IntView v(Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing), idx.size());
   auto h = Kokkos::create_mirror_view(v);
@@ -174,9 +189,14 @@ void MpiExchange::send(Model& model, const std::vector<int>& dest) {
     if (dest[size_t(i)] == me) keep.push_back(i);
   const std::vector<int> recvCounts = receiveCounts(counts);
   const int per = perItem(P, FieldGroup::All), arrivals = total(recvCounts);
-  reserveBuffers(idx.size() * size_t(per), size_t(arrivals) * size_t(per));
-  packGroup(P, FieldGroup::All, deviceIndices(idx, "migrate.idx"), int(idx.size()), sendBuf_, per);
-  exchangeBlocks(sendBuf_, counts, recvBuf_, recvCounts, per);
+  // Buffers of this migration only: the first distribution moves much of the model, and the
+  // halo's kept buffers should not keep that size.
+  const ScalarView out(Kokkos::view_alloc("migrate.send", Kokkos::WithoutInitializing),
+                       idx.size() * size_t(per));
+  const ScalarView in(Kokkos::view_alloc("migrate.recv", Kokkos::WithoutInitializing),
+                      size_t(arrivals) * size_t(per));
+  packGroup(P, FieldGroup::All, deviceIndices(idx, "migrate.idx"), int(idx.size()), out, per);
+  exchangeBlocks(out, counts, in, recvCounts, per);
   // Compact the particles that stay, then append the arrivals.
   if (keep.size() != size_t(P.numOwned)) {
     IntView perm("migrate.perm", P.numOwned);
@@ -188,7 +208,7 @@ void MpiExchange::send(Model& model, const std::vector<int>& dest) {
   P.numOwned = int(keep.size());
   if (P.numOwned + arrivals > P.capacity())
     P.resize(std::max(P.numOwned + arrivals, int(1.2 * (P.numOwned + arrivals)) + 16));
-  unpackGroup(P, FieldGroup::All, recvBuf_, P.numOwned, arrivals, per);
+  unpackGroup(P, FieldGroup::All, in, P.numOwned, arrivals, per);
   P.numOwned += arrivals;
 }
 
@@ -214,7 +234,11 @@ double MpiExchange::imbalance(const Model& model, const std::vector<double>& spe
 std::vector<double> MpiExchange::speeds(const Model& model) {
   const double seconds = computeSeconds_ - windowStart_;
   windowStart_ = computeSeconds_;
-  const double work = ownedWork(model.particles);
+  // The work the window's time was spent on: the mean of its ends (material flowing across a
+  // cut changes a rank's work during the window).
+  const double now = ownedWork(model.particles);
+  const double work = windowWork_ > 0 ? 0.5 * (now + windowWork_) : now;
+  windowWork_ = now;
   std::vector<double> s = Comm::world().allGather(std::vector<double>{seconds > 0 ? work / seconds : 0.0});
   for (double v : s)
     if (!(v > 0)) return {};
@@ -325,6 +349,7 @@ void MpiExchange::migrate(Model& model) {
     const std::vector<double> s = opt_.byTime ? speeds(model) : std::vector<double>();
     if (forced || imbalance(model, s) > opt_.imbalanceThreshold) {
       rebalance(model, s);
+      windowWork_ = ownedWork(model.particles);  // the next window starts with the new share
       return;
     }
   }

@@ -422,6 +422,12 @@ TEST(Parallel, BalanceBySpeed) {
     ASSERT_NEAR(sim.sums().mass, m0, 1e-12 * m0) << "step " << s;
   }
   EXPECT_GE(exchange->rebalances().size(), before + 2);
+  // The components' reductions are timed (and taken out of the compute time balanced).
+  const double r0 = model.reductionSeconds();
+  std::vector<double> one = {1.0};
+  model.sumAll(one);
+  EXPECT_EQ(one[0], 2.0);
+  EXPECT_GT(model.reductionSeconds(), r0);
 }
 
 // -------------------------------------------------------------------------------- halo ---
