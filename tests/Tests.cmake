@@ -213,6 +213,23 @@ add_test(NAME restart.sigterm.np2
           --work ${CMAKE_CURRENT_BINARY_DIR}/restart/sigterm --end-time 0.004 --every 20
           --np-first 2 --np-second 2 --signal --rtol 1e-9)
 set_tests_properties(restart.sigterm.np2 PROPERTIES LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
+# Rank independence of the Sod tube (shortened as above) and the Hugoniot case (issue 4): every
+# particle's fields in the final frame (gathered by global id) and the history on 1 and 2 ranks,
+# over a short run, within 1e-8 (the collision and the ball on a wall: ranks.* above).
+foreach(case sod hugoniot)
+  if(case STREQUAL "sod")
+    set(args --end-time 0.03
+        --replace "{-0.6, 0, 0}" "{-0.1, 0, 0}" --replace "{1.0, 0.04, 0.04}" "{0.1, 0.04, 0.04}")
+  else()
+    set(args --end-time 0.002)
+  endif()
+  add_test(NAME ranks.${case}.fields
+    COMMAND ${restart_check} --input ${PROJECT_SOURCE_DIR}/input/verification/${case}.xml
+            --work ${CMAKE_CURRENT_BINARY_DIR}/ranks/${case}.fields ${args}
+            --np-first 1 --np-second 2 --no-restart --rtol 1e-8)
+  set_tests_properties(ranks.${case}.fields PROPERTIES LABELS "verification;np2" PROCESSORS 2
+    TIMEOUT 300)
+endforeach()
 # The command line: a corrupt checkpoint is an input error (exit 1) naming the file.
 shrike_expect_error(cli.restart.corrupt EXIT 1 LABELS unit
   COMMAND ${shrike_exe} ${PROJECT_SOURCE_DIR}/input/sph_collision.xml --output ${CMAKE_CURRENT_BINARY_DIR}/restart/corrupt

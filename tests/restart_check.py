@@ -3,7 +3,7 @@
 
   restart_check.py --shrike EXE --mpiexec "mpirun ..." --input IN.xml --work DIR
                    [--end-time T] [--every N] [--np-first A] [--np-second B]
-                   [--signal] [--rtol R] [--replace OLD NEW ...]
+                   [--signal | --no-restart] [--rtol R] [--replace OLD NEW ...]
 
 Runs the input to its end uninterrupted at A ranks (the reference), then again at A ranks with a
 checkpoint every N steps, stopped either by its step limit ('Max Steps' = N: the checkpoint at
@@ -16,6 +16,10 @@ reference's rows (step by step, each column within rtol of its largest magnitude
 within rtol of sqrt(2 m KE), vector components within rtol of the vector's size), and its
 result series has the reference's frame times. --replace edits the input first (each OLD must
 occur in it; e.g. a shorter gap so that a contact starts within a short test).
+
+With --no-restart the second run is the same input uninterrupted at B ranks: the comparison is
+then of rank independence (issue 4: every particle's fields in the final frame, gathered by
+global id, and the history, on A and B ranks).
 """
 import argparse
 import csv
@@ -68,6 +72,7 @@ def main():
     ap.add_argument('--np-first', type=int, default=1)
     ap.add_argument('--np-second', type=int, default=1)
     ap.add_argument('--signal', action='store_true')
+    ap.add_argument('--no-restart', action='store_true')
     ap.add_argument('--rtol', type=float, default=1e-12)
     ap.add_argument('--replace', nargs=2, action='append', default=[], metavar=('OLD', 'NEW'))
     a = ap.parse_args()
@@ -94,7 +99,10 @@ def main():
     run(a.np_first, ref_xml, os.path.join(a.work, 'ref'))
 
     part_dir = os.path.join(a.work, 'part')
-    if a.signal:
+    if a.no_restart:
+        run(a.np_second, ref_xml, part_dir)
+        print(f'the same run at {a.np_second} rank(s)')
+    elif a.signal:
         xml = os.path.join(a.work, 'case.xml')
         open(xml, 'w').write(with_checkpoints(text, a.end_time, a.every, None))
         cmd = mpi + ['-np', str(a.np_first), a.shrike, xml, '--output', part_dir, '--quiet']
@@ -124,16 +132,17 @@ def main():
         xml = os.path.join(a.work, 'case.xml')
         open(xml, 'w').write(with_checkpoints(text, a.end_time, a.every, a.every))
         run(a.np_first, xml, part_dir)
-    series = sorted(glob.glob(os.path.join(part_dir, '*.ckpt.*.h5')))
-    if not series:
-        sys.exit('FAIL: no checkpoint written')
-    if glob.glob(os.path.join(part_dir, '*.tmp')):
-        sys.exit('FAIL: a temporary checkpoint was left behind')
-    ckpt = series[-1]
-    print(f'continuing from {os.path.basename(ckpt)} at {a.np_second} rank(s)')
-    # The continuation runs to the end (no step limit).
-    open(xml, 'w').write(with_checkpoints(text, a.end_time, a.every, None))
-    run(a.np_second, xml, part_dir, ['--restart', ckpt])
+    if not a.no_restart:
+        series = sorted(glob.glob(os.path.join(part_dir, '*.ckpt.*.h5')))
+        if not series:
+            sys.exit('FAIL: no checkpoint written')
+        if glob.glob(os.path.join(part_dir, '*.tmp')):
+            sys.exit('FAIL: a temporary checkpoint was left behind')
+        ckpt = series[-1]
+        print(f'continuing from {os.path.basename(ckpt)} at {a.np_second} rank(s)')
+        # The continuation runs to the end (no step limit).
+        open(xml, 'w').write(with_checkpoints(text, a.end_time, a.every, None))
+        run(a.np_second, xml, part_dir, ['--restart', ckpt])
 
     # Final frames.
     ref = final_frame(os.path.join(a.work, 'ref', 'case.e'))
