@@ -157,17 +157,15 @@ shrike::RunOptions benchRun(const std::filesystem::path& out) {
 // Prints every rank's phase times (the range over ranks where there are several).
 void printTimers(const char* label, shrike::Simulation& sim) {
   const shrike::Comm& comm = shrike::Comm::world();
-  std::vector<double> tmax, tmin;
-  for (const auto& t : sim.scheduler().timers()) tmax.push_back(t.seconds), tmin.push_back(-t.seconds);
-  comm.maxAll(tmax);
-  comm.maxAll(tmin);
+  std::vector<double> tmin, tmax;
+  sim.scheduler().timerRange(tmin, tmax);
   if (!comm.root()) return;
   std::printf("           %s%s:", label, comm.size() > 1 ? " (min-max over ranks)" : "");
   size_t k = 0;
   for (const auto& t : sim.scheduler().timers()) {
     if (tmax[k] > 0.005) {
       if (comm.size() > 1)
-        std::printf(" %s %.2f-%.2f", t.name.c_str(), -tmin[k], tmax[k]);
+        std::printf(" %s %.2f-%.2f", t.name.c_str(), tmin[k], tmax[k]);
       else
         std::printf(" %s %.2f", t.name.c_str(), t.seconds);
     }

@@ -13,9 +13,6 @@ namespace shrike {
 namespace {
 // The communicator a Comm stands for.
 MPI_Comm handle(const Comm& c) { return *static_cast<MPI_Comm*>(c.raw()); }
-}  // namespace
-
-namespace {
 int soloDepth = 0;  // open SoloScopes
 }  // namespace
 

@@ -73,7 +73,7 @@ void MirrorGhosts::refresh(FieldGroup g, ParticleSet& P) const {
     // ...then the geometric fields reflected: positions, velocities, the deviatoric stress.
     const bool kin = g == FieldGroup::Kinematics || g == FieldGroup::All;
     const bool stress = g == FieldGroup::Stress || g == FieldGroup::All;
-    const bool state = g == FieldGroup::Correction || g == FieldGroup::All;
+    const bool correction = g == FieldGroup::Correction || g == FieldGroup::All;
     auto Bv = P.Binv;
     auto x = P.x;
     auto v = P.v;
@@ -90,7 +90,7 @@ void MirrorGhosts::refresh(FieldGroup g, ParticleSet& P) const {
             reflect(a, n), reflect(b, n);
             for (int c = 0; c < 3; ++c) v(i, c) = a[c], vs(i, c) = b[c];
           }
-          if (state) {
+          if (correction) {
             // B' = M B M (B^{-1} transforms the same way).
             double b[3][3], M[3][3], T[3][3];
             for (int r = 0; r < 3; ++r)

@@ -1,7 +1,5 @@
 #include "core/Model.hpp"
 
-#include <chrono>
-
 #include "core/Comm.hpp"
 #include "core/Error.hpp"
 
@@ -51,31 +49,16 @@ int Model::addNodeSet(const std::string& name) {
 }  // namespace shrike
 
 namespace shrike {
-namespace {
-// Adds the wall time of its scope to `seconds`.
-class Clock {
- public:
-  explicit Clock(double& seconds) : s_(seconds), t0_(std::chrono::steady_clock::now()) {}
-  ~Clock() { s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
-  Clock(const Clock&) = delete;
-  Clock& operator=(const Clock&) = delete;
-
- private:
-  double& s_;
-  std::chrono::steady_clock::time_point t0_;
-};
-}  // namespace
-
 void Model::sumAll(std::vector<double>& values) const {
-  const Clock c(reductionSeconds_);
+  const ScopedTimer t(reductions_);
   Comm::world().sumAll(values);
 }
 std::vector<double> Model::allGather(const std::vector<double>& values) const {
-  const Clock c(reductionSeconds_);
+  const ScopedTimer t(reductions_);
   return Comm::world().allGather(values);
 }
 void Model::maxAll(std::vector<double>& values) const {
-  const Clock c(reductionSeconds_);
+  const ScopedTimer t(reductions_);
   Comm::world().maxAll(values);
 }
 bool Model::rootRank() const { return Comm::world().root(); }

@@ -15,6 +15,7 @@
 #include "core/MeshData.hpp"
 #include "core/Parameters.hpp"
 #include "core/Particles.hpp"
+#include "core/Timer.hpp"
 
 namespace shrike {
 
@@ -88,7 +89,7 @@ struct Model {
   std::vector<double> allGather(const std::vector<double>& values) const;  // rank order
   // Seconds spent in those reductions (waiting for other ranks included): the scheduler takes
   // them out of the phases' compute time that balancing by time measures.
-  double reductionSeconds() const { return reductionSeconds_; }
+  double reductionSeconds() const { return reductions_.seconds; }
   bool rootRank() const;
   int rank() const;      // this rank's index, 0 ... numRanks() - 1
   int numRanks() const;
@@ -100,7 +101,7 @@ struct Model {
   std::map<std::type_index, std::shared_ptr<void>> services_;
 
  private:
-  mutable double reductionSeconds_ = 0;
+  mutable Timer reductions_{"reductions"};
 };
 
 }  // namespace shrike

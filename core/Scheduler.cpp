@@ -53,6 +53,14 @@ void Scheduler::setTimeStepLimits(double maxStep, double minStep, double scale) 
   maxStep_ = maxStep, minStep_ = minStep, scale_ = scale;
 }
 
+void Scheduler::timerRange(std::vector<double>& lo, std::vector<double>& hi) const {
+  lo.clear(), hi.clear();
+  for (const Timer& t : timers_) hi.push_back(t.seconds), lo.push_back(-t.seconds);
+  Comm::world().maxAll(hi);
+  Comm::world().maxAll(lo);
+  for (double& v : lo) v = -v;
+}
+
 void Scheduler::runPhase(Phase p, Model& model) {
   ScopedTimer t(timers_[int(p)]);
   for (Component* c : byPhase_[int(p)]) c->run(p, model);
@@ -65,8 +73,8 @@ void Scheduler::refreshFor(Phase p, Model& model) {
   if (groups.empty() || (!exchange_ && mirrors_.empty())) return;
   ScopedTimer t(timer("halo"));
   if (exchange_) exchange_->refresh(groups, model);
-  for (FieldGroup g : groups)
-    if (!mirrors_.empty()) mirrors_.refresh(g, model.particles);
+  if (!mirrors_.empty())
+    for (FieldGroup g : groups) mirrors_.refresh(g, model.particles);
 }
 
 // theory.md §6: migrate, sort the owned particles by cell code (the LPOCA order), rebuild the

@@ -12,6 +12,7 @@
 
 #include "core/Component.hpp"
 #include "core/MirrorGhosts.hpp"
+#include "core/Timer.hpp"
 
 namespace shrike {
 
@@ -44,12 +45,6 @@ class NodeExchange {
   // Every copy of a shared node gets the sum of all ranks' contributions (in rank order, so
   // the copies stay bitwise identical).
   virtual void sumShared(Vec3View f, Model& model) = 0;
-};
-
-struct Timer {
-  std::string name;
-  double seconds = 0;
-  long long calls = 0;
 };
 
 class Scheduler {
@@ -98,6 +93,8 @@ class Scheduler {
   // This rank's sums plus every component's; the caller reduces over ranks.
   GlobalSums localSums(const Model& model) const;
   const std::vector<Timer>& timers() const { return timers_; }
+  // Every timer's smallest and largest seconds over the ranks (timers() order). Collective.
+  void timerRange(std::vector<double>& lo, std::vector<double>& hi) const;
   double stableTimeStep(const Model& model);  // global, over all ranks
 
  private:
@@ -124,20 +121,6 @@ class Scheduler {
   void rebuildAsBefore(Model& model);
   bool boxOn_ = false;
   std::array<double, 3> boxLo_{}, boxHi_{};
-};
-
-// Wall-clock scope timer.
-class ScopedTimer {
- public:
-  explicit ScopedTimer(Timer& t) : t_(t), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() {
-    t_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    t_.calls++;
-  }
-
- private:
-  Timer& t_;
-  std::chrono::steady_clock::time_point start_;
 };
 
 }  // namespace shrike

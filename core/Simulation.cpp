@@ -632,10 +632,8 @@ long long Simulation::run() {
   say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items, true));
   // Every rank's phase times: the smallest and largest next to rank 0's show the imbalance
   // (a rank waiting for another spends it in the next collective, often the halo).
-  std::vector<double> tmax, tmin;
-  for (const auto& t : scheduler_.timers()) tmax.push_back(t.seconds), tmin.push_back(-t.seconds);
-  comm.maxAll(tmax);
-  comm.maxAll(tmin);
+  std::vector<double> tmin, tmax;
+  scheduler_.timerRange(tmin, tmax);
   if (comm.root() && !options_.quiet) {
     const bool many = comm.size() > 1;
     std::cout << "\nphase timers (rank 0" << (many ? "; min and max over ranks" : "") << "):\n";
@@ -646,7 +644,7 @@ long long Simulation::run() {
       if (t.calls > 0) {
         std::printf("  %-12s %10.3f s  %5.1f %%  (%lld calls)", t.name.c_str(), t.seconds,
                     total > 0 ? 100 * t.seconds / total : 0.0, t.calls);
-        if (many) std::printf("   min %9.3f s  max %9.3f s", -tmin[k], tmax[k]);
+        if (many) std::printf("   min %9.3f s  max %9.3f s", tmin[k], tmax[k]);
         std::printf("\n");
       }
       ++k;

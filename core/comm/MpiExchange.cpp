@@ -11,15 +11,12 @@
 #include <type_traits>
 
 #include "core/Comm.hpp"
+#include "core/comm/MpiWorld.hpp"
 #include "core/Error.hpp"
 #include "core/io/Checkpoint.hpp"
 
 namespace shrike {
 
-namespace {
-// The communicator of Comm::world().
-MPI_Comm mpiWorld() { return *static_cast<MPI_Comm*>(Comm::world().raw()); }
-}  // namespace
 
 Spec MpiExchange::spec() {
   Spec s("Decomposition of the particles over MPI ranks (Zoltan2 RCB) and its re-balancing.");
@@ -199,11 +196,9 @@ void MpiExchange::send(Model& model, const std::vector<int>& dest) {
   exchangeBlocks(out, counts, in, recvCounts, per);
   // Compact the particles that stay, then append the arrivals.
   if (keep.size() != size_t(P.numOwned)) {
-    IntView perm("migrate.perm", P.numOwned);
-    auto hp = Kokkos::create_mirror_view(perm);
-    for (int i = 0; i < P.numOwned; ++i) hp(i) = i < int(keep.size()) ? keep[size_t(i)] : 0;
-    Kokkos::deep_copy(perm, hp);
-    P.permuteOwned(perm);
+    std::vector<int> perm = keep;
+    perm.resize(size_t(P.numOwned), 0);  // rows past the kept ones are overwritten or unused
+    P.permuteOwned(deviceIndices(perm, "migrate.perm"));
   }
   P.numOwned = int(keep.size());
   if (P.numOwned + arrivals > P.capacity())
@@ -319,16 +314,10 @@ void MpiExchange::distribute(Model& model) {
   // Every rank built every particle: keep the r-th contiguous share, then partition by RCB.
   const long long n = P.numOwned;
   const long long lo = n * comm.rank() / comm.size(), hi = n * (comm.rank() + 1) / comm.size();
-  std::vector<int> dest(static_cast<size_t>(n));
-  for (long long i = 0; i < n; ++i) dest[size_t(i)] = i >= lo && i < hi ? comm.rank() : -1;
-  std::vector<int> keep;
-  for (long long i = lo; i < hi; ++i) keep.push_back(int(i));
-  IntView perm("distribute.perm", P.numOwned);
-  auto hp = Kokkos::create_mirror_view(perm);
-  for (int i = 0; i < int(keep.size()); ++i) hp(i) = keep[size_t(i)];
-  Kokkos::deep_copy(perm, hp);
-  P.permuteOwned(perm);
-  P.numOwned = int(keep.size());
+  std::vector<int> perm(size_t(n), 0);  // the share first; the rows after it are dropped
+  for (long long i = lo; i < hi; ++i) perm[size_t(i - lo)] = int(i);
+  P.permuteOwned(deviceIndices(perm, "distribute.perm"));
+  P.numOwned = int(hi - lo);
   const bool log = opt_.log;
   opt_.log = false;
   rebalance(model);

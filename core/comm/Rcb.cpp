@@ -1,6 +1,7 @@
 #include "core/comm/Rcb.hpp"
 
 #include "core/Comm.hpp"
+#include "core/comm/MpiWorld.hpp"
 
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Zoltan2_BasicVectorAdapter.hpp>
@@ -12,10 +13,6 @@
 
 namespace shrike {
 
-namespace {
-// The communicator of Comm::world().
-MPI_Comm mpiWorld() { return *static_cast<MPI_Comm*>(Comm::world().raw()); }
-}  // namespace
 
 std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<double>& weights,
                               const std::vector<long long>& gids, double imbalanceTolerance,

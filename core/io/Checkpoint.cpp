@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "core/Comm.hpp"
+#include "core/comm/MpiWorld.hpp"
 #include "core/Error.hpp"
 #include "core/Model.hpp"
 
@@ -23,8 +24,6 @@ constexpr const char* kFormat = "shrike checkpoint";
 // 2: every dataset carries a checksum of its data (attribute "checksum").
 constexpr int kVersion = 2;
 constexpr const char* kChecksum = "checksum";
-
-MPI_Comm world() { return *static_cast<MPI_Comm*>(Comm::world().raw()); }
 
 // HDF5 handles closed at scope exit.
 struct Handle {
@@ -87,7 +86,7 @@ class H5Writer : public StateWriter {
   explicit H5Writer(const std::string& file) : file_(file) {
     quiet();
     Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-    H5Pset_fapl_mpio(fapl, world(), MPI_INFO_NULL);
+    H5Pset_fapl_mpio(fapl, mpiWorld(), MPI_INFO_NULL);
     // The 1.10 format: checksummed metadata (a damaged file is detected on open) and attributes
     // of any size (the resolved input).
     H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
@@ -241,7 +240,7 @@ class H5Reader : public StateReader {
     error = Comm::world().broadcast(error);
     if (!error.empty()) fail(error);
     Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-    H5Pset_fapl_mpio(fapl, world(), MPI_INFO_NULL);
+    H5Pset_fapl_mpio(fapl, mpiWorld(), MPI_INFO_NULL);
     id_ = H5Fopen(file.c_str(), H5F_ACC_RDONLY, fapl);
     if (Comm::world().anyAll(id_ < 0))
       fail("the HDF5 file cannot be opened (damaged or truncated)");
