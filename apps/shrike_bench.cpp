@@ -6,6 +6,7 @@
 // each rank's share is the 1-rank problem, plus the halo between the copies). With --paired K,
 // the weak-scaling efficiency against 1-rank runs of the same cube interleaved with it in K
 // rounds (pairedBench). --by-time: the parallel run balances by measured time (Balance By).
+// --unordered: the pair sums in memory order (Parallel/Reproducible = false), for its cost.
 //
 // shrike-bench --fe [--elements N[,N...]] [--steps S] : the FE throughput benchmark. A hex8
 // cantilever block (elastic, then J2) and a shell plate (elastic, then J2 with 5 layers),
@@ -28,6 +29,10 @@
 #include "modules/sph/SphSolver.hpp"
 
 namespace {
+
+// --unordered: Parallel/Reproducible = false (the pair sums in memory order), to measure what
+// the rank-independent order costs (theory.md §6.4).
+bool gUnordered = false;
 
 // `copies` cubes of perSide^3 particles side by side along y (one per rank for weak scaling: the
 // RCB cut then falls between copies, which see the same impact).
@@ -67,11 +72,18 @@ std::string input(int perSide, int steps, int copies, bool byTime = false) {
     <Parameter name="History Interval" type="double" value="10.0"/>
     <Parameter name="Progress Interval" type="double" value="1e6"/>
   </ParameterList>)X";
-  if (byTime)
+  if (byTime || gUnordered) {
     s << R"X(
-  <ParameterList name="Parallel">
-    <Parameter name="Balance By" type="string" value="Time"/>
+  <ParameterList name="Parallel">)X";
+    if (byTime)
+      s << R"X(
+    <Parameter name="Balance By" type="string" value="Time"/>)X";
+    if (gUnordered)
+      s << R"X(
+    <Parameter name="Reproducible" type="bool" value="false"/>)X";
+    s << R"X(
   </ParameterList>)X";
+  }
   s << R"X(
 </ParameterList>
 )X";
@@ -320,14 +332,18 @@ int main(int argc, char** argv) {
       weak = true;
     } else if (a == "--by-time") {
       byTime = true;
+    } else if (a == "--unordered") {
+      gUnordered = true;
     } else if (a == "--paired" && i + 1 < argc) {
       paired = std::max(1, std::stoi(argv[++i]));
     } else if (a == "--steps" && i + 1 < argc) {
       steps = std::stoi(argv[++i]);
     } else {
       if (comm.root())
-        std::fprintf(stderr, "usage: shrike-bench [--particles N,...] [--steps S] [--weak | --paired K] [--by-time]\n"
-                             "       shrike-bench --fe [--elements N,...] [--steps S]\n");
+        std::fprintf(stderr,
+                     "usage: shrike-bench [--particles N,...] [--steps S] [--weak | --paired K] "
+                     "[--by-time] [--unordered]\n"
+                     "       shrike-bench --fe [--elements N,...] [--steps S]\n");
       return 64;
     }
   }

@@ -61,6 +61,22 @@ void Comm::maxAll(std::vector<double>& v) const {
   if (!v.empty())
     MPI_Allreduce(MPI_IN_PLACE, v.data(), int(v.size()), MPI_DOUBLE, MPI_MAX, handle(*this));
 }
+void Comm::sumAll(std::vector<ExactSum>& v) const {
+  if (v.empty()) return;
+  // Integer addition is associative: MPI may add the words in any order.
+  std::vector<long long> words(v.size() * ExactSum::kWords);
+  for (size_t k = 0; k < v.size(); ++k) {
+    v[k].normalise();
+    for (int j = 0; j < ExactSum::kWords; ++j) words[k * ExactSum::kWords + size_t(j)] = v[k].w[j];
+  }
+  if (size_ > 1)
+    MPI_Allreduce(MPI_IN_PLACE, words.data(), int(words.size()), MPI_LONG_LONG, MPI_SUM,
+                  handle(*this));
+  for (size_t k = 0; k < v.size(); ++k) {
+    for (int j = 0; j < ExactSum::kWords; ++j) v[k].w[j] = words[k * ExactSum::kWords + size_t(j)];
+    v[k].normalise();
+  }
+}
 bool Comm::anyAll(bool v) const {
   int i = v ? 1 : 0;
   MPI_Allreduce(MPI_IN_PLACE, &i, 1, MPI_INT, MPI_MAX, handle(*this));

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/ExactSum.hpp"
+
 namespace shrike {
 
 class Comm {
@@ -22,6 +24,9 @@ class Comm {
   long long maxAll(long long v) const;
   void sumAll(std::vector<double>& v) const;  // in place, element-wise
   void maxAll(std::vector<double>& v) const;  // in place, element-wise
+  // Exact sums over ranks (core/ExactSum.hpp): the same bits whatever the number of ranks and
+  // however the terms were split among them. In place, element-wise.
+  void sumAll(std::vector<ExactSum>& v) const;
   bool anyAll(bool v) const;
   void barrier() const;
 

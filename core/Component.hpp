@@ -49,8 +49,10 @@ class Component {
   virtual bool needsRebuild(const Model&) const { return false; }
   // The distance within which this component's items interact (halo width, sort cell size).
   virtual double interactionRange(const Model&) const { return 0; }
-  // Adds this rank's share of energies and other history quantities.
-  virtual void addSums(const Model&, GlobalSums&) const {}
+  // Adds this rank's share of energies and other history quantities: each item's term (or a
+  // rank's accumulator that is itself an ExactSum of item terms), so that the totals do not
+  // depend on the decomposition.
+  virtual void addSums(const Model&, LocalSums&) const {}
   // Checkpoint and restart (core/io/Checkpoint.hpp): the state this component carries from
   // step to step beyond the model's fields (accumulated energies and works, search schedules),
   // written into and read from the component's own scope. Default: no state.

@@ -38,6 +38,18 @@ void MirrorGhosts::build(ParticleSet& P, double range) {
   refresh(FieldGroup::All, P);
 }
 
+void MirrorGhosts::markKeys(const GidView& key) const {
+  const int first = first_;
+  auto src = source_;
+  for (size_t k = 0; k < planes_.size(); ++k) {
+    const GlobalId bit = GlobalId(1) << k;
+    // Within a plane the sources come before the plane's own images.
+    Kokkos::parallel_for(
+        "shrike::mirror_keys", RangePolicy(planeStart_[k], planeStart_[k + 1]),
+        KOKKOS_LAMBDA(int m) { key(first + m) = key(src(m)) | bit; });
+  }
+}
+
 namespace {
 // v' = M v, M = I - 2 n n^T.
 KOKKOS_INLINE_FUNCTION void reflect(double* v, const double* n) {

@@ -27,6 +27,9 @@ class MirrorGhosts {
   // Copies the group's fields from the sources to the mirrors, reflected.
   void refresh(FieldGroup g, ParticleSet& P) const;
   int size() const { return int(source_.extent(0)); }
+  // Sets the order keys of the mirrors (ParticleSet::key): the source's key with bit k set for
+  // an image in plane k. The keys of the other items must be set.
+  void markKeys(const GidView& key) const;
 
  private:
   std::vector<MirrorPlane> planes_;

@@ -11,6 +11,7 @@
 #include <typeindex>
 #include <vector>
 
+#include "core/ExactSum.hpp"
 #include "core/FeData.hpp"
 #include "core/MeshData.hpp"
 #include "core/Parameters.hpp"
@@ -30,6 +31,19 @@ struct GlobalSums {
   // Extra named columns (wall forces, rigid-body resultants, ...), in registration order.
   std::vector<std::pair<std::string, double>> extra;
   double total() const { return kinetic + internal + hourglass + contact - external; }
+};
+
+// One rank's share of the GlobalSums, as exact sums (core/ExactSum.hpp): each item's term is
+// added unrounded, so the totals over ranks are the same bits on any number of ranks
+// (theory.md §6.4). Components add to it in Component::addSums.
+struct LocalSums {
+  ExactSum kinetic, internal, hourglass, contact, external;
+  std::array<ExactSum, 3> momentum;
+  ExactSum mass;
+  long long particles = 0;
+  std::vector<std::pair<std::string, ExactSum>> extra;  // registration order
+  void column(const std::string& name, const ExactSum& v) { extra.emplace_back(name, v); }
+  void column(const std::string& name, double v) { extra.emplace_back(name, ExactSum(v)); }
 };
 
 struct TimeState {

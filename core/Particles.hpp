@@ -56,6 +56,12 @@ struct ParticleSet {
   GidView gid;
   IntView material, part, status, neighbours;
   Kokkos::View<std::uint32_t*, Layout, MemSpace> sets;  // bit k: member of particle set k
+  // The global order of the items on this rank, for sums that do not depend on the
+  // decomposition (theory.md §6.4): gid * 64 + the mirror planes an image was reflected in
+  // (bit k: plane k). Set at every rebuild by the scheduler, for owned and ghost items; not a
+  // field (it is not migrated, saved or output).
+  GidView key;
+  static constexpr int kMaxMirrorPlanes = 6;
 
   // Calls f(view) for every per-particle view: one list, so that resizing, permuting and
   // packing for migration can never forget a field.

@@ -77,6 +77,31 @@ void Scheduler::refreshFor(Phase p, Model& model) {
     for (FieldGroup g : groups) mirrors_.refresh(g, model.particles);
 }
 
+void Scheduler::addMirrorPlane(const MirrorPlane& p) {
+  if (int(mirrors_.planes().size()) >= ParticleSet::kMaxMirrorPlanes)
+    throw InputError("Boundary Conditions: at most " +
+                     std::to_string(ParticleSet::kMaxMirrorPlanes) +
+                     " 'Symmetry Plane' conditions are supported (the order of a mirror image's "
+                     "sums is keyed by the planes it was reflected in)");
+  mirrors_.addPlane(p);
+}
+
+namespace {
+// ParticleSet::key for every item after the halo and the mirrors were built.
+void fillOrderKeys(ParticleSet& P, const MirrorGhosts& mirrors) {
+  if (P.key.extent(0) < size_t(P.size()))
+    P.key = GidView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "particles.key"),
+                    size_t(P.capacity()));
+  auto key = P.key;
+  auto gid = P.gid;
+  const int real = P.size() - mirrors.size();
+  Kokkos::parallel_for(
+      "shrike::order_keys", RangePolicy(0, real),
+      KOKKOS_LAMBDA(int i) { key(i) = gid(i) * (GlobalId(1) << ParticleSet::kMaxMirrorPlanes); });
+  if (!mirrors.empty()) mirrors.markKeys(key);
+}
+}  // namespace
+
 // theory.md §6: migrate, sort the owned particles by cell code (the LPOCA order), rebuild the
 // halo. Done on every rank at once, when any component's skin is used up.
 void Scheduler::rebuild(Model& model) {
@@ -101,6 +126,7 @@ void Scheduler::rebuild(Model& model) {
   }
   if (exchange_) exchange_->buildHalo(model, range);
   if (!mirrors_.empty()) mirrors_.build(P, range);
+  fillOrderKeys(P, mirrors_);
   model.rebuild = true;
 }
 
@@ -120,6 +146,7 @@ void Scheduler::rebuildAsBefore(Model& model) {
   std::swap(P.x, P.xb), std::swap(P.h, P.hb);
   // Mirror images were built by reflecting xb; their x and h come from their sources now.
   if (!mirrors_.empty()) mirrors_.refresh(FieldGroup::Kinematics, P);
+  fillOrderKeys(P, mirrors_);
   model.rebuild = true;
 }
 
@@ -538,26 +565,27 @@ void Scheduler::integratePositions(Model& model, double dt) {
       });
 }
 
-GlobalSums Scheduler::localSums(const Model& model) const {
-  GlobalSums s;
+LocalSums Scheduler::localSums(const Model& model) const {
+  LocalSums s;
   const auto& P = model.particles;
   auto m = P.m;
   auto v = P.vs;
   auto e = P.e;
   // Kinetic energy and momentum at t^n from the integer-time velocity (theory.md §8): the
-  // half-step velocity alone would lag the internal energy by half a step.
-  double ke = 0, ie = 0, mass = 0, px = 0, py = 0, pz = 0;
+  // half-step velocity alone would lag the internal energy by half a step. Exact sums of the
+  // items' terms (theory.md §6.4): the same bits on any number of ranks.
+  ExactSums<6> ps;
   Kokkos::parallel_reduce(
       "shrike::particle_sums", RangePolicy(0, P.numOwned),
-      KOKKOS_LAMBDA(int i, double& k, double& u, double& mm, double& x, double& y, double& z) {
-        k += 0.5 * m(i) * (v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2));
-        u += m(i) * e(i);
-        mm += m(i);
-        x += m(i) * v(i, 0);
-        y += m(i) * v(i, 1);
-        z += m(i) * v(i, 2);
+      KOKKOS_LAMBDA(int i, ExactSums<6>& q) {
+        q[0] += 0.5 * m(i) * (v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2));
+        q[1] += m(i) * e(i);
+        q[2] += m(i);
+        for (int d = 0; d < 3; ++d) q[3 + d] += m(i) * v(i, d);
       },
-      ke, ie, mass, px, py, pz);
+      ExactReducer<ExactSums<6>>(ps));
+  s.kinetic += ps[0], s.internal += ps[1], s.mass += ps[2];
+  for (int d = 0; d < 3; ++d) s.momentum[size_t(d)] += ps[3 + d];
   // FE nodes: each node once over all ranks (its counted copy); rigid bodies add their own.
   const auto& N = model.nodes;
   if (N.count > 0) {
@@ -567,24 +595,21 @@ GlobalSums Scheduler::localSums(const Model& model) const {
     auto body = N.body;
     auto nw = N.ws;
     auto Im = N.Im;
-    double nke = 0, nmass = 0, nx = 0, ny = 0, nz = 0;
+    ExactSums<5> ns;
     Kokkos::parallel_reduce(
         "shrike::node_sums", RangePolicy(0, N.count),
-        KOKKOS_LAMBDA(int i, double& k, double& mm, double& x, double& y, double& z) {
+        KOKKOS_LAMBDA(int i, ExactSums<5>& q) {
           if (!counted(i) || body(i) >= 0) return;
-          k += 0.5 * nm(i) * (nv(i, 0) * nv(i, 0) + nv(i, 1) * nv(i, 1) + nv(i, 2) * nv(i, 2));
+          q[0] += 0.5 * nm(i) * (nv(i, 0) * nv(i, 0) + nv(i, 1) * nv(i, 1) + nv(i, 2) * nv(i, 2));
           // Rotational kinetic energy of shell nodes (theory.md §4.3).
-          k += 0.5 * Im(i) * (nw(i, 0) * nw(i, 0) + nw(i, 1) * nw(i, 1) + nw(i, 2) * nw(i, 2));
-          mm += nm(i);
-          x += nm(i) * nv(i, 0);
-          y += nm(i) * nv(i, 1);
-          z += nm(i) * nv(i, 2);
+          q[0] += 0.5 * Im(i) * (nw(i, 0) * nw(i, 0) + nw(i, 1) * nw(i, 1) + nw(i, 2) * nw(i, 2));
+          q[1] += nm(i);
+          for (int d = 0; d < 3; ++d) q[2 + d] += nm(i) * nv(i, d);
         },
-        nke, nmass, nx, ny, nz);
-    ke += nke, mass += nmass, px += nx, py += ny, pz += nz;
+        ExactReducer<ExactSums<5>>(ns));
+    s.kinetic += ns[0], s.mass += ns[1];
+    for (int d = 0; d < 3; ++d) s.momentum[size_t(d)] += ns[2 + d];
   }
-  s.kinetic = ke, s.internal = ie, s.mass = mass;
-  s.momentum = {px, py, pz};
   s.particles = P.numOwned;
   for (const auto& c : components_) c->addSums(model, s);
   return s;

@@ -67,7 +67,7 @@ class Scheduler {
   ParticleExchange* exchange() const { return exchange_.get(); }
   void setNodeExchange(std::shared_ptr<NodeExchange> x) { nodeExchange_ = std::move(x); }
   // Symmetry planes: mirror ghosts built after the halo at every rebuild.
-  void addMirrorPlane(const MirrorPlane& p) { mirrors_.addPlane(p); }
+  void addMirrorPlane(const MirrorPlane& p);
 
   // Time step limits (theory.md eq. 19): dt = min(components' steps, Max Time Step).
   void setTimeStepLimits(double maxStep, double minStep, double scale);
@@ -91,7 +91,7 @@ class Scheduler {
   void computeForces(Model& model);
 
   // This rank's sums plus every component's; the caller reduces over ranks.
-  GlobalSums localSums(const Model& model) const;
+  LocalSums localSums(const Model& model) const;
   const std::vector<Timer>& timers() const { return timers_; }
   // Every timer's smallest and largest seconds over the ranks (timers() order). Collective.
   void timerRange(std::vector<double>& lo, std::vector<double>& hi) const;

@@ -487,17 +487,19 @@ void Simulation::restore(const std::string& file) {
 
 GlobalSums Simulation::sums() const {
   const Comm& comm = Comm::world();
-  GlobalSums s = scheduler_.localSums(model_);
-  std::vector<double> v = {s.kinetic,     s.internal,    s.hourglass,   s.contact,
-                           s.external,    s.momentum[0], s.momentum[1], s.momentum[2],
-                           s.mass};
-  for (const auto& [n, x] : s.extra) v.push_back(x);
-  comm.sumAll(v);
-  s.kinetic = v[0], s.internal = v[1], s.hourglass = v[2], s.contact = v[3], s.external = v[4];
-  s.momentum = {v[5], v[6], v[7]};
-  s.mass = v[8];
-  for (size_t k = 0; k < s.extra.size(); ++k) s.extra[k].second = v[9 + k];
-  s.particles = comm.sumAll(s.particles);
+  LocalSums l = scheduler_.localSums(model_);
+  std::vector<ExactSum> v = {l.kinetic,     l.internal,    l.hourglass,   l.contact, l.external,
+                             l.momentum[0], l.momentum[1], l.momentum[2], l.mass};
+  for (const auto& [n, x] : l.extra) v.push_back(x);
+  comm.sumAll(v);  // exact: the same bits on any number of ranks
+  GlobalSums s;
+  s.kinetic = v[0].value(), s.internal = v[1].value(), s.hourglass = v[2].value();
+  s.contact = v[3].value(), s.external = v[4].value();
+  s.momentum = {v[5].value(), v[6].value(), v[7].value()};
+  s.mass = v[8].value();
+  for (size_t k = 0; k < l.extra.size(); ++k)
+    s.extra.emplace_back(l.extra[k].first, v[9 + k].value());
+  s.particles = comm.sumAll(l.particles);
   return s;
 }
 

@@ -15,6 +15,8 @@ shrike_gtest(SphSod LABELS verification)
 shrike_gtest(SphFailure LABELS unit)
 shrike_gtest(MaterialJohnsonCook LABELS unit)
 shrike_gtest(Parameters LABELS unit)
+# Exact sums (core/ExactSum.hpp): known values, rounding, any order and split, over ranks.
+shrike_gtest(ExactSum LABELS unit RANKS 1 2 3)
 # The particle exchange (theory.md §6): migration, re-balancing, halo and ghost refresh.
 shrike_gtest(Parallel LABELS verification)
 
@@ -213,6 +215,25 @@ add_test(NAME restart.sigterm.np2
           --work ${CMAKE_CURRENT_BINARY_DIR}/restart/sigterm --end-time 0.004 --every 20
           --np-first 2 --np-second 2 --signal --rtol 1e-9)
 set_tests_properties(restart.sigterm.np2 PROPERTIES LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
+# Bit for bit on any number of ranks (issue 18; theory.md §6.4): every history column and every
+# variable of the last frame with the same bits at 1, 2, 3 and 4 ranks (3 and 4 oversubscribed:
+# halos with several neighbours). ranks_check.py --set Reproducible false makes them fail.
+set(ranks_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks_check.py
+    --shrike $<TARGET_FILE:shrike> "--mpiexec=${restart_mpiexec}")
+foreach(case sph_collision verification/sod)
+  get_filename_component(name ${case} NAME)
+  if(name STREQUAL "sod")
+    set(args --end-time 0.03
+        --replace "{-0.6, 0, 0}" "{-0.1, 0, 0}" --replace "{1.0, 0.04, 0.04}" "{0.1, 0.04, 0.04}")
+  else()
+    set(args --end-time 0.004)
+  endif()
+  add_test(NAME ranks.${name}.bits
+    COMMAND ${ranks_check} --input ${PROJECT_SOURCE_DIR}/input/${case}.xml
+            --work ${CMAKE_CURRENT_BINARY_DIR}/ranks/${name}.bits ${args} --np 1 2 3 4)
+  set_tests_properties(ranks.${name}.bits PROPERTIES LABELS "verification;np2" PROCESSORS 2
+    TIMEOUT 300)
+endforeach()
 # Rank independence of the Sod tube (shortened as above) and the Hugoniot case (issue 4): every
 # particle's fields in the final frame (gathered by global id) and the history on 1 and 2 ranks,
 # over a short run, within 1e-8 (the collision and the ball on a wall: ranks.* above).

@@ -41,6 +41,12 @@ Spec MpiExchange::spec() {
            "then differs from run to run)")
       .oneOf({"Work", "Time"});
   s.boolean("Log", true, "print a line for every re-partition (step, imbalance, moved)");
+  s.boolean("Reproducible", true,
+            "sum every particle's pair terms in an order fixed by the particles' global ids "
+            "(theory.md §6.4), so that a run gives the same bits on any number of ranks; false: "
+            "in the order of the particles in memory (the neighbour-search sort), which depends "
+            "on the decomposition. The time history's global sums are exact (the same bits) "
+            "either way");
   return s;
 }
 

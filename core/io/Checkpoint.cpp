@@ -22,7 +22,8 @@ namespace {
 
 constexpr const char* kFormat = "shrike checkpoint";
 // 2: every dataset carries a checksum of its data (attribute "checksum").
-constexpr int kVersion = 2;
+// 3: accumulated works and forces kept as exact sums (their words, core/ExactSum.hpp).
+constexpr int kVersion = 3;
 constexpr const char* kChecksum = "checksum";
 
 // HDF5 handles closed at scope exit.

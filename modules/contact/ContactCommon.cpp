@@ -466,14 +466,14 @@ void Diagnostics::load(const StateReader& r) {
   maxPenetration = g[0], globalActive = (long long)g[1];
 }
 
-void Diagnostics::addSums(const Model& model, GlobalSums& s, const std::string& name) const {
+void Diagnostics::addSums(const Model& model, LocalSums& s, const std::string& name) const {
   s.contact += energy;
   const bool root = model.rootRank();
   const char* c[3] = {"x", "y", "z"};
-  for (int d = 0; d < 3; ++d) s.extra.emplace_back("contact_" + name + "_force_" + c[d], force[size_t(d)]);
-  s.extra.emplace_back("contact_" + name + "_active", double(active));
-  s.extra.emplace_back("contact_" + name + "_max_penetration", root ? maxPenetration : 0.0);
-  s.extra.emplace_back("contact_" + name + "_energy", energy);
+  for (int d = 0; d < 3; ++d) s.column("contact_" + name + "_force_" + c[d], force[size_t(d)]);
+  s.column("contact_" + name + "_active", double(active));
+  s.column("contact_" + name + "_max_penetration", root ? maxPenetration : 0.0);
+  s.column("contact_" + name + "_energy", energy);
 }
 
 void Diagnostics::reportInitial(const Model& model, const Params& p, const std::string& name,

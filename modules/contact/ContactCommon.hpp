@@ -309,7 +309,7 @@ struct Diagnostics {
   void save(StateWriter& w) const;
   void load(const StateReader& r);
   // The history columns contact_<name>_force_x/y/z, _active, _max_penetration, _energy.
-  void addSums(const Model& model, GlobalSums& s, const std::string& name) const;
+  void addSums(const Model& model, LocalSums& s, const std::string& name) const;
   // At t = 0: slaves already inside a master are reported, or the run stops (Error).
   void reportInitial(const Model& model, const Params& p, const std::string& name,
                      const char* what) const;

@@ -276,7 +276,7 @@ class NodeSurfaceContact : public ContactInterface {
     initialised_ = true;
   }
 
-  void addSums(const Model& model, GlobalSums& s) const override { diag_.addSums(model, s, name_); }
+  void addSums(const Model& model, LocalSums& s) const override { diag_.addSums(model, s, name_); }
   // Restart: the energy integral (this rank's share) and the last values, the search schedule
   // and the stiffness step, and the per-slave history of the energy integral: the last step's
   // force on each slave node, its face (an index into the face set, which every rank gathers

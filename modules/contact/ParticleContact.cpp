@@ -106,12 +106,12 @@ class ParticleSurfaceContact : public ContactInterface {
     initialised_ = true;
   }
 
-  void addSums(const Model& model, GlobalSums& s) const override {
+  void addSums(const Model& model, LocalSums& s) const override {
     diag_.addSums(model, s, name_);
-    s.extra.emplace_back("contact_" + name_ + "_max_pressure", model.rootRank() ? maxPressure_ : 0.0);
+    s.column("contact_" + name_ + "_max_pressure", model.rootRank() ? maxPressure_ : 0.0);
     if (probeRadius_ > 0) {
-      s.extra.emplace_back("contact_" + name_ + "_probe_pressure", model.rootRank() ? probe_ : 0.0);
-      s.extra.emplace_back("contact_" + name_ + "_probe_peak", model.rootRank() ? probePeak_ : 0.0);
+      s.column("contact_" + name_ + "_probe_pressure", model.rootRank() ? probe_ : 0.0);
+      s.column("contact_" + name_ + "_probe_peak", model.rootRank() ? probePeak_ : 0.0);
     }
   }
 

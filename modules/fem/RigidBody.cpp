@@ -233,7 +233,7 @@ void RigidBodies::run(Phase, Model& model) {
     if (bodies_[k].prescribed) bodies_[k].externalWork += work[k];
 }
 
-void RigidBodies::addSums(const Model& model, GlobalSums& s) const {
+void RigidBodies::addSums(const Model& model, LocalSums& s) const {
   // Bodies are replicated: their own quantities count on the root rank only; the forces are
   // already global.
   const bool root = model.rootRank();
@@ -249,10 +249,12 @@ void RigidBodies::addSums(const Model& model, GlobalSums& s) const {
     }
     const double w = root ? 1.0 : 0.0;
     const char* c[3] = {"x", "y", "z"};
-    for (int d = 0; d < 3; ++d) s.extra.emplace_back("rigid_" + b.name + "_force_" + c[d], w * b.force[size_t(d)]);
-    for (int d = 0; d < 3; ++d) s.extra.emplace_back("rigid_" + b.name + "_moment_" + c[d], w * b.moment[size_t(d)]);
+    for (int d = 0; d < 3; ++d)
+      s.column("rigid_" + b.name + "_force_" + c[d], w * b.force[size_t(d)]);
+    for (int d = 0; d < 3; ++d)
+      s.column("rigid_" + b.name + "_moment_" + c[d], w * b.moment[size_t(d)]);
     if (!b.prescribed)
-      for (int d = 0; d < 3; ++d) s.extra.emplace_back("rigid_" + b.name + "_L_" + c[d], w * b.L[size_t(d)]);
+      for (int d = 0; d < 3; ++d) s.column("rigid_" + b.name + "_L_" + c[d], w * b.L[size_t(d)]);
   }
 }
 

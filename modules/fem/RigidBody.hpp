@@ -43,7 +43,7 @@ class RigidBodies : public Component {
   std::string name() const override { return "rigid bodies"; }
   std::vector<Phase> phases() const override { return {Phase::Constraints}; }
   void run(Phase phase, Model& model) override;
-  void addSums(const Model& model, GlobalSums& s) const override;
+  void addSums(const Model& model, LocalSums& s) const override;
   void saveState(StateWriter& w, const Model& model) const override;
   void loadState(const StateReader& r, Model& model) override;
 

@@ -288,24 +288,22 @@ std::string ShellSolver::timeStepItem(const Model& model) const {
   return s.str();
 }
 
-void ShellSolver::addSums(const Model& model, GlobalSums& s) const {
-  double ie = 0;
+void ShellSolver::addSums(const Model& model, LocalSums& s) const {
   for (const auto& E : model.elements) {
     if (!isShell(E)) continue;
     const shell4::Layers L = shell4::gaussLayers(E.layers);
     const int nl = L.n;
     auto mass = E.mass;
     auto e = E.e;
-    double sum = 0;
+    ExactSum sum;
     Kokkos::parallel_reduce(
         "shrike::shell4_internal_energy", RangePolicy(0, E.numElements()),
-        KOKKOS_LAMBDA(int el, double& u) {
+        KOKKOS_LAMBDA(int el, ExactSum& u) {
           for (int k = 0; k < nl; ++k) u += mass(el) * L.weight[k] * e(el * nl + k);
         },
-        sum);
-    ie += sum;
+        ExactReducer<ExactSum>(sum));
+    s.internal += sum;
   }
-  s.internal += ie;
   s.hourglass += hourglass_;
 }
 

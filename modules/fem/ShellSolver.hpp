@@ -26,7 +26,7 @@ class ShellSolver : public Component {
   void run(Phase phase, Model& model) override;
   double stableTimeStep(const Model& model) const override;
   std::string timeStepItem(const Model& model) const override;
-  void addSums(const Model& model, GlobalSums& s) const override;
+  void addSums(const Model& model, LocalSums& s) const override;
   void saveState(StateWriter& w, const Model& model) const override;
   void loadState(const StateReader& r, Model& model) override;
 

@@ -395,19 +395,17 @@ std::string SolidSolver::timeStepItem(const Model& model) const {
   return s.str();
 }
 
-void SolidSolver::addSums(const Model& model, GlobalSums& s) const {
-  double ie = 0;
+void SolidSolver::addSums(const Model& model, LocalSums& s) const {
   for (const auto& E : model.elements) {
     if (!isSolid(E)) continue;
     auto mass = E.mass;
     auto e = E.e;
-    double sum = 0;
+    ExactSum sum;
     Kokkos::parallel_reduce(
         "shrike::hex8_internal_energy", RangePolicy(0, E.numElements()),
-        KOKKOS_LAMBDA(int el, double& u) { u += mass(el) * e(el); }, sum);
-    ie += sum;
+        KOKKOS_LAMBDA(int el, ExactSum& u) { u += mass(el) * e(el); }, ExactReducer<ExactSum>(sum));
+    s.internal += sum;
   }
-  s.internal += ie;
   s.hourglass += hourglass_;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <vector>
 
 #include "core/CellGrid.hpp"
 #include "modules/sph/Kernel.hpp"
@@ -50,9 +51,12 @@ NeighbourList listFrom(const Visit& visit, int numCentres) {
 }
 }  // namespace
 
-NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
-                                 int numItems, double hMargin, double skin, bool half,
-                                 const NeighbourList* previous) {
+namespace {
+// `key`, when given: the ordered half list (every item a centre, a pair at its smaller key,
+// no ghost-ghost pairs); otherwise the plain or half list by index.
+NeighbourList buildList(const Vec3View& x, const ScalarView& h, int numCentres, int numItems,
+                        double hMargin, double skin, bool half, const GidView* keyed, int numOwned,
+                        const NeighbourList* previous) {
   double hmax = 0, hmin = 0;
   Kokkos::parallel_reduce(
       "shrike::neighbour_hrange", RangePolicy(0, numItems),
@@ -157,6 +161,8 @@ NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int num
   // into scratch, then packed at the end of the list. The scratch holds one chunk (a few MB,
   // kept from the previous build), not the whole model's candidates.
   const int n = numCentres;
+  const bool ordered = keyed != nullptr;
+  const GidView key = ordered ? *keyed : GidView();
   constexpr int kChunk = 8192;
   NeighbourList nl;
   nl.numCentres = n;
@@ -195,10 +201,18 @@ NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int num
           int p = p0;
           const double xi[3] = {x(i, 0), x(i, 1), x(i, 2)};
           const double hi = h(i);
+          const GlobalId ki = ordered ? key(i) : 0;
+          const bool ghostCentre = i >= numOwned;
           rows(i, [&](int s0, int s1) {
             for (int s = s0; s < s1; ++s) {
               const int k = items(s);
-              if (k == i || (half && k < i)) continue;
+              if (ordered) {
+                // (key, index): ties (duplicate ids, in tests) still list a pair once.
+                if (key(k) < ki || (key(k) == ki && k <= i) || (ghostCentre && k >= numOwned))
+                  continue;
+              } else if (k == i || (half && k < i)) {
+                continue;
+              }
               const double rx = xi[0] - x(k, 0), ry = xi[1] - x(k, 1), rz = xi[2] - x(k, 2);
               const double cut = f * (hi > h(k) ? hi : h(k)) + skin;
               if (rx * rx + ry * ry + rz * rz < cut * cut) scratch(p++) = k;
@@ -229,6 +243,49 @@ NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int num
   Kokkos::deep_copy(Kokkos::subview(off, n), int(total));
   nl.list = Kokkos::subview(list, std::make_pair(0LL, total));  // contiguous: still an IntView
   nl.scratch = scratch;
+  return nl;
+}
+}  // namespace
+
+NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
+                                 int numItems, double hMargin, double skin, bool half,
+                                 const NeighbourList* previous) {
+  return buildList(x, h, numCentres, numItems, hMargin, skin, half, nullptr, 0, previous);
+}
+
+NeighbourList buildOrderedHalfList(const Vec3View& x, const ScalarView& h, const GidView& key,
+                                   int numOwned, int numItems, double hMargin, double skin,
+                                   const NeighbourList* previous) {
+  NeighbourList nl =
+      buildList(x, h, numItems, numItems, hMargin, skin, true, &key, numOwned, previous);
+  // Each row by ascending key (rows are short: insertion sort).
+  auto off = nl.offsets;
+  auto list = nl.list;
+  Kokkos::parallel_for(
+      "shrike::neighbour_row_sort", RangePolicy(0, numItems), KOKKOS_LAMBDA(int i) {
+        const int b = off(i), e = off(i + 1);
+        for (int s = b + 1; s < e; ++s) {
+          const int k = list(s);
+          const GlobalId kk = key(k);
+          int t = s - 1;
+          while (t >= b && (key(list(t)) > kk || (key(list(t)) == kk && list(t) > k))) {
+            list(t + 1) = list(t);
+            --t;
+          }
+          list(t + 1) = k;
+        }
+      });
+  // The centres by ascending key.
+  auto hk = Kokkos::create_mirror_view_and_copy(HostSpace(), key);
+  std::vector<int> idx(static_cast<size_t>(numItems));
+  for (int i = 0; i < numItems; ++i) idx[size_t(i)] = i;
+  std::sort(idx.begin(), idx.end(),
+            [&](int a, int b) { return hk(a) != hk(b) ? hk(a) < hk(b) : a < b; });
+  nl.order = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbours.order"),
+                     size_t(numItems));
+  auto ho = Kokkos::create_mirror_view(nl.order);
+  for (int i = 0; i < numItems; ++i) ho(i) = idx[size_t(i)];
+  Kokkos::deep_copy(nl.order, ho);
   return nl;
 }
 

@@ -14,6 +14,8 @@ struct NeighbourList {
   IntView offsets;  // numCentres + 1
   IntView list;     // neighbour indices (owned or ghost), centres excluded
   int numCentres = 0;
+  // Ordered half list (buildOrderedHalfList): the centres in ascending key order.
+  IntView order;
   IntView scratch;  // the build's workspace, handed to the next build for reuse
   long long numPairs() const { return numCentres ? (long long)list.extent(0) : 0; }
 };
@@ -26,6 +28,17 @@ struct NeighbourList {
 NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
                                  int numItems, double hMargin, double skin, bool half = false,
                                  const NeighbourList* previous = nullptr);
+
+// The ordered half list of rank-independent pair sums (theory.md §6.4): every item (owned or
+// ghost) is a centre; a pair is listed once, at the item of the smaller `key` (a global order:
+// particle id and mirror image), each row sorted by ascending key, and pairs of two ghosts are
+// left out; `order` lists the centres by ascending key. A pair loop that visits the centres in
+// that order and adds each pair to both items (to owned items only) then sums every owned
+// particle's terms in one order fixed by the keys: the lower-key partners' terms in ascending
+// key order, then its own row's — whatever the decomposition.
+NeighbourList buildOrderedHalfList(const Vec3View& x, const ScalarView& h, const GidView& key,
+                                   int numOwned, int numItems, double hMargin, double skin,
+                                   const NeighbourList* previous = nullptr);
 
 // The same pairs by testing every pair: the reference for tests.
 NeighbourList bruteForceNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,

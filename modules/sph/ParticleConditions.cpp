@@ -46,8 +46,8 @@ std::array<double, 3> unitNormal(const Params& p) {
 // A particle that would cross the plane (point q, unit normal n towards the particles) in the
 // coming step has its normal velocity reduced so that it lands on the plane. Returns the
 // normal impulse taken (the wall's reaction times the step).
-double landOnPlane(Model& model, const std::array<double, 3>& point,
-                   const std::array<double, 3>& normal) {
+ExactSum landOnPlane(Model& model, const std::array<double, 3>& point,
+                     const std::array<double, 3>& normal, double scale) {
   auto& P = model.particles;
   auto x = P.x;
   auto v = P.v;
@@ -55,18 +55,18 @@ double landOnPlane(Model& model, const std::array<double, 3>& point,
   const double n[3] = {normal[0], normal[1], normal[2]};
   const double q[3] = {point[0], point[1], point[2]};
   const double dt = model.t.dt;
-  double impulse = 0;
+  ExactSum impulse;
   Kokkos::parallel_reduce(
       "shrike::bc_land_on_plane", RangePolicy(0, P.numOwned),
-      KOKKOS_LAMBDA(int i, double& J) {
+      KOKKOS_LAMBDA(int i, ExactSum& J) {
         const double d = (x(i, 0) - q[0]) * n[0] + (x(i, 1) - q[1]) * n[1] + (x(i, 2) - q[2]) * n[2];
         const double vn = v(i, 0) * n[0] + v(i, 1) * n[1] + v(i, 2) * n[2];
         if (d + dt * vn >= 0) return;
         const double dv = -(d > 0 ? d : 0.0) / dt - vn;  // > 0: the velocity that reaches the plane
         for (int k = 0; k < 3; ++k) v(i, k) += dv * n[k];
-        J += m(i) * dv;
+        J += m(i) * dv * scale;
       },
-      impulse);
+      ExactReducer<ExactSum>(impulse));
   return impulse;
 }
 
@@ -177,36 +177,43 @@ class Gravity : public BoundaryCondition {
               for (int d = 0; d < 3; ++d) f(i, d) += nm(i) * g[d];
           });
     } else {
-      // Work of gravity over the step just taken, with the half-step velocity.
-      double w = 0;
+      // Work of gravity over the step just taken, with the half-step velocity: each item's
+      // term added exactly (theory.md §6.4).
+      const double dt = model.t.dt;
+      ExactSum w;
       Kokkos::parallel_reduce(
           "shrike::bc_gravity_work", RangePolicy(0, P.numOwned),
-          KOKKOS_LAMBDA(int i, double& s) {
-            if (st(i) == kActive) s += m(i) * (g[0] * v(i, 0) + g[1] * v(i, 1) + g[2] * v(i, 2));
+          KOKKOS_LAMBDA(int i, ExactSum& s) {
+            if (st(i) == kActive)
+              s += m(i) * (g[0] * v(i, 0) + g[1] * v(i, 1) + g[2] * v(i, 2)) * dt;
           },
-          w);
+          ExactReducer<ExactSum>(w));
       auto& N = model.nodes;
       auto nv = N.v;
       auto nm = N.m;
       auto counted = N.counted;
-      double wn = 0;
+      ExactSum wn;
       Kokkos::parallel_reduce(
           "shrike::bc_gravity_work_nodes", RangePolicy(0, N.count),
-          KOKKOS_LAMBDA(int i, double& s) {
-            if (counted(i)) s += nm(i) * (g[0] * nv(i, 0) + g[1] * nv(i, 1) + g[2] * nv(i, 2));
+          KOKKOS_LAMBDA(int i, ExactSum& s) {
+            if (counted(i)) s += nm(i) * (g[0] * nv(i, 0) + g[1] * nv(i, 1) + g[2] * nv(i, 2)) * dt;
           },
-          wn);
-      work_ += (w + wn) * model.t.dt;
+          ExactReducer<ExactSum>(wn));
+      work_ += w, work_ += wn;
     }
   }
-  void addSums(const Model&, GlobalSums& s) const override { s.external += work_; }
-  // Restart: this rank's share of the work of gravity.
-  void saveState(StateWriter& w, const Model&) const override { w.rankValues("work", {work_}); }
-  void loadState(const StateReader& r, Model&) override { work_ = r.rankValues("work").at(0); }
+  void addSums(const Model&, LocalSums& s) const override { s.external += work_; }
+  // Restart: this rank's share of the work of gravity (its exact sum's words).
+  void saveState(StateWriter& w, const Model&) const override {
+    w.rankValues("work", work_.words());
+  }
+  void loadState(const StateReader& r, Model&) override {
+    work_ = ExactSum::fromWords(r.rankValues("work"));
+  }
 
  private:
   std::array<double, 3> g_;
-  double work_ = 0;
+  ExactSum work_;
 };
 SHRIKE_REGISTER(BoundaryCondition, Gravity, "Gravity",
                 "Uniform gravitational acceleration on every particle and FE node; its work "
@@ -226,22 +233,26 @@ class RigidWall : public BoundaryCondition {
   std::string name() const override { return "Rigid Wall " + name_; }
   std::vector<Phase> phases() const override { return {Phase::Constraints}; }
   void run(Phase, Model& model) override {
-    const double impulse = landOnPlane(model, point_, normal_);
+    // The impulse taken over the mean of the two half steps: the force, as exact terms.
     const double dtMid = 0.5 * (model.t.dtPrev + model.t.dt);
-    force_ = dtMid > 0 ? impulse / dtMid : 0;
+    force_ = landOnPlane(model, point_, normal_, dtMid > 0 ? 1.0 / dtMid : 0.0);
   }
-  void addSums(const Model&, GlobalSums& s) const override {
-    s.extra.emplace_back("wall_" + name_ + "_force", force_);
+  void addSums(const Model&, LocalSums& s) const override {
+    s.column("wall_" + name_ + "_force", force_);
   }
   // Restart: this rank's share of the last step's wall force (in the history until the next
   // step recomputes it).
-  void saveState(StateWriter& w, const Model&) const override { w.rankValues("force", {force_}); }
-  void loadState(const StateReader& r, Model&) override { force_ = r.rankValues("force").at(0); }
+  void saveState(StateWriter& w, const Model&) const override {
+    w.rankValues("force", force_.words());
+  }
+  void loadState(const StateReader& r, Model&) override {
+    force_ = ExactSum::fromWords(r.rankValues("force"));
+  }
 
  private:
   std::string name_;
   std::array<double, 3> point_, normal_;
-  double force_ = 0;
+  ExactSum force_;
 };
 SHRIKE_REGISTER(BoundaryCondition, RigidWall, "Rigid Wall",
                 "A fixed planar rigid wall (stonewall) for particles; the normal reaction force "
@@ -260,7 +271,7 @@ class SymmetryPlane : public BoundaryCondition {
   void setup(Model& model) override { model.scheduler->addMirrorPlane(plane_); }
   std::string name() const override { return "Symmetry Plane " + name_; }
   std::vector<Phase> phases() const override { return {Phase::Constraints}; }
-  void run(Phase, Model& model) override { landOnPlane(model, plane_.point, plane_.normal); }
+  void run(Phase, Model& model) override { landOnPlane(model, plane_.point, plane_.normal, 0.0); }
 
  private:
   std::string name_;

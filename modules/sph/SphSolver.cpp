@@ -64,6 +64,7 @@ SphSolver& sphSolver(Model& model) {
     o.fluidForm = p.string("Form") == "Fluid";
     o.renormalized = p.string("Form") == "Renormalized";
     o.minDensityRatio = p.real("Min Density Ratio");
+    o.reproducible = model.input.sublist("Parallel").boolean("Reproducible");
     if (o.renormalized && !o.gradientCorrection)
       p.fail("Form = 'Renormalized' needs 'Gradient Correction' = true");
     return std::make_shared<SphSolver>(o);
@@ -149,6 +150,36 @@ double SphSolver::interactionRange(const Model& model) const {
 // rebuilt at the next step.
 void SphSolver::loadState(const StateReader&, Model& model) { builtFor_ = model.particles.numOwned; }
 
+// The pair list of the rates and forces (theory.md §6.4): ordered by the items' keys, or (not
+// reproducible) a half list over the owned particles by index, visited in memory order.
+NeighbourList SphSolver::pairList(const Vec3View& x, const ScalarView& h, const ParticleSet& P,
+                                  double skinFactor) {
+  if (opt_.reproducible) {
+    GidView key = P.key;
+    if (key.extent(0) < size_t(P.size())) {
+      // No scheduler rebuild set the keys (a solver driven directly): the global ids, no mirrors.
+      key = GidView("sph.key", size_t(P.size()));
+      auto gid = P.gid;
+      Kokkos::parallel_for(
+          "shrike::sph_keys", RangePolicy(0, P.size()), KOKKOS_LAMBDA(int i) {
+            key(i) = gid(i) * (GlobalId(1) << ParticleSet::kMaxMirrorPlanes);
+          });
+    }
+    return buildOrderedHalfList(x, h, key, P.numOwned, P.size(), opt_.hMargin, skinFactor * skin_,
+                                &list_);
+  }
+  NeighbourList nl =
+      buildNeighbourList(x, h, P.numOwned, P.size(), opt_.hMargin, skinFactor * skin_,
+                         /*half=*/true, &list_);
+  nl.order = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbours.order"),
+                     size_t(P.numOwned));
+  auto order = nl.order;
+  Kokkos::parallel_for(
+      "shrike::neighbour_memory_order", RangePolicy(0, P.numOwned),
+      KOKKOS_LAMBDA(int i) { order(i) = i; });
+  return nl;
+}
+
 bool SphSolver::needsRebuild(const Model& model) const {
   const auto& P = model.particles;
   if (builtFor_ != P.numOwned || skin_ < 0) return true;
@@ -179,7 +210,7 @@ void SphSolver::buildNeighbours(Model& model) {
   if (skin_ < 0) throw std::logic_error("SPH solver: no part set the neighbour skin");
   if (model.restartExact) {
     // The list of the last rebuild, exactly: from its positions, h and particle order.
-    list_ = buildNeighbourList(P.xb, P.hb, P.numOwned, P.size(), opt_.hMargin, skin_, /*half=*/true, &list_);
+    list_ = pairList(P.xb, P.hb, P);
     builtFor_ = P.numOwned;
     return;
   }
@@ -195,11 +226,11 @@ void SphSolver::buildNeighbours(Model& model) {
     Kokkos::parallel_for(
         "shrike::sph_restart_h", RangePolicy(0, P.size()),
         KOKKOS_LAMBDA(int i) { hr(i) = hb(i) > h(i) ? hb(i) : h(i); });
-    list_ = buildNeighbourList(P.x, hr, P.numOwned, P.size(), opt_.hMargin, 2 * skin_, /*half=*/true, &list_);
+    list_ = pairList(P.x, hr, P, 2);
     builtFor_ = P.numOwned;  // the particles migrated with their reference
     return;
   }
-  list_ = buildNeighbourList(P.x, P.h, P.numOwned, P.size(), opt_.hMargin, skin_, /*half=*/true, &list_);
+  list_ = pairList(P.x, P.h, P);
   Kokkos::deep_copy(Kokkos::subview(P.xb, std::make_pair(0, P.numOwned), Kokkos::ALL),
                     Kokkos::subview(P.x, std::make_pair(0, P.numOwned), Kokkos::ALL));
   Kokkos::deep_copy(Kokkos::subview(P.hb, std::make_pair(0, P.numOwned)),
@@ -259,9 +290,11 @@ void SphSolver::computeRates(Model& model) {
   // (omega^2 dt / 2) in the plane of rotation (VERIFICATION.md case 2).
   const double half = 0.5 * model.t.dtPrev;
 
-  // Pair sums over the half list (each owned pair once, applied to both particles; a pair with
-  // a ghost applied to the owned particle only). Accumulators per particle: drho, L (9), the
-  // symmetric B (6: r_ik and grad_i W_ik are parallel), neighbour count.
+  // Pair sums over the ordered half list (theory.md §6.4): each pair once, at the item of the
+  // smaller key, added to both items (to owned ones only), the centres visited in key order so
+  // that every particle's sum has one order on any number of ranks. Accumulators per
+  // particle: drho, L (9), the symmetric B (6: r_ik and grad_i W_ik are parallel), neighbour
+  // count.
   // One record per particle (ghosts included) with what a pair reads of its partner: the
   // midpoint position x - dt/2 v, the velocity, h, the volume m/rho and the mass, side by
   // side so that a neighbour costs one or two cache lines instead of one per field, and the
@@ -276,8 +309,10 @@ void SphSolver::computeRates(Model& model) {
       });
   auto acc = sumScratch<17>(n);
   auto sacc = Kokkos::Experimental::create_scatter_view(acc);
+  auto order = list_.order;
   Kokkos::parallel_for(
-      "shrike::sph_rates_pairs", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
+      "shrike::sph_rates_pairs", RangePolicy(0, list_.numCentres), KOKKOS_LAMBDA(int j) {
+        const int i = order(j);
         if (st(i) != kActive) return;
         auto A = sacc.access();
         const double xi[3] = {R(i, 0), R(i, 1), R(i, 2)};
@@ -306,7 +341,7 @@ void SphSolver::computeRates(Model& model) {
           SHRIKE_UNROLL
           for (int a = 0; a < 3; ++a)
             SHRIKE_UNROLL
-            for (int b = 0; b < 3; ++b) sum[1 + 3 * a + b] += ak[a] * r[b];
+          for (int b = 0; b < 3; ++b) sum[1 + 3 * a + b] += ak[a] * r[b];
           sum[10] += bk[0] * r[0], sum[11] += bk[1] * r[1], sum[12] += bk[2] * r[2];
           sum[13] += bk[0] * r[1], sum[14] += bk[1] * r[2], sum[15] += bk[2] * r[0];
           sum[16] += 1;
@@ -318,12 +353,13 @@ void SphSolver::computeRates(Model& model) {
             SHRIKE_UNROLL
             for (int a = 0; a < 3; ++a)
               SHRIKE_UNROLL
-              for (int b = 0; b < 3; ++b) A(k, 1 + 3 * a + b) += ai[a] * r[b];
+            for (int b = 0; b < 3; ++b) A(k, 1 + 3 * a + b) += ai[a] * r[b];
             A(k, 10) += bi[0] * r[0], A(k, 11) += bi[1] * r[1], A(k, 12) += bi[2] * r[2];
             A(k, 13) += bi[0] * r[1], A(k, 14) += bi[1] * r[2], A(k, 15) += bi[2] * r[0];
             A(k, 16) += 1;
           }
         }
+        if (i >= n) return;  // a ghost's row: its partners' terms only
         SHRIKE_UNROLL
         for (int q = 0; q < 17; ++q) A(i, q) += sum[q];
       });
@@ -469,12 +505,15 @@ void SphSolver::computeForces(Model& model) {
         R(i, 12) = (S(i, 2) - p(i)) * s, R(i, 13) = S(i, 3) * s;
         R(i, 14) = S(i, 4) * s, R(i, 15) = S(i, 5) * s;
       });
-  // Pair forces over the half list: f_ki = -f_ik, so a pair is evaluated once and applied to
-  // both particles (momentum conserved pair by pair); with a ghost, to the owned one only.
+  // Pair forces over the ordered half list (as the rates): f_ki = -f_ik, so a pair is
+  // evaluated once and applied to both particles (momentum conserved pair by pair), to owned
+  // ones only.
   auto acc = sumScratch<4>(n);
   auto sacc = Kokkos::Experimental::create_scatter_view(acc);
+  auto order = list_.order;
   Kokkos::parallel_for(
-      "shrike::sph_forces_pairs", RangePolicy(0, n), KOKKOS_LAMBDA(int i) {
+      "shrike::sph_forces_pairs", RangePolicy(0, list_.numCentres), KOKKOS_LAMBDA(int j) {
+        const int i = order(j);
         if (st(i) != kActive) return;
         auto F = sacc.access();
         const double xi[3] = {R(i, 0), R(i, 1), R(i, 2)};
@@ -547,6 +586,7 @@ void SphSolver::computeForces(Model& model) {
             F(k, 3) -= 0.5 * mi * w;
           }
         }
+        if (i >= n) return;  // a ghost's row: its partners' terms only
         SHRIKE_UNROLL
         for (int d = 0; d < 4; ++d) F(i, d) += fi[d];
       });

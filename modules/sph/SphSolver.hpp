@@ -21,6 +21,7 @@ struct SphOptions {
   bool fluidForm = false;           // (sigma_i + sigma_k)/(rho_i rho_k) instead of /rho^2
   bool renormalized = false;        // B^{-1}-corrected kernel gradients in every sum
   double minDensityRatio = 1e-3;    // density floor, as a fraction of the material's density
+  bool reproducible = true;         // pair sums in key order (Parallel/Reproducible)
 };
 
 class SphSolver : public Component {
@@ -57,6 +58,10 @@ class SphSolver : public Component {
 
   // The phases, callable one by one (tests).
   void buildNeighbours(Model& model);
+  // The list of the pair loops from positions x and lengths h, with skinFactor x the skin
+  // (public: it holds device lambdas).
+  NeighbourList pairList(const Vec3View& x, const ScalarView& h, const ParticleSet& P,
+                         double skinFactor = 1);
   void computeRates(Model& model);
   void updateMaterials(Model& model);
   void computeForces(Model& model);
