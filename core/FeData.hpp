@@ -18,8 +18,9 @@ struct NodeData {
   int count = 0;
   int size() const { return count; }
   Vec3View x, v, a, vs, x0;  // as for particles: v is the half-step velocity v^{n-1/2}
-  Vec3View f;                // assembled nodal force
+  Vec3View f;                // assembled nodal force: f = fe + fx + fc (theory.md §6.4)
   Vec3View fc;               // its contact part (output: CONTACT_FORCE) at t^n
+  Vec3View fx;               // its body-force part (gravity), the same on every copy
   ScalarView m;              // lumped mass (summed over ranks)
   // Rotational degrees of freedom (shell nodes; theory.md §4.3): angular velocity w at n-1/2
   // and its integer-time value ws (as v and vs), the assembled moment mt at t^n and the lumped
@@ -34,13 +35,17 @@ struct NodeData {
 
   template <class F>
   void forEachField(F&& f_) {
-    f_(x), f_(v), f_(a), f_(vs), f_(x0), f_(f), f_(fc), f_(m), f_(w), f_(ws), f_(mt), f_(Im), f_(gid),
-        f_(counted), f_(body), f_(part), f_(sets);
+    f_(x), f_(v), f_(a), f_(vs), f_(x0), f_(f), f_(fc), f_(fx), f_(m), f_(w), f_(ws), f_(mt),
+        f_(Im), f_(gid), f_(counted), f_(body), f_(part), f_(sets);
   }
   // The names of the views in forEachField's order (view labels "nodes.<name>", messages).
-  static constexpr const char* kFieldNames[] = {"x",  "v",  "a",  "vs",  "x0",      "f",
-                                                "fc", "m",  "w",  "ws",  "mt",      "Im",
-                                                "gid", "counted", "body", "part", "sets"};
+  static constexpr const char* kFieldNames[] = {"x",  "v",   "a",       "vs",   "x0",   "f",
+                                                "fc", "fx",  "m",       "w",    "ws",   "mt",
+                                                "Im", "gid", "counted", "body", "part", "sets"};
+  // Element contributions to the nodes summed in a fixed order (theory.md §6.4): force (0-2)
+  // and moment (3-5) of one element at one of its nodes, one row per slot (ElementBlockData::
+  // slot). Not a node field: written by the element kernels, read by the node plan.
+  Kokkos::View<Real* [6], Layout, MemSpace> slots;
   void resize(int n);
 };
 
@@ -56,6 +61,10 @@ struct ElementBlockData {
   double thickness = 0;    // shells
   int layers = 0;          // shells: through-thickness integration points
   Int2DView connectivity;  // (element, local node) -> index into NodeData
+  // (element, local node) -> row of NodeData::slots where the element puts its contribution to
+  // that node instead of adding it, or -1 (added at once). Set by the node plan for the nodes
+  // whose sum it orders (shared by ranks); empty when there is none.
+  Int2DView slot;
   GidView gid;             // mesh element id
   IntView status;          // kActive / kEroded
   ScalarView mass, volume;  // element mass (constant), current volume (or area for shells)

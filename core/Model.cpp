@@ -1,5 +1,7 @@
 #include "core/Model.hpp"
 
+#include <algorithm>
+
 #include "core/Comm.hpp"
 #include "core/Error.hpp"
 
@@ -52,6 +54,43 @@ namespace shrike {
 void Model::sumAll(std::vector<double>& values) const {
   const ScopedTimer t(reductions_);
   Comm::world().sumAll(values);
+}
+void Model::sumAll(std::vector<ExactSum>& values) const {
+  const ScopedTimer t(reductions_);
+  Comm::world().sumAll(values);
+}
+void Model::addNodeLoads(const NodeLoads& loads, const Vec3View& target) const {
+  std::vector<double> all;
+  {
+    const ScopedTimer t(reductions_);
+    all = Comm::world().size() > 1 ? Comm::world().allGather(loads.data) : loads.data;
+  }
+  const size_t n = all.size() / NodeLoads::kStride;
+  if (n == 0) return;
+  if (nodeIndexFor_ != nodes.count) {
+    nodeIndex_.clear();
+    auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.gid);
+    for (int i = 0; i < nodes.count; ++i) nodeIndex_[gid(i)] = i;
+    nodeIndexFor_ = nodes.count;
+  }
+  std::vector<size_t> order(n);
+  for (size_t r = 0; r < n; ++r) order[r] = r;
+  auto key = [&](size_t r) { return all[r * NodeLoads::kStride]; };
+  std::sort(order.begin(), order.end(),
+            [&](size_t a, size_t b) { return key(a) != key(b) ? key(a) < key(b) : a < b; });
+  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), target);
+  for (size_t r : order) {
+    const double* rec = all.data() + r * NodeLoads::kStride;
+    const int count = int(rec[1]);
+    const double* F = rec + 2 + 2 * NodeLoads::kMaxNodes;
+    for (int j = 0; j < count; ++j) {
+      const auto it = nodeIndex_.find(GlobalId(rec[2 + 2 * j]));
+      if (it == nodeIndex_.end()) continue;  // a node this rank does not hold
+      const double w = rec[3 + 2 * j];
+      for (int d = 0; d < 3; ++d) f(it->second, d) += w * F[d];
+    }
+  }
+  Kokkos::deep_copy(target, f);
 }
 std::vector<double> Model::allGather(const std::vector<double>& values) const {
   const ScopedTimer t(reductions_);

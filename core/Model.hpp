@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <typeindex>
+#include <unordered_map>
 #include <vector>
 
 #include "core/ExactSum.hpp"
@@ -31,6 +32,22 @@ struct GlobalSums {
   // Extra named columns (wall forces, rigid-body resultants, ...), in registration order.
   std::vector<std::pair<std::string, double>> extra;
   double total() const { return kinetic + internal + hourglass + contact - external; }
+};
+
+// Records of loads on FE nodes (Model::addNodeLoads): record r adds w_j F_r to node j (a mesh
+// node id) for up to kMaxNodes nodes; `key` orders the records (unique per source: a slave's
+// global id).
+struct NodeLoads {
+  static constexpr int kMaxNodes = 5;
+  static constexpr int kStride = 2 + 2 * kMaxNodes + 3;  // key, count, (node, w) pairs, F
+  std::vector<double> data;
+  void add(GlobalId key, int count, const GlobalId* node, const double* w, const double F[3]) {
+    data.push_back(double(key)), data.push_back(double(count));
+    for (int j = 0; j < kMaxNodes; ++j)
+      data.push_back(j < count ? double(node[j]) : -1.0), data.push_back(j < count ? w[j] : 0.0);
+    data.insert(data.end(), F, F + 3);
+  }
+  size_t size() const { return data.size() / kStride; }
 };
 
 // One rank's share of the GlobalSums, as exact sums (core/ExactSum.hpp): each item's term is
@@ -99,7 +116,13 @@ struct Model {
   // Global reductions for components that need a value over all ranks inside a phase (a rigid
   // body's resultant): core does the communication.
   void sumAll(std::vector<double>& values) const;
+  void sumAll(std::vector<ExactSum>& values) const;  // exact: the same bits on any rank count
   void maxAll(std::vector<double>& values) const;
+  // Loads on FE nodes that any rank may compute (contact reactions), added to `target` in one
+  // order on every rank (theory.md §6.4): every rank's records reach every rank, sorted by key,
+  // and each adds w_j F to its nodes j, so every copy of a node gets the same sum on any number
+  // of ranks. Collective.
+  void addNodeLoads(const NodeLoads& loads, const Vec3View& target) const;
   std::vector<double> allGather(const std::vector<double>& values) const;  // rank order
   // Seconds spent in those reductions (waiting for other ranks included): the scheduler takes
   // them out of the phases' compute time that balancing by time measures.
@@ -116,6 +139,8 @@ struct Model {
 
  private:
   mutable Timer reductions_{"reductions"};
+  mutable std::unordered_map<GlobalId, int> nodeIndex_;  // mesh node id -> index (addNodeLoads)
+  mutable int nodeIndexFor_ = -1;                        // the node count it was built for
 };
 
 }  // namespace shrike

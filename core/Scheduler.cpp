@@ -208,6 +208,8 @@ void Scheduler::computeForces(Model& model) {
     Kokkos::deep_copy(model.nodes.f, 0.0);
     Kokkos::deep_copy(model.nodes.mt, 0.0);
     Kokkos::deep_copy(model.nodes.fc, 0.0);
+    Kokkos::deep_copy(model.nodes.fx, 0.0);
+    if (model.nodes.slots.extent(0) > 0) Kokkos::deep_copy(model.nodes.slots, 0.0);
   }
   for (Phase p : {Phase::Rates, Phase::Materials, Phase::Forces, Phase::Contact}) {
     refreshFor(p, model);
@@ -442,24 +444,28 @@ void Scheduler::checkState(const Model& model) const {
   stopRunIfAny(msg);
 }
 
-// theory.md §4.1: the nodal force assembled from every rank's elements and the contact, then
-// a = f / m with the lumped mass (rigid-body nodes are moved by their body, not by a).
+// theory.md §4.1, §6.4: the nodal force f = f_e + f_x + f_c — the elements' part (on a node
+// shared by ranks, its elements' slots added in element order), the body forces and the
+// contact — then a = f / m with the lumped mass (rigid-body nodes are moved by their body).
 void Scheduler::assembleNodes(Model& model) {
   auto& N = model.nodes;
   if (N.count == 0) return;
   if (nodeExchange_) {
     ScopedTimer t(timer("halo"));
-    nodeExchange_->sumShared(N.f, model);
-    nodeExchange_->sumShared(N.fc, model);
-    nodeExchange_->sumShared(N.mt, model);
+    nodeExchange_->assembleSlots(model);  // fc: every copy has all of it (Model::addNodeLoads)
   }
   auto f = N.f;
+  auto fx = N.fx;
+  auto fc = N.fc;
   auto a = N.a;
   auto m = N.m;
   Kokkos::parallel_for(
       "shrike::node_acceleration", RangePolicy(0, N.count), KOKKOS_LAMBDA(int i) {
         const double inv = m(i) > 0 ? 1 / m(i) : 0.0;
-        for (int d = 0; d < 3; ++d) a(i, d) = f(i, d) * inv;
+        for (int d = 0; d < 3; ++d) {
+          f(i, d) = (f(i, d) + fx(i, d)) + fc(i, d);
+          a(i, d) = f(i, d) * inv;
+        }
       });
 }
 

@@ -42,9 +42,10 @@ class ParticleExchange {
 class NodeExchange {
  public:
   virtual ~NodeExchange() = default;
-  // Every copy of a shared node gets the sum of all ranks' contributions (in rank order, so
-  // the copies stay bitwise identical).
-  virtual void sumShared(Vec3View f, Model& model) = 0;
+  // The element contributions to the nodes of the plan's slot nodes (ElementBlockData::slot):
+  // f and mt of each such node = the sum of its elements' slots, one by one in the order of the
+  // elements (block, then element), on every copy (theory.md §6.4).
+  virtual void assembleSlots(Model& model) = 0;
 };
 
 class Scheduler {

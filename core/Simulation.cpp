@@ -181,6 +181,7 @@ struct Simulation::Outputs {
   std::vector<std::string> globalNames;
   double interval = 0, historyInterval = 0, nextFrame = 0, nextHistory = 0;
   std::string writeError;  // the first failed write (a fault then writes nothing more)
+  bool faulted = false;    // a non-finite global sum stopped the run (not checked again)
   long long lastFrameStep = -1, lastHistoryStep = -1;
   double lastFrameTime = -1e300;
   // Checkpoints.
@@ -544,6 +545,30 @@ void Simulation::output(bool force) {
   if (!failed.empty()) {
     out_->writeError = failed;
     throw RunError(failed, true);
+  }
+  // A global sum that overflowed (a velocity of 1e300 gives a finite position but an infinite
+  // kinetic energy) is a fault like a non-finite field: the row and frame are written, then the
+  // run stops. The sums are the same on every rank, so every rank stops here.
+  if (!out_->faulted) {
+    std::vector<std::pair<std::string, double>> cols = {{"kinetic_energy", s.kinetic},
+                                                        {"internal_energy", s.internal},
+                                                        {"hourglass_energy", s.hourglass},
+                                                        {"contact_energy", s.contact},
+                                                        {"external_work", s.external},
+                                                        {"momentum_x", s.momentum[0]},
+                                                        {"momentum_y", s.momentum[1]},
+                                                        {"momentum_z", s.momentum[2]},
+                                                        {"mass", s.mass}};
+    cols.insert(cols.end(), s.extra.begin(), s.extra.end());
+    for (const auto& [name, v] : cols) {
+      if (std::isfinite(v)) continue;
+      std::ostringstream m;
+      m << "the global sum '" << name << "' is " << v << " at step " << step << ", t = " << t
+        << " ms (a value of the input far too large, such as an initial velocity, or a "
+           "diverging state); history row and result frame written";
+      out_->faulted = true;
+      throw RunError(m.str(), true);
+    }
   }
 }
 

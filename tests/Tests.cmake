@@ -220,11 +220,30 @@ set_tests_properties(restart.sigterm.np2 PROPERTIES LABELS "verification;np2" PR
 # halos with several neighbours). ranks_check.py --set Reproducible false makes them fail.
 set(ranks_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks_check.py
     --shrike $<TARGET_FILE:shrike> "--mpiexec=${restart_mpiexec}")
-foreach(case sph_collision verification/sod)
+# The FE cantilevers (hex8, shells): their RCB-split elements' contributions to shared nodes
+# summed from slots in element order. Contact, its records added in key order on every rank: the
+# bird at 15 degrees on an elastic shell plate (bird_shell, 38 particles in contact at most), a
+# sphere on an elastic plate, FE-FE Nodes to Surface (the block 0.05 mm above the plate: 136 slave
+# nodes in contact); and the small fan to 0.6 ms (SPH bird, rigid rotating blades).
+foreach(case sph_collision verification/sod verification/fe_cantilever verification/shell_cantilever
+        verification/bird_shell verification/contact_sphere verification/contact_fe_block fan_birdstrike)
   get_filename_component(name ${case} NAME)
   if(name STREQUAL "sod")
     set(args --end-time 0.03
         --replace "{-0.6, 0, 0}" "{-0.1, 0, 0}" --replace "{1.0, 0.04, 0.04}" "{0.1, 0.04, 0.04}")
+  elseif(name STREQUAL "fe_cantilever")
+    set(args --end-time 0.8)
+  elseif(name STREQUAL "shell_cantilever")
+    set(args --end-time 4)
+  elseif(name STREQUAL "bird_shell")
+    set(args --end-time 0.1)
+  elseif(name STREQUAL "contact_sphere")
+    set(args --end-time 0.012)
+  elseif(name STREQUAL "contact_fe_block")
+    set(args --end-time 0.012
+        --replace "{-4.7, -4.8, 0.5}" "{-4.7, -4.8, 0.05}" --replace "{5.3, 5.2, 6.5}" "{5.3, 5.2, 6.05}")
+  elseif(name STREQUAL "fan_birdstrike")
+    set(args --end-time 0.6)
   else()
     set(args --end-time 0.004)
   endif()

@@ -77,6 +77,10 @@ def main():
                 text = text.replace('<ParameterList name="Time">',
                                     '<ParameterList name="Parallel">\n' + block +
                                     '  </ParameterList>\n  <ParameterList name="Time">', 1)
+    # Mesh files named relative to the input: made absolute, since the copy lives elsewhere.
+    here = os.path.dirname(os.path.abspath(a.input))
+    text = re.sub(r'(<Parameter name="File" type="string" value=")([^"/][^"]*)(")',
+                  lambda m: m.group(1) + os.path.join(here, m.group(2)) + m.group(3), text)
     xml = os.path.join(a.work, 'case.xml')
     open(xml, 'w').write(text)
     mpi = a.mpiexec.split()

@@ -98,6 +98,9 @@ std::shared_ptr<MpiNodeExchange> MpiNodeExchange::distribute(Model& model) {
   }
   for (auto& u : users) std::sort(u.begin(), u.end());
 
+  const std::vector<Kokkos::View<int**, Layout, HostSpace>> connGlobal = conn;  // mesh node numbers
+  std::vector<int> localOf(size_t(ne), -1);  // deformable element k -> its index on this rank
+
   // 3. Keep my elements (all of a rigid block) and their nodes.
   std::vector<int> keepNode;
   std::vector<int> newIndex(size_t(nn), -1);
@@ -116,7 +119,12 @@ std::shared_ptr<MpiNodeExchange> MpiNodeExchange::distribute(Model& model) {
       const int per = blk.pointsPerElement();
       std::vector<int> keep;
       for (int e = 0; e < blk.numElements(); ++e) {
-        if (blk.body >= 0 || owner[size_t(k++)] == me) keep.push_back(e);
+        if (blk.body >= 0) {
+          keep.push_back(e);
+          continue;
+        }
+        if (owner[size_t(k)] == me) localOf[size_t(k)] = int(keep.size()), keep.push_back(e);
+        ++k;
       }
       if (blk.body >= 0) continue;  // rigid blocks stay whole (and take no deformable number)
       auto& c = conn[b];
@@ -160,57 +168,134 @@ std::shared_ptr<MpiNodeExchange> MpiNodeExchange::distribute(Model& model) {
       if (r != me) plan->shared_[size_t(r)].push_back(int(j));
   }
   Kokkos::deep_copy(N.counted, counted);
-  // The order of contributions for each shared node: ranks ascending.
-  plan->order_.clear();
-  for (int r = 0; r < P; ++r)
-    for (size_t k = 0; k < plan->shared_[size_t(r)].size(); ++k)
-      plan->order_.push_back({plan->shared_[size_t(r)][k], r, int(k)});
-  std::sort(plan->order_.begin(), plan->order_.end(), [](const Entry& a, const Entry& b) {
-    return a.node != b.node ? a.node < b.node : a.rank < b.rank;
-  });
+  plan->planSlots(model, elems, owner, connGlobal, localOf, users, newIndex, hbody);
   return plan;
 }
 
-void MpiNodeExchange::sumShared(Vec3View f, Model&) {
+// 5. The element slots (theory.md §6.4). A node held by several ranks would otherwise get the
+// ranks' partial sums of its elements' forces, added in rank order: a sum whose order depends on
+// the decomposition. Its elements put their contributions into slots instead, which travel to
+// every rank holding the node and are added there one by one in the order of the elements — the
+// order in which the elements' kernels add them to an unshared node — so every copy, on any
+// number of ranks, gets the same bits.
+void MpiNodeExchange::planSlots(Model& model, const std::vector<std::pair<int, int>>& elems,
+                                const std::vector<int>& owner,
+                                const std::vector<Kokkos::View<int**, Layout, HostSpace>>& conn,
+                                const std::vector<int>& localOf,
+                                const std::vector<std::vector<int>>& users,
+                                const std::vector<int>& newIndex, const HostMirror<IntView>& body) {
   const Comm& comm = Comm::world();
   const int me = comm.rank(), P = comm.size();
-  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
-  std::vector<std::vector<double>> out(static_cast<size_t>(P)), in(static_cast<size_t>(P));
+  slotSend_.assign(size_t(P), {});
+  slotRecvCount_.assign(size_t(P), 0);
+  auto isSlotNode = [&](int i) { return body(i) < 0 && users[size_t(i)].size() > 1; };
+  // Slot nodes this rank holds, and their sources in element order.
+  std::vector<int> slotIndex(users.size(), -1);
+  std::vector<std::vector<std::pair<int, int>>> sources;  // (rank, row): rank me = a local row
+  std::vector<Kokkos::View<int**, Layout, HostSpace>> blockSlot(model.elements.size());
+  int rows = 0;
+  for (size_t k = 0; k < elems.size(); ++k) {
+    const auto [b, e] = elems[k];
+    const int o = owner[k];
+    const auto& c = conn[size_t(b)];
+    for (int a = 0; a < int(c.extent(1)); ++a) {
+      const int i = c(e, a);
+      if (!isSlotNode(i)) continue;
+      const auto& u = users[size_t(i)];
+      const bool held = std::binary_search(u.begin(), u.end(), me);
+      if (o != me && !held) continue;
+      if (slotIndex[size_t(i)] < 0)
+        slotIndex[size_t(i)] = int(sources.size()), sources.emplace_back();
+      auto& src = sources[size_t(slotIndex[size_t(i)])];
+      if (o == me) {
+        auto& bs = blockSlot[size_t(b)];
+        if (bs.extent(0) == 0) {
+          bs = Kokkos::View<int**, Layout, HostSpace>(
+              "slot", size_t(model.elements[size_t(b)].numElements()), c.extent(1));
+          Kokkos::deep_copy(bs, -1);
+        }
+        bs(localOf[k], a) = rows;
+        src.emplace_back(me, rows);
+        for (int r : u)
+          if (r != me) slotSend_[size_t(r)].push_back(rows);
+        ++rows;
+      } else {
+        src.emplace_back(o, slotRecvCount_[size_t(o)]++);
+      }
+    }
+  }
+  for (size_t b = 0; b < model.elements.size(); ++b) {
+    auto& E = model.elements[b];
+    if (blockSlot[b].extent(0) == 0) {
+      E.slot = Int2DView();
+      continue;
+    }
+    E.slot = Int2DView(E.name + ".slot", blockSlot[b].extent(0), blockSlot[b].extent(1));
+    Kokkos::deep_copy(E.slot, blockSlot[b]);
+  }
+  model.nodes.slots = Kokkos::View<Real* [6], Layout, MemSpace>("nodes.slots", size_t(rows));
+  std::vector<int> recvStart(size_t(P) + 1, 0);
+  for (int r = 0; r < P; ++r)
+    recvStart[size_t(r) + 1] = recvStart[size_t(r)] + slotRecvCount_[size_t(r)];
+  slotNode_.assign(sources.size(), -1);
+  slotOffset_.assign(1, 0);
+  slotSource_.clear();
+  for (size_t i = 0; i < users.size(); ++i) {
+    if (slotIndex[i] < 0) continue;
+    slotNode_[size_t(slotIndex[i])] = newIndex[i];
+  }
+  for (const auto& src : sources) {
+    for (const auto& [r, row] : src)
+      slotSource_.push_back(r == me ? row : -1 - (recvStart[size_t(r)] + row));
+    slotOffset_.push_back(int(slotSource_.size()));
+  }
+}
+
+void MpiNodeExchange::assembleSlots(Model& model) {
+  const Comm& comm = Comm::world();
+  const int P = comm.size();
+  NodeData& N = model.nodes;
+  if (slotNode_.empty() && N.slots.extent(0) == 0) return;
+  auto slots = Kokkos::create_mirror_view_and_copy(HostSpace(), N.slots);
+  std::vector<std::vector<double>> out(static_cast<size_t>(P));
+  std::vector<double> in;
+  std::vector<int> start(size_t(P) + 1, 0);
+  for (int r = 0; r < P; ++r)
+    start[size_t(r) + 1] = start[size_t(r)] + 6 * slotRecvCount_[size_t(r)];
+  in.resize(size_t(start[size_t(P)]));
   std::vector<MPI_Request> req;
   MPI_Comm mpi = *static_cast<MPI_Comm*>(comm.raw());
   for (int r = 0; r < P; ++r) {
-    const auto& list = shared_[size_t(r)];
-    if (list.empty()) continue;
-    in[size_t(r)].resize(3 * list.size());
-    out[size_t(r)].resize(3 * list.size());
-    for (size_t k = 0; k < list.size(); ++k)
-      for (int d = 0; d < 3; ++d) out[size_t(r)][3 * k + size_t(d)] = h(list[k], d);
-    req.emplace_back();
-    MPI_Irecv(in[size_t(r)].data(), int(in[size_t(r)].size()), MPI_DOUBLE, r, 71, mpi, &req.back());
-    req.emplace_back();
-    MPI_Isend(out[size_t(r)].data(), int(out[size_t(r)].size()), MPI_DOUBLE, r, 71, mpi, &req.back());
-  }
-  if (req.empty()) return;
-  MPI_Waitall(int(req.size()), req.data(), MPI_STATUSES_IGNORE);
-  // Sum in rank order, own contribution in its place, so every copy gets the same bits.
-  size_t k = 0;
-  while (k < order_.size()) {
-    const int node = order_[k].node;
-    double own[3] = {h(node, 0), h(node, 1), h(node, 2)};
-    double s[3] = {0, 0, 0};
-    bool ownDone = false;
-    for (; k < order_.size() && order_[k].node == node; ++k) {
-      if (!ownDone && order_[k].rank > me) {
-        for (int d = 0; d < 3; ++d) s[d] += own[d];
-        ownDone = true;
-      }
-      for (int d = 0; d < 3; ++d) s[d] += in[size_t(order_[k].rank)][3 * size_t(order_[k].index) + size_t(d)];
+    if (slotRecvCount_[size_t(r)] > 0) {
+      req.emplace_back();
+      MPI_Irecv(in.data() + start[size_t(r)], 6 * slotRecvCount_[size_t(r)], MPI_DOUBLE, r, 72, mpi,
+                &req.back());
     }
-    if (!ownDone)
-      for (int d = 0; d < 3; ++d) s[d] += own[d];
-    for (int d = 0; d < 3; ++d) h(node, d) = s[d];
+    const auto& list = slotSend_[size_t(r)];
+    if (list.empty()) continue;
+    auto& o = out[size_t(r)];
+    o.resize(6 * list.size());
+    for (size_t k = 0; k < list.size(); ++k)
+      for (int c = 0; c < 6; ++c) o[6 * k + size_t(c)] = slots(list[k], c);
+    req.emplace_back();
+    MPI_Isend(o.data(), int(o.size()), MPI_DOUBLE, r, 72, mpi, &req.back());
   }
-  Kokkos::deep_copy(f, h);
+  if (!req.empty()) MPI_Waitall(int(req.size()), req.data(), MPI_STATUSES_IGNORE);
+  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), N.f);
+  auto mt = Kokkos::create_mirror_view_and_copy(HostSpace(), N.mt);
+  for (size_t s = 0; s < slotNode_.size(); ++s) {
+    const int node = slotNode_[s];
+    double sum[6] = {0, 0, 0, 0, 0, 0};
+    for (int q = slotOffset_[s]; q < slotOffset_[s + 1]; ++q) {
+      const int src = slotSource_[size_t(q)];
+      for (int c = 0; c < 6; ++c)
+        sum[c] += src >= 0 ? slots(src, c) : in[size_t(6 * (-1 - src) + c)];
+    }
+    // The elements added nothing to a slot node: its element part is this sum.
+    for (int d = 0; d < 3; ++d) f(node, d) += sum[d], mt(node, d) += sum[3 + d];
+  }
+  Kokkos::deep_copy(N.f, f);
+  Kokkos::deep_copy(N.mt, mt);
 }
 
 }  // namespace shrike

@@ -1,6 +1,7 @@
 // The FE decomposition and its node plan (theory.md §6): deformable elements are split between
 // the ranks by Zoltan2 RCB on their centroids, once, at set-up; every rank keeps the nodes of its
-// elements, and the nodes it shares with other ranks sum their forces through this plan. Rigid
+// elements, and the nodes it shares with other ranks get their elements' forces through this
+// plan's slots, added in element order on every copy (theory.md §6.4). Rigid
 // bodies are held whole by every rank (their nodes move with the body, which every rank
 // advances identically from globally reduced resultants).
 #pragma once
@@ -17,16 +18,23 @@ class MpiNodeExchange : public NodeExchange {
   // Keeps this rank's share of the elements every rank built; renumbers the nodes; marks the
   // counted copy of every node (the lowest rank holding it). Collective.
   static std::shared_ptr<MpiNodeExchange> distribute(Model& model);
-  void sumShared(Vec3View f, Model& model) override;
+  void assembleSlots(Model& model) override;
   // Nodes shared with each other rank (local indices, ordered by global id), for tests.
   const std::vector<std::vector<int>>& sharedWith() const { return shared_; }
 
  private:
   std::vector<std::vector<int>> shared_;  // [rank] local node indices, gid order
-  struct Entry {
-    int node, rank, index;  // local node, the other rank, position in that rank's buffer
-  };
-  std::vector<Entry> order_;  // by node, then rank
+  // The element slots (theory.md §6.4): rows of NodeData::slots sent to each rank (in the order
+  // of the elements and their local nodes), rows received from each, and for every slot node
+  // its sources in element order: a row of slots (>= 0) or -1 - position in the received rows.
+  void planSlots(Model& model, const std::vector<std::pair<int, int>>& elems,
+                 const std::vector<int>& owner,
+                 const std::vector<Kokkos::View<int**, Layout, HostSpace>>& conn,
+                 const std::vector<int>& localOf, const std::vector<std::vector<int>>& users,
+                 const std::vector<int>& newIndex, const HostMirror<IntView>& body);
+  std::vector<std::vector<int>> slotSend_;
+  std::vector<int> slotRecvCount_;
+  std::vector<int> slotNode_, slotOffset_, slotSource_;
 };
 
 }  // namespace shrike

@@ -54,7 +54,8 @@ std::vector<double> pack(const ParticleSet& P) {
   }
   return out;
 }
-// FE nodes (the counted copies): gid, x0[3], x[3], v[3], contact force[3].
+// FE nodes (the counted copies): gid, x0[3], x[3], v[3], contact force[3] (every copy holds the
+// whole contact force, rigid bodies' nodes too: Model::addNodeLoads).
 constexpr int kNodeStride = 13;
 std::vector<double> packNodes(const NodeData& N) {
   std::vector<double> out;
@@ -71,27 +72,6 @@ std::vector<double> packNodes(const NodeData& N) {
     for (int d = 0; d < 3; ++d) out.push_back(x0(i, d));
     for (int d = 0; d < 3; ++d) out.push_back(x(i, d));
     for (int d = 0; d < 3; ++d) out.push_back(v(i, d));
-    for (int d = 0; d < 3; ++d) out.push_back(fc(i, d));
-  }
-  return out;
-}
-
-// Contact forces on the copies of rigid-body nodes that are not the counted ones: a rigid block
-// is held whole by every rank and its nodes are not in the node plan (the body sums its
-// resultant itself), so each rank's contacts load its own copy: gid, force[3] for the nonzero
-// ones, added to the counted copy's in the output.
-constexpr int kRigidContactStride = 4;
-std::vector<double> packRigidContact(const NodeData& N) {
-  std::vector<double> out;
-  if (N.count == 0) return out;
-  auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), N.gid);
-  auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
-  auto body = Kokkos::create_mirror_view_and_copy(HostSpace(), N.body);
-  auto fc = Kokkos::create_mirror_view_and_copy(HostSpace(), N.fc);
-  for (int i = 0; i < N.count; ++i) {
-    if (counted(i) || body(i) < 0) continue;
-    if (fc(i, 0) == 0 && fc(i, 1) == 0 && fc(i, 2) == 0) continue;
-    out.push_back(double(gid(i)));
     for (int d = 0; d < 3; ++d) out.push_back(fc(i, d));
   }
   return out;
@@ -278,7 +258,6 @@ void Results::write(const Model& model, const std::vector<double>& globals) {
   const int stride = kHead + nf;
   auto all = comm.gather(pack(model.particles));
   const std::vector<double> feNodesAll = comm.gather(packNodes(model.nodes));
-  const std::vector<double> rigidContact = comm.gather(packRigidContact(model.nodes));
   std::vector<std::vector<double>> feElementsAll;
   for (size_t b = 0; b < model.elements.size(); ++b)
     feElementsAll.push_back(comm.gather(packElements(model, b, false)));
@@ -299,10 +278,6 @@ void Results::write(const Model& model, const std::vector<double>& globals) {
       nodal[size_t(3 + d)][i] = feNodesAll[k + 7 + size_t(d)];
       nodal[size_t(6 + d)][i] = feNodesAll[k + 10 + size_t(d)];
     }
-  }
-  for (size_t k = 0; k + kRigidContactStride <= rigidContact.size(); k += kRigidContactStride) {
-    const size_t i = feIndex((long long)rigidContact[k]);
-    for (int d = 0; d < 3; ++d) nodal[size_t(6 + d)][i] += rigidContact[k + 1 + size_t(d)];
   }
   std::vector<std::vector<double>> fields(size_t(nf), std::vector<double>(n, 0.0));
   std::vector<char> seen(n, 0);

@@ -5,6 +5,8 @@
 #include <map>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "core/Error.hpp"
 
 namespace shrike {
@@ -145,10 +147,34 @@ std::array<Point3, 3> frameAlong(Point3 axis, const std::string& generator) {
 // model before the decomposition, and ids are 32-bit; a spacing far too small for the shape
 // would otherwise exhaust the memory (or overflow the counts) instead of giving a message.
 constexpr double kMaxItems = 1e9;
+// Bytes one item takes while the model is built (every rank holds the whole model until the
+// decomposition): a particle 890 B in the solver (docs/performance.md) plus the mesh as read and
+// the generator's points; an element its fields and connectivity; a node its fields.
+double bytesPerItem(const std::string& what) {
+  if (what == "particles" || what == "lattice cells") return 1100;
+  if (what == "nodes") return 300;
+  return 450;  // elements
+}
+double physicalMemory() {
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? double(pages) * double(size) : 0.0;
+}
 void checkCount(double n, const std::string& generator, const std::string& what) {
   if (!(n <= kMaxItems))
     fail(generator, "would make " + str(n) + " " + what + ", more than the " + str(kMaxItems) +
                         " one part may have (is the spacing or the cell count much too fine?)");
+  // The memory they need, before anything is allocated (a bad_alloc would be all the user saw).
+  const double need = n * bytesPerItem(what), have = physicalMemory();
+  if (have > 0 && need > 0.8 * have) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "would make " << n << " " << what << ", about " << need / 1073741824.0
+      << " GiB while the model is built on every rank, more than this machine's memory ("
+      << have / 1073741824.0
+      << " GiB; 80 % of it is the limit): is the spacing or the cell count much "
+         "too fine?";
+    fail(generator, m.str());
+  }
 }
 
 void checkDx(double dx, const std::string& generator) {

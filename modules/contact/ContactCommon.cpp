@@ -437,42 +437,42 @@ void bucketCandidates(const FaceSet& F, const Vec3View& nodeX, const std::vector
   Kokkos::deep_copy(candStart, hs), Kokkos::deep_copy(candFace, hc);
 }
 
-void Diagnostics::update(Model& model, const double f[3], double dEnergy, int count, double maxPen,
-                         bool first) {
+void Diagnostics::update(Model& model, const ExactSum f[3], const ExactSum& dEnergy, int count,
+                         double maxPen, bool first) {
   energy += dEnergy;
-  std::vector<double> sums = {f[0], f[1], f[2], double(count)};
+  std::vector<ExactSum> sums = {f[0], f[1], f[2], ExactSum(double(count))};
   model.sumAll(sums);
   std::vector<double> mx = {maxPen};
   model.maxAll(mx);
-  force = {sums[0], sums[1], sums[2]};
-  globalActive = (long long)sums[3];
+  force = {sums[0].value(), sums[1].value(), sums[2].value()};
+  globalActive = (long long)sums[3].value();
   active = globalActive;
   maxPenetration = mx[0];
-  // Only the root's copy of the global values enters the (summed) history.
-  if (!model.rootRank()) force = {0, 0, 0}, active = 0;
-  if (first) energy = 0;  // no work at t = 0
+  if (first) energy = ExactSum();  // no work at t = 0
 }
 
 void Diagnostics::save(StateWriter& w) const {
-  w.rankValues("diagnostics", {energy, force[0], force[1], force[2], double(active)});
-  w.values("diagnostics global", {maxPenetration, double(globalActive)});
+  w.rankValues("diagnostics energy", energy.words());
+  w.values("diagnostics global",
+           {maxPenetration, double(globalActive), force[0], force[1], force[2]});
 }
 
 void Diagnostics::load(const StateReader& r) {
-  const auto a = r.rankValues("diagnostics");
   const auto g = r.values("diagnostics global");
-  if (a.size() != 5 || g.size() != 2) r.fail("contact: malformed diagnostics");
-  energy = a[0], force = {a[1], a[2], a[3]}, active = (long long)a[4];
-  maxPenetration = g[0], globalActive = (long long)g[1];
+  if (g.size() != 5) r.fail("contact: malformed diagnostics");
+  energy = ExactSum::fromWords(r.rankValues("diagnostics energy"));
+  maxPenetration = g[0], globalActive = (long long)g[1], force = {g[2], g[3], g[4]};
+  active = globalActive;
 }
 
 void Diagnostics::addSums(const Model& model, LocalSums& s, const std::string& name) const {
   s.contact += energy;
-  const bool root = model.rootRank();
+  // The global values, once (on the root).
+  const double w = model.rootRank() ? 1.0 : 0.0;
   const char* c[3] = {"x", "y", "z"};
-  for (int d = 0; d < 3; ++d) s.column("contact_" + name + "_force_" + c[d], force[size_t(d)]);
-  s.column("contact_" + name + "_active", double(active));
-  s.column("contact_" + name + "_max_penetration", root ? maxPenetration : 0.0);
+  for (int d = 0; d < 3; ++d) s.column("contact_" + name + "_force_" + c[d], w * force[size_t(d)]);
+  s.column("contact_" + name + "_active", w * double(active));
+  s.column("contact_" + name + "_max_penetration", w * maxPenetration);
   s.column("contact_" + name + "_energy", energy);
 }
 

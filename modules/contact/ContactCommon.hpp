@@ -272,15 +272,13 @@ KOKKOS_INLINE_FUNCTION void relativeVelocity(const double vs[3], const Vec3View&
 }
 
 // theory.md eq. (52): the reaction -N_a F of the force F on a slave, on the face's nodes, into
-// the node forces and their contact part (scatter-view accesses).
+// the nodes' contact forces (a scatter-view access; the scheduler adds them to the node forces,
+// theory.md §6.4).
 template <class Access>
-KOKKOS_INLINE_FUNCTION void addReaction(Access& force, Access& contactForce, const FaceSet& F, int f,
+KOKKOS_INLINE_FUNCTION void addReaction(Access& contactForce, const FaceSet& F, int f,
                                         const double Nq[4], const double Fs[3]) {
   for (int q = 0; q < 4; ++q)
-    for (int d = 0; d < 3; ++d) {
-      force(F.nodes(f, q), d) -= Nq[q] * Fs[d];
-      contactForce(F.nodes(f, q), d) -= Nq[q] * Fs[d];
-    }
+    for (int d = 0; d < 3; ++d) contactForce(F.nodes(f, q), d) -= Nq[q] * Fs[d];
 }
 
 // theory.md §5.3: the faces' boxes grown by `margin` binned on a grid; slave i (point pts[3i..],
@@ -297,14 +295,16 @@ double largestFaceNodeSpeed(const FaceSet& F, const Vec3View& nodeV);
 // penetration, contact energy (eq. (54)), all global; only the root's copy enters the summed
 // history.
 struct Diagnostics {
-  double energy = 0, maxPenetration = 0;
-  std::array<double, 3> force{0, 0, 0};
+  ExactSum energy;  // this rank's share: exact sums of the slaves' terms (theory.md §6.4)
+  double maxPenetration = 0;
+  std::array<double, 3> force{0, 0, 0};  // on every rank
   long long active = 0;
   long long globalActive = 0;  // on every rank
-  // After the force kernel: this rank's force on the masters, its share of the contact energy's
-  // change over the step (minus the contact forces' work), count and largest penetration;
-  // reduces them over the ranks.
-  void update(Model& model, const double f[3], double dEnergy, int count, double maxPen, bool first);
+  // After the force kernel: this rank's force on the masters and its share of the contact
+  // energy's change over the step (minus the contact forces' work), as exact sums of the
+  // slaves' terms, count and largest penetration; reduces them over the ranks.
+  void update(Model& model, const ExactSum f[3], const ExactSum& dEnergy, int count, double maxPen,
+              bool first);
   // Restart (core/io/Checkpoint.hpp): the energy (this rank's share) and the last values.
   void save(StateWriter& w) const;
   void load(const StateReader& r);

@@ -425,8 +425,6 @@ class NodeSurfaceContact : public ContactInterface {
     auto nx = N.x;
     auto nvs = N.vs;
     auto m = N.m;
-    auto fnod = Kokkos::Experimental::create_scatter_view(N.f);
-    auto fcon = Kokkos::Experimental::create_scatter_view(N.fc);
     const FaceSet F = F_;
     auto cs = candStart_;
     auto cf = candFace_;
@@ -439,7 +437,11 @@ class NodeSurfaceContact : public ContactInterface {
     // The soft stiffness with the step of the last search (a step shortened to land on an
     // output time must not stiffen the contact).
     const double dtk = stiffnessDt_ > 0 ? stiffnessDt_ : dt;
-    double fx = 0, fy = 0, fz = 0, power = 0, maxPen = 0;
+    // Force on the masters (3) and the energy's change (minus the work, eq. (56)): exact sums
+    // of the slaves' terms (theory.md §6.4).
+    ExactSums<4> sums;
+    const double halfDt = 0.5 * model.t.dtPrev;
+    double maxPen = 0;
     int count = 0;
     if (dt <= 0 && !first) return;
     if (int(prevFace_.extent(0)) != n) allocateHistory();
@@ -449,7 +451,7 @@ class NodeSurfaceContact : public ContactInterface {
     auto nv = N.v;  // v^{n-1/2}: the velocity that moved the nodes over the step just ended
     Kokkos::parallel_reduce(
         "shrike::contact_nodes_to_surface", RangePolicy(0, n),
-        KOKKOS_LAMBDA(int s, double& sx, double& sy, double& sz, double& pw, int& cnt, double& mx) {
+        KOKKOS_LAMBDA(int s, ExactSums<4>& q, int& cnt, double& mx) {
           const int i = sn(s);
           // theory.md eq. (56): the work over the step just ended of the force at its start.
           if (pface(s) >= 0) {
@@ -457,7 +459,7 @@ class NodeSurfaceContact : public ContactInterface {
             const double Np[4] = {pN(s, 0), pN(s, 1), pN(s, 2), pN(s, 3)};
             double vrel[3];
             relativeVelocity(vh, nv, F, pface(s), Np, vrel);
-            pw += pF(s, 0) * vrel[0] + pF(s, 1) * vrel[1] + pF(s, 2) * vrel[2];
+            q[3] += -(halfDt * (pF(s, 0) * vrel[0] + pF(s, 1) * vrel[1] + pF(s, 2) * vrel[2]));
             pface(s) = -1;
           }
           if (cs(s) == cs(s + 1)) return;
@@ -485,33 +487,56 @@ class NodeSurfaceContact : public ContactInterface {
           const double fn = normalForce(opt, k, hit.g, mu, hit.n, vr);  // >= 0
           double Fs[3] = {fn * hit.n[0], fn * hit.n[1], fn * hit.n[2]};
           addFriction(opt, fn, hit.n, vr, m(i), dt, Fs);
-          auto fa = fnod.access();
-          auto fca = fcon.access();
-          for (int d = 0; d < 3; ++d) fa(i, d) += Fs[d], fca(i, d) += Fs[d];
-          addReaction(fa, fca, F, best, Nq, Fs);
+          // F on the slave node, -N_a F on the face's nodes: added from the records below, in
+          // the order of the slaves on every rank (Model::addNodeLoads).
           // Force on the master parts.
           const double w = double(smas(s)) - double(fmas(best));
-          sx += w * Fs[0], sy += w * Fs[1], sz += w * Fs[2];
+          for (int d = 0; d < 3; ++d) q[d] += w * Fs[d];
           // ... and the work of this force over the same step (eq. (56)).
           const double vh[3] = {nv(i, 0), nv(i, 1), nv(i, 2)};
           double vrel[3];
           relativeVelocity(vh, nv, F, best, Nq, vrel);
-          pw += Fs[0] * vrel[0] + Fs[1] * vrel[1] + Fs[2] * vrel[2];
+          q[3] += -(halfDt * (Fs[0] * vrel[0] + Fs[1] * vrel[1] + Fs[2] * vrel[2]));
           pface(s) = best;
           for (int q = 0; q < 4; ++q) pN(s, q) = Nq[q];
           for (int d = 0; d < 3; ++d) pF(s, d) = Fs[d];
           mx = -hit.g > mx ? -hit.g : mx;
           cnt += 1;
         },
-        fx, fy, fz, power, count, Kokkos::Max<double>(maxPen));
+        ExactReducer<ExactSums<4>>(sums), count, Kokkos::Max<double>(maxPen));
     if (n == 0 || count == 0) maxPen = 0;
-    Kokkos::Experimental::contribute(N.f, fnod);
-    Kokkos::Experimental::contribute(N.fc, fcon);
-    const double f[3] = {fx, fy, fz};
+    addForces(model);
+    const ExactSum f[3] = {sums[0], sums[1], sums[2]};
     // Minus the work of the contact forces over the step just ended, ½ (F^{n-1} + F^n) . dx_rel
     // with dx_rel = v_rel^{n-1/2} dt (eq. (56)).
-    diag_.update(model, f, -0.5 * power * model.t.dtPrev, count, maxPen, first);
+    diag_.update(model, f, sums[3], count, maxPen, first);
     if (first) diag_.reportInitial(model, p_, name_, "node(s)");
+  }
+
+  // This step's forces from the slaves' records (prevFace_, prevN_, prevF_): F on the slave
+  // node, -N_a F on the face's nodes (theory.md eq. 52), added on every rank in the order of
+  // the slaves (theory.md §6.4; the slave list is the same on every rank).
+  void addForces(Model& model) {
+    NodeLoads loads;
+    const int n = numSlaves_;
+    if (n > 0) {
+      auto pf = Kokkos::create_mirror_view_and_copy(HostSpace(), prevFace_);
+      auto pN = Kokkos::create_mirror_view_and_copy(HostSpace(), prevN_);
+      auto pF = Kokkos::create_mirror_view_and_copy(HostSpace(), prevF_);
+      auto sn = Kokkos::create_mirror_view_and_copy(HostSpace(), slaveNode_);
+      auto ngid = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.gid);
+      auto faceNodes = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.nodes);
+      for (int s = 0; s < n; ++s) {
+        const int f = pf(s);
+        if (f < 0) continue;
+        GlobalId node[5] = {ngid(sn(s)), 0, 0, 0, 0};
+        double w[5] = {1, 0, 0, 0, 0};
+        for (int q = 0; q < 4; ++q) node[1 + q] = ngid(faceNodes(f, q)), w[1 + q] = -pN(s, q);
+        const double F[3] = {pF(s, 0), pF(s, 1), pF(s, 2)};
+        loads.add(GlobalId(s), 5, node, w, F);
+      }
+    }
+    model.addNodeLoads(loads, model.nodes.fc);
   }
 
   Params p_;

@@ -195,8 +195,6 @@ class ParticleSurfaceContact : public ContactInterface {
     auto mat = P.material;
     auto nx = N.x;
     auto nvs = N.vs;
-    auto fnod = Kokkos::Experimental::create_scatter_view(N.f);
-    auto fcon = Kokkos::Experimental::create_scatter_view(N.fc);
     const FaceSet F = F_;
     auto cs = candStart_;
     auto cf = candFace_;
@@ -207,7 +205,8 @@ class ParticleSurfaceContact : public ContactInterface {
     // The soft stiffness s m / dt^2 with the step of the last search, not the current one: a
     // step shortened to land on an output or end time must not make the contact stiffer.
     const double dtk = stiffnessDt_ > 0 ? stiffnessDt_ : dt;
-    double fx = 0, fy = 0, fz = 0, maxPen = 0, probeForce = 0;
+    ExactSums<4> sums;  // force on the masters (3), probe force: exact (theory.md §6.4)
+    double maxPen = 0;
     int count = 0;
     const double pr2 = probeRadius_ * probeRadius_;
     const double pc[3] = {probeCenter_[0], probeCenter_[1], probeCenter_[2]};
@@ -229,7 +228,7 @@ class ParticleSurfaceContact : public ContactInterface {
     auto pp = P.p;
     Kokkos::parallel_reduce(
         "shrike::contact_particles_to_surface", RangePolicy(0, n),
-        KOKKOS_LAMBDA(int i, double& sx, double& sy, double& sz, double& pf, int& cnt) {
+        KOKKOS_LAMBDA(int i, ExactSums<4>& q, int& cnt) {
           penv(i) = 0;
           presv(i) = -1e300;
           rface(i) = -1;
@@ -250,10 +249,9 @@ class ParticleSurfaceContact : public ContactInterface {
           double Fp[3] = {fn * hit.n[0], fn * hit.n[1], fn * hit.n[2]};
           addFriction(opt, fn, hit.n, vr, m(i), dt, Fp);
           for (int d = 0; d < 3; ++d) a(i, d) += Fp[d] / m(i);
-          auto fa = fnod.access();
-          auto fca = fcon.access();
-          addReaction(fa, fca, F, best, Nq, Fp);
-          sx -= Fp[0], sy -= Fp[1], sz -= Fp[2];
+          // The reaction on the face's nodes is added from the records below, in the order of
+          // the particles' ids on every rank (Model::addNodeLoads).
+          for (int d = 0; d < 3; ++d) q[d] += -Fp[d];
           penv(i) = -hit.g;
           presv(i) = pp(i);
           // The record for this step's work (addStepWork): face, shape functions, force and
@@ -270,10 +268,10 @@ class ParticleSurfaceContact : public ContactInterface {
             double d[3] = {p[0] - pc[0], p[1] - pc[1], p[2] - pc[2]};
             const double dn = d[0] * hit.n[0] + d[1] * hit.n[1] + d[2] * hit.n[2];
             for (int q = 0; q < 3; ++q) d[q] -= dn * hit.n[q];
-            if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= pr2) pf += fn;
+            if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= pr2) q[3] += fn;
           }
         },
-        fx, fy, fz, probeForce, count);
+        ExactReducer<ExactSums<4>>(sums), count);
     Kokkos::parallel_reduce(
         "shrike::contact_largest_penetration", RangePolicy(0, n),
         KOKKOS_LAMBDA(int i, double& mx) { mx = penv(i) > mx ? penv(i) : mx; },
@@ -284,21 +282,20 @@ class ParticleSurfaceContact : public ContactInterface {
         "shrike::contact_largest_pressure", RangePolicy(0, n),
         KOKKOS_LAMBDA(int i, double& mx) { mx = presv(i) > mx ? presv(i) : mx; },
         Kokkos::Max<double>(maxP));
-    Kokkos::Experimental::contribute(N.f, fnod);
-    Kokkos::Experimental::contribute(N.fc, fcon);
-    const double f[3] = {fx, fy, fz};
+    addReactions(model, n);
+    const ExactSum f[3] = {sums[0], sums[1], sums[2]};
     recCount_ = n;
     // The contact energy (eq. (54)) gets this step's work in addStepWork.
-    diag_.update(model, f, 0.0, count, maxPen, first);
+    diag_.update(model, f, ExactSum(), count, maxPen, first);
     std::vector<double> mx = {maxP};
     model.maxAll(mx);
     maxPressure_ = mx[0] > -1e299 ? mx[0] : 0.0;
     if (probeRadius_ > 0) {
       // theory.md §5.6: the probe pressure, sampled every step so that its peak is not missed
       // between output times.
-      std::vector<double> pf = {probeForce};
+      std::vector<ExactSum> pf = {sums[3]};
       model.sumAll(pf);
-      probe_ = pf[0] / (probeFraction_ * M_PI * pr2);
+      probe_ = pf[0].value() / (probeFraction_ * M_PI * pr2);
       probePeak_ = std::max(probePeak_, probe_);
     }
     if (first) diag_.reportInitial(model, p_, name_, "particle(s)");
@@ -319,20 +316,46 @@ class ParticleSurfaceContact : public ContactInterface {
     auto v = model.particles.v;
     auto nv = model.nodes.v;
     const FaceSet F = F_;
-    double work = 0;
+    ExactSum work;  // minus the work: one exact term per particle (theory.md §6.4)
     Kokkos::parallel_reduce(
         "shrike::contact_particles_step_work", RangePolicy(0, recCount_),
-        KOKKOS_LAMBDA(int i, double& w) {
+        KOKKOS_LAMBDA(int i, ExactSum& w) {
           const int f = rface(i);
           if (f < 0) return;
           const double Nq[4] = {rN(i, 0), rN(i, 1), rN(i, 2), rN(i, 3)};
           const double vp[3] = {v(i, 0), v(i, 1), v(i, 2)};
           double vr[3];
           relativeVelocity(vp, nv, F, f, Nq, vr);
-          for (int d = 0; d < 3; ++d) w += rF(i, d) * 0.5 * (rV(i, d) + vr[d]);
+          double p = 0;
+          for (int d = 0; d < 3; ++d) p += rF(i, d) * 0.5 * (rV(i, d) + vr[d]);
+          w += -(p * dtn);
         },
-        work);
-    diag_.energy -= work * dtn;
+        ExactReducer<ExactSum>(work));
+    diag_.energy += work;
+  }
+
+  // The reactions -N_a F on the face nodes of this step's contacts (theory.md eq. 52), from the
+  // records, added on every rank in the order of the particles' ids (theory.md §6.4).
+  void addReactions(Model& model, int n) {
+    NodeLoads loads;
+    if (n > 0) {
+      auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), model.particles.gid);
+      auto rf = Kokkos::create_mirror_view_and_copy(HostSpace(), recFace_);
+      auto rN = Kokkos::create_mirror_view_and_copy(HostSpace(), recN_);
+      auto rF = Kokkos::create_mirror_view_and_copy(HostSpace(), recF_);
+      auto ngid = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.gid);
+      auto faceNodes = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.nodes);
+      for (int i = 0; i < n; ++i) {
+        const int f = rf(i);
+        if (f < 0) continue;
+        GlobalId node[4];
+        double w[4];
+        for (int q = 0; q < 4; ++q) node[q] = ngid(faceNodes(f, q)), w[q] = -rN(i, q);
+        const double F[3] = {rF(i, 0), rF(i, 1), rF(i, 2)};
+        loads.add(gid(i), 4, node, w, F);
+      }
+    }
+    model.addNodeLoads(loads, model.nodes.fc);
   }
 
   // The contact records of the owned particles (face >= 0), every rank's, on every rank.

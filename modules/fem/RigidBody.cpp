@@ -140,15 +140,17 @@ void RigidBodies::computeMassProperties(Model& model, int bi) {
   b.com = b.com0;
 }
 
-// The resultant force and moment (about the current centre) of the node forces of each body,
-// over all ranks.
+// The resultant force and moment (about the current centre) of the node forces of each body:
+// every rank holds the body's nodes with their whole force (Model::addNodeLoads), the counted
+// copies enter an exact sum over the ranks (theory.md §6.4), the same bits on any rank count.
 void RigidBodies::resultants(Model& model, const HostVec3& f, const HostVec3& x,
                              const HostInt& body) {
   const auto& N = model.nodes;
-  std::vector<double> sums(6 * bodies_.size(), 0.0);
+  auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
+  std::vector<ExactSum> sums(6 * bodies_.size());
   for (int i = 0; i < N.count; ++i) {
     const int b = body(i);
-    if (b < 0) continue;
+    if (b < 0 || !counted(i)) continue;
     const V3 r{x(i, 0) - bodies_[size_t(b)].com[0], x(i, 1) - bodies_[size_t(b)].com[1],
                x(i, 2) - bodies_[size_t(b)].com[2]};
     const V3 fi{f(i, 0), f(i, 1), f(i, 2)};
@@ -157,7 +159,9 @@ void RigidBodies::resultants(Model& model, const HostVec3& f, const HostVec3& x,
   }
   model.sumAll(sums);
   for (size_t b = 0; b < bodies_.size(); ++b)
-    for (size_t d = 0; d < 3; ++d) bodies_[b].force[d] = sums[6 * b + d], bodies_[b].moment[d] = sums[6 * b + 3 + d];
+    for (size_t d = 0; d < 3; ++d)
+      bodies_[b].force[d] = sums[6 * b + d].value(),
+      bodies_[b].moment[d] = sums[6 * b + 3 + d].value();
 }
 
 // theory.md §4.4: each body's motion over the step n -> n+1, imposed on its nodes as the
@@ -216,8 +220,10 @@ void RigidBodies::run(Phase, Model& model) {
       b.kinetic = 0.5 * b.mass * dot(v1, v1) + 0.5 * dot(w1, L1);
     }
   }
-  // Node velocities towards their targets; the work of prescribed drives.
-  std::vector<double> work(bodies_.size(), 0.0);
+  // Node velocities towards their targets; the work of prescribed drives (exact sums of the
+  // counted copies' terms).
+  auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
+  std::vector<ExactSum> work(bodies_.size());
   for (int i = 0; i < N.count; ++i) {
     const int b = body(i);
     if (b < 0) continue;
@@ -225,12 +231,13 @@ void RigidBodies::run(Phase, Model& model) {
     const V3 r{x0(i, 0) - c0[k][0], x0(i, 1) - c0[k][1], x0(i, 2) - c0[k][2]};
     const V3 Rr = mul(Rn[k], r);
     for (int d = 0; d < 3; ++d) v(i, d) = dt > 0 ? (cn[k][size_t(d)] + Rr[size_t(d)] - x(i, d)) / dt : v(i, d);
-    for (int d = 0; d < 3; ++d) work[k] -= f(i, d) * 0.5 * (vs(i, d) + v(i, d)) * dtMid;
+    if (counted(i))
+      for (int d = 0; d < 3; ++d) work[k] += -(f(i, d) * 0.5 * (vs(i, d) + v(i, d)) * dtMid);
   }
   Kokkos::deep_copy(N.v, v);
   model.sumAll(work);
   for (size_t k = 0; k < bodies_.size(); ++k)
-    if (bodies_[k].prescribed) bodies_[k].externalWork += work[k];
+    if (bodies_[k].prescribed) bodies_[k].externalWork += work[k].value();
 }
 
 void RigidBodies::addSums(const Model& model, LocalSums& s) const {

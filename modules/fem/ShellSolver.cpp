@@ -67,7 +67,7 @@ void ShellSolver::computeForces(Model& model) {
   auto sf = Kokkos::Experimental::create_scatter_view(model.nodes.f);
   auto sm = Kokkos::Experimental::create_scatter_view(model.nodes.mt);
   MaterialLibrary& lib = materials(model);
-  double hgPower = 0, dtMin = 1e30;
+  double dtMin = 1e30;
   for (auto& E : model.elements) {
     if (!isShell(E)) continue;
     const Material& mat = lib[E.material];
@@ -85,6 +85,9 @@ void ShellSolver::computeForces(Model& model) {
     const double cPlate = std::sqrt(Cp / rho0);
     const int nl = L.n;
     auto conn = E.connectivity;
+    auto slot = E.slot;  // nodes shared by ranks: their slots (theory.md §6.4)
+    auto rows = model.nodes.slots;
+    const bool slotted = slot.extent(0) > 0;
     auto st = E.status;
     auto vol = E.volume;
     auto S = E.S;
@@ -95,11 +98,13 @@ void ShellSolver::computeForces(Model& model) {
     auto ep = E.epsp;
     auto rho = E.rho;
     auto mass = E.mass;
-    double power = 0, bmin = 1e30;
+    ExactSum power;
+    double bmin = 1e30;
     Kokkos::parallel_reduce(
         "shrike::shell4_forces", RangePolicy(0, E.numElements()),
-        KOKKOS_LAMBDA(int el, double& pw, double& mn) {
+        KOKKOS_LAMBDA(int el, ExactSum& hg, double& mn) {
           if (st(el) != 0) return;
+          double pw = 0;  // the element's hourglass power
           auto f = sf.access();
           auto m = sm.access();
           double xe[4][3], ve[4][3], we[4][3];
@@ -217,12 +222,19 @@ void ShellSolver::computeForces(Model& model) {
               }
             }
           }
-          // Back to the global frame and onto the nodes.
+          // Back to the global frame and onto the nodes (nodes shared by ranks: into their
+          // slots, theory.md §6.4).
           for (int a = 0; a < 4; ++a) {
             const int n = conn(el, a);
+            const int r = slotted ? slot(el, a) : -1;
             for (int d = 0; d < 3; ++d) {
-              f(n, d) += fl[a][0] * e[0][d] + fl[a][1] * e[1][d] + fl[a][2] * e[2][d];
-              m(n, d) += ml[a][0] * e[0][d] + ml[a][1] * e[1][d] + ml[a][2] * e[2][d];
+              const double fg = fl[a][0] * e[0][d] + fl[a][1] * e[1][d] + fl[a][2] * e[2][d];
+              const double mg = ml[a][0] * e[0][d] + ml[a][1] * e[1][d] + ml[a][2] * e[2][d];
+              if (r >= 0) {
+                rows(r, d) = fg, rows(r, 3 + d) = mg;
+              } else {
+                f(n, d) += fg, m(n, d) += mg;
+              }
             }
           }
           // eq. (44): dt = l / c_plate with l = A / longest side.
@@ -235,14 +247,15 @@ void ShellSolver::computeForces(Model& model) {
           }
           const double t = A / kmath::sqrt(side) / cPlate;
           mn = t < mn ? t : mn;
+          // The hourglass work over the step, one exact term per element (theory.md §6.4).
+          hg += pw * dt;
         },
-        power, Kokkos::Min<double>(bmin));
-    hgPower += power;
+        ExactReducer<ExactSum>(power), Kokkos::Min<double>(bmin));
+    hourglass_ += power;
     dtMin = std::min(dtMin, bmin);
   }
   Kokkos::Experimental::contribute(model.nodes.f, sf);
   Kokkos::Experimental::contribute(model.nodes.mt, sm);
-  hourglass_ += hgPower * dt;
   dt_ = dtMin;
 }
 
@@ -308,7 +321,11 @@ void ShellSolver::addSums(const Model& model, LocalSums& s) const {
 }
 
 // Restart: this rank's share of the accumulated hourglass work.
-void ShellSolver::saveState(StateWriter& w, const Model&) const { w.rankValues("hourglass", {hourglass_}); }
-void ShellSolver::loadState(const StateReader& r, Model&) { hourglass_ = r.rankValues("hourglass").at(0); }
+void ShellSolver::saveState(StateWriter& w, const Model&) const {
+  w.rankValues("hourglass", hourglass_.words());
+}
+void ShellSolver::loadState(const StateReader& r, Model&) {
+  hourglass_ = ExactSum::fromWords(r.rankValues("hourglass"));
+}
 
 }  // namespace shrike

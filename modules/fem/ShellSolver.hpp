@@ -31,12 +31,12 @@ class ShellSolver : public Component {
   void loadState(const StateReader& r, Model& model) override;
 
   void computeForces(Model& model);
-  double hourglassEnergy() const { return hourglass_; }
+  double hourglassEnergy() const { return hourglass_.value(); }  // this rank's
 
  private:
   ShellOptions opt_;
   double dt_ = 1e30;      // element step of the current state (before the CFL factor)
-  double hourglass_ = 0;  // this rank's accumulated hourglass work
+  ExactSum hourglass_;    // this rank's accumulated hourglass work
 };
 
 ShellSolver& shellSolver(Model& model);

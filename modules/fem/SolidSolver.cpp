@@ -244,7 +244,6 @@ void SolidSolver::computeForces(Model& model) {
   auto x = model.nodes.x;
   auto v = model.nodes.v;
   auto sf = Kokkos::Experimental::create_scatter_view(model.nodes.f);
-  double hgPower = 0;
   for (size_t b = 0; b < model.elements.size(); ++b) {
     auto& E = model.elements[b];
     if (!isSolid(E)) continue;
@@ -258,11 +257,17 @@ void SolidSolver::computeForces(Model& model) {
     auto p = E.p;
     auto q = E.q;
     const double qh = E.hourglass;
-    double power = 0;
+    // Nodes shared by ranks take this element's force through their slots (theory.md §6.4).
+    auto slot = E.slot;
+    auto rows = model.nodes.slots;
+    const bool slotted = slot.extent(0) > 0;
+    const double dtPrev = model.t.dtPrev;
+    ExactSum power;
     Kokkos::parallel_reduce(
         "shrike::hex8_forces", RangePolicy(0, E.numElements()),
-        KOKKOS_LAMBDA(int el, double& pw) {
+        KOKKOS_LAMBDA(int el, ExactSum& hg) {
           if (st(el) != 0) return;
+          double pw = 0;  // the element's hourglass power
           auto f = sf.access();
           double xe[8], ye[8], ze[8], ve[8][3];
           SHRIKE_UNROLL
@@ -300,11 +305,11 @@ void SolidSolver::computeForces(Model& model) {
             SHRIKE_UNROLL
             for (int a = 0; a < 8; ++a)
               SHRIKE_UNROLL
-              for (int d = 0; d < 3; ++d) {
-                M[0][d] += bx[a] * ve[a][d];
-                M[1][d] += by[a] * ve[a][d];
-                M[2][d] += bz[a] * ve[a][d];
-              }
+            for (int d = 0; d < 3; ++d) {
+              M[0][d] += bx[a] * ve[a][d];
+              M[1][d] += by[a] * ve[a][d];
+              M[2][d] += bz[a] * ve[a][d];
+            }
             double hx[4], hy[4], hz[4], qv[4][3];
             SHRIKE_UNROLL
             for (int al = 0; al < 4; ++al) {
@@ -332,25 +337,32 @@ void SolidSolver::computeForces(Model& model) {
             SHRIKE_UNROLL
             for (int a = 0; a < 8; ++a)
               SHRIKE_UNROLL
-              for (int d = 0; d < 3; ++d) {
-                const double gq = hex8::gammaBase(0, a) * qv[0][d] + hex8::gammaBase(1, a) * qv[1][d] +
-                                  hex8::gammaBase(2, a) * qv[2][d] + hex8::gammaBase(3, a) * qv[3][d];
-                fe[a][d] -= ch * (gq - (bx[a] * P[0][d] + by[a] * P[1][d] + bz[a] * P[2][d]));
-              }
+            for (int d = 0; d < 3; ++d) {
+              const double gq = hex8::gammaBase(0, a) * qv[0][d] +
+                                hex8::gammaBase(1, a) * qv[1][d] +
+                                hex8::gammaBase(2, a) * qv[2][d] + hex8::gammaBase(3, a) * qv[3][d];
+              fe[a][d] -= ch * (gq - (bx[a] * P[0][d] + by[a] * P[1][d] + bz[a] * P[2][d]));
+            }
           }
           SHRIKE_UNROLL
           for (int a = 0; a < 8; ++a) {
+            const int r = slotted ? slot(el, a) : -1;
+            if (r >= 0) {
+              for (int d = 0; d < 3; ++d) rows(r, d) = fe[a][d];
+              continue;
+            }
             const int n = conn(el, a);
             SHRIKE_UNROLL
             for (int d = 0; d < 3; ++d) f(n, d) += fe[a][d];
           }
+          // The hourglass work with v^{n-1/2} over the step just taken: one exact term per
+          // element (theory.md §6.4).
+          hg += pw * dtPrev;
         },
-        power);
-    hgPower += power;
+        ExactReducer<ExactSum>(power));
+    hourglass_ += power;
   }
   Kokkos::Experimental::contribute(model.nodes.f, sf);
-  // The hourglass power with v^{n-1/2}, over the step just taken.
-  hourglass_ += hgPower * model.t.dtPrev;
 }
 
 double SolidSolver::stableTimeStep(const Model&) const { return opt_.cfl * dt_; }
@@ -410,7 +422,11 @@ void SolidSolver::addSums(const Model& model, LocalSums& s) const {
 }
 
 // Restart: this rank's share of the accumulated hourglass work.
-void SolidSolver::saveState(StateWriter& w, const Model&) const { w.rankValues("hourglass", {hourglass_}); }
-void SolidSolver::loadState(const StateReader& r, Model&) { hourglass_ = r.rankValues("hourglass").at(0); }
+void SolidSolver::saveState(StateWriter& w, const Model&) const {
+  w.rankValues("hourglass", hourglass_.words());
+}
+void SolidSolver::loadState(const StateReader& r, Model&) {
+  hourglass_ = ExactSum::fromWords(r.rankValues("hourglass"));
+}
 
 }  // namespace shrike

@@ -36,12 +36,12 @@ class SolidSolver : public Component {
   void computeRates(Model& model);
   void updateMaterials(Model& model);
   void computeForces(Model& model);
-  double hourglassEnergy() const { return hourglass_; }
+  double hourglassEnergy() const { return hourglass_.value(); }  // this rank's
 
  private:
   SolidOptions opt_;
   double dt_ = 1e30;        // element step of the current state (before the CFL factor)
-  double hourglass_ = 0;    // this rank's accumulated hourglass work
+  ExactSum hourglass_;      // this rank's accumulated hourglass work
   // Per block: the volume gradient B_a at x^n (24 values per element), computed in the rates
   // phase and reused by the forces phase of the same step (the geometry does not change).
   std::vector<Hex8GradientView> gradient_;

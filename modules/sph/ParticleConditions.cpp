@@ -165,16 +165,19 @@ class Gravity : public BoundaryCondition {
             if (st(i) != kActive) return;
             for (int d = 0; d < 3; ++d) a(i, d) += g[d];
           });
-      // FE nodes: a force m g, assembled with the others (theory.md §4.1).
+      // FE nodes: a force m g, in the body-force part fx that the scheduler adds to the
+      // assembled node force (theory.md §4.1, §6.4): on every copy of a deformable node (each
+      // copy holds the whole mass), on the counted copy of a rigid body's node (the body sums
+      // its nodes' forces over the ranks).
       auto& N = model.nodes;
-      // Only on the counted copy of a shared node: the node plan sums the copies.
-      auto f = N.f;
+      auto fx = N.fx;
       auto nm = N.m;
       auto counted = N.counted;
+      auto body = N.body;
       Kokkos::parallel_for(
           "shrike::bc_gravity_nodes", RangePolicy(0, N.count), KOKKOS_LAMBDA(int i) {
-            if (counted(i))
-              for (int d = 0; d < 3; ++d) f(i, d) += nm(i) * g[d];
+            if (body(i) < 0 || counted(i))
+              for (int d = 0; d < 3; ++d) fx(i, d) += nm(i) * g[d];
           });
     } else {
       // Work of gravity over the step just taken, with the half-step velocity: each item's

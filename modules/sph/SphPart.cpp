@@ -1,6 +1,7 @@
 // Part type "SPH": particles from an Exodus SPHERE block, or generated on a lattice.
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "core/Component.hpp"
 #include "core/Error.hpp"
@@ -40,9 +41,13 @@ class SphPart : public Part {
            "Upper Corner' (a half or quarter of a symmetric body, with 'Symmetry Plane' "
            "conditions on the cuts); default: no clip");
     s.vec3("Clip Upper Corner", {1e30, 1e30, 1e30}, "mm", "generated particles: see 'Clip Lower Corner'");
-    s.real("CSLH", 1.2, "", "initial smoothing length h0 = CSLH x particle spacing (LS-DYNA "
-                            "*SECTION_SPH CSLH)")
-        .positive();
+    s.real("CSLH", 1.2, "",
+           "initial smoothing length h0 = CSLH x particle spacing (LS-DYNA *SECTION_SPH CSLH; "
+           "1.05-1.3 usual, 1.6 for the Sod tube). Between 0.5 and 3: below 0.5 the kernel "
+           "support 2h holds no neighbour of a lattice particle; at 3 a particle already has "
+           "about 900 neighbours (the cost grows as CSLH^3)")
+        .min(0.5)
+        .max(3);
     s.real("HMIN", 0.2, "", "smallest h as a fraction of h0").positive();
     s.real("HMAX", 2.0, "", "largest h as a fraction of h0").positive();
     s.real("Max Velocity", 0, "mm/ms",
@@ -253,9 +258,13 @@ class SphPart : public Part {
       double vol = spacing > 0 ? spacing * spacing * spacing : 0;
       if (volAttr >= 0 && spacing <= 0)
         vol = b.attributes[size_t(e) * b.attributeNames.size() + size_t(volAttr)];
-      if (!(vol > 0))
-        p.fail("particle " + std::to_string(e + 1) + " of block '" + what +
-               "' has a non-positive volume");
+      if (!(vol > 0) || !std::isfinite(vol) || !std::isfinite(material.density() * vol)) {
+        std::ostringstream m;
+        m << "particle " << e + 1 << " of block '" << what << "' has the volume " << vol << " ("
+          << (volAttr >= 0 && spacing <= 0 ? "its Exodus attribute 'volume'" : "'Spacing' cubed")
+          << "): a particle's volume and mass (density x volume) must be positive and finite";
+        p.fail(m.str());
+      }
       hx(i, 0) = mesh.x[size_t(node)], hx(i, 1) = mesh.y[size_t(node)];
       hx(i, 2) = mesh.z[size_t(node)];
       for (int d = 0; d < 3; ++d) hv(i, d) = v0[size_t(d)];

@@ -470,6 +470,21 @@ case("parallel_balance_by_unknown", "a re-balancing criterion that does not exis
      r"Shrike/Parallel.*Balance By", r"Speed", r"Work", r"Time")
 
 
+# --- issue 18: values that got through ---------------------------------------------------------
+case("cslh_huge", "CSLH = 1e6 (a million spacings of support)", doc(parts=[sph_box(extra=[d("CSLH", "1e6")])]),
+     r"Shrike/Parts/block: parameter 'CSLH' = 1000000( \S+)? is out of range: allowed \[0\.5, 3\]")
+case("mesh_sphere_inf_volume", "a SPHERE block with infinite volumes",
+     doc(mesh="meshes/sphere_inf_volume.e", **MESH_SPH),
+     r"Shrike/Parts/.*particle 1 of block '[a-z]+' has the volume inf \(its Exodus attribute 'volume'\)",
+     r"positive and finite")
+case("part_beyond_memory", "a lattice of 4.2e8 particles (spacing far too fine): refused before allocating",
+     doc(parts=[sph_box(spacing="0.004")]),
+     r"would make 4\.2.e\+08 particles, about [0-9.]+ GiB while the model is built on every rank, more than this machine's memory")
+case("velocity_1e300", "an initial velocity of 1e300: finite fields, infinite kinetic energy",
+     doc(parts=[sph_box(extra=[a("Initial Velocity", "{1e300, 0, 0}")])]),
+     r"run stopped: the global sum 'kinetic_energy' is inf at step 0", exit=2, mode="run")
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     for f in os.listdir(OUT):

@@ -121,6 +121,7 @@ rewrite("dup_block_names", values={"eb_names": names("plate", "plate")})
 rewrite("sphere_no_volume", dims={"num_att_in_blk1": 1},
         edit={"attrib1": lambda a: a[:, :1], "attrib_name1": lambda a: a[:1]})
 rewrite("sphere_negative_volume", edit=setv("attrib1", lambda a: np.stack([a[:, 0], -a[:, 1]], 1)))
+rewrite("sphere_inf_volume", edit=setv("attrib1", lambda a: np.stack([a[:, 0], np.inf * a[:, 1]], 1)))
 rewrite("sphere_nan_volume", edit=setv("attrib1", lambda a: np.stack([a[:, 0], np.nan * a[:, 1]], 1)))
 rewrite("no_coordinates", drop=("coordx", "coordy", "coordz"))
 # An empty HEX8 block: netCDF-3 cannot hold a zero-length fixed dimension, netCDF-4 can.

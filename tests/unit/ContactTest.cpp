@@ -78,16 +78,15 @@ Record runCase(const std::string& input, const std::string& scratch, const std::
     r.maxActive = std::max(r.maxActive, historyColumn(s, col + "active"));
     r.hourglassShare = s.hourglass / s0.total();
     // The per-node contact force (the CONTACT_FORCE output) sums to the interface's force. The
-    // output's rule: the counted copy of a deformable node (shared copies were summed by the
-    // node plan), every rank's copy of a rigid-body node (not in the plan: Results adds them).
+    // output's rule: the counted copy of every node (each copy, of a rigid body's node too,
+    // holds the whole contact force: Model::addNodeLoads).
     const auto& N = model.nodes;
     auto fc = Kokkos::create_mirror_view_and_copy(HostSpace(), N.fc);
     auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
-    auto body = Kokkos::create_mirror_view_and_copy(HostSpace(), N.body);
     auto part = Kokkos::create_mirror_view_and_copy(HostSpace(), N.part);
     std::vector<double> sum = {0, 0, 0};
     for (int i = 0; i < N.count; ++i)
-      if ((counted(i) || body(i) >= 0) && (master < 0 || part(i) == master))
+      if (counted(i) && (master < 0 || part(i) == master))
         for (int d = 0; d < 3; ++d) sum[size_t(d)] += fc(i, d);
     Comm::world().sumAll(sum);
     const char* c[3] = {"x", "y", "z"};

@@ -1,0 +1,26 @@
+<!-- Bad input (mesh_sphere_inf_volume): a SPHERE block with infinite volumes. -->
+<!-- expect: Shrike/Parts/.*particle 1 of block '[a-z]+' has the volume inf \(its Exodus attribute 'volume'\) -->
+<!-- expect: positive and finite -->
+<ParameterList name="Shrike">
+  <ParameterList name="Mesh">
+    <Parameter name="File" type="string" value="meshes/sphere_inf_volume.e"/>
+  </ParameterList>
+  <ParameterList name="Materials">
+    <ParameterList name="aluminium">
+      <Parameter name="Type" type="string" value="Elastic"/>
+      <Parameter name="Density" type="double" value="2.7e-6"/>
+      <Parameter name="Young's Modulus" type="double" value="70"/>
+      <Parameter name="Poisson's Ratio" type="double" value="0.3"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Parts">
+    <ParameterList name="block">
+      <Parameter name="Type" type="string" value="SPH"/>
+      <Parameter name="Material" type="string" value="aluminium"/>
+      <Parameter name="Block" type="string" value="ball"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Time">
+    <Parameter name="End Time" type="double" value="0.01"/>
+  </ParameterList>
+</ParameterList>

@@ -1,0 +1,25 @@
+<!-- Bad input (part_beyond_memory): a lattice of 4.2e8 particles (spacing far too fine): refused before allocating. -->
+<!-- expect: would make 4\.2.e\+08 particles, about [0-9.]+ GiB while the model is built on every rank, more than this machine's memory -->
+<ParameterList name="Shrike">
+  <ParameterList name="Materials">
+    <ParameterList name="aluminium">
+      <Parameter name="Type" type="string" value="Elastic"/>
+      <Parameter name="Density" type="double" value="2.7e-6"/>
+      <Parameter name="Young's Modulus" type="double" value="70"/>
+      <Parameter name="Poisson's Ratio" type="double" value="0.3"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Parts">
+    <ParameterList name="block">
+      <Parameter name="Type" type="string" value="SPH"/>
+      <Parameter name="Material" type="string" value="aluminium"/>
+      <Parameter name="Generate" type="string" value="Box"/>
+      <Parameter name="Lower Corner" type="Array(double)" value="{0, 0, 0}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{3, 3, 3}"/>
+      <Parameter name="Spacing" type="double" value="0.004"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Time">
+    <Parameter name="End Time" type="double" value="0.01"/>
+  </ParameterList>
+</ParameterList>
