@@ -79,13 +79,15 @@ TimeHistory::~TimeHistory() {
 
 void TimeHistory::write(const TimeState& t, const GlobalSums& s) {
   if (!f_) throw RunError("the time history '" + file_ + "' is not open");
-  int n = std::fprintf(f_, "%.9e,%.9e,%lld,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e,%.12e,%lld",
+  // 17 significant digits: every double is written exactly (it reads back to the same bits),
+  // so that two histories can be compared bit for bit (tests/restart_check.py --exact).
+  int n = std::fprintf(f_, "%.16e,%.16e,%lld,%.16e,%.16e,%.16e,%.16e,%.16e,%.16e,%.16e,%.16e,%.16e,%lld",
                        t.time, t.dt, t.step, s.kinetic, s.internal, s.hourglass, s.contact,
                        s.total(), s.momentum[0], s.momentum[1], s.momentum[2], s.mass,
                        s.particles);
   bool ok = n >= 0;
   for (size_t k = 0; k < numExtra_; ++k)
-    ok = std::fprintf(f_, ",%.12e", k < s.extra.size() ? s.extra[k].second : 0.0) >= 0 && ok;
+    ok = std::fprintf(f_, ",%.16e", k < s.extra.size() ? s.extra[k].second : 0.0) >= 0 && ok;
   ok = std::fprintf(f_, "\n") >= 0 && ok;
   if (!ok || std::fflush(f_) != 0)
     throw RunError("writing the time history '" + file_ + "' failed: " + std::strerror(errno));
