@@ -145,13 +145,19 @@ double SphSolver::interactionRange(const Model& model) const {
   return CubicSpline::kSupport * (1 + opt_.hMargin) * hmax + (restart ? 2 : 1) * skin;
 }
 
-// Restart: the skin reference (xb, hb) came back with the particle fields; the list itself is
-// rebuilt at the next step.
-void SphSolver::loadState(const StateReader&, Model& model) { builtFor_ = model.particles.numOwned; }
+// Restart: the skin reference (xb, hb) came back with the particle fields, valid for whatever
+// particles this rank holds once the restart has placed them; the list itself is rebuilt at
+// the next step. Not numOwned now: the state is read before the particles go back to their
+// ranks, and a count that differs from the one after the placement made the first step a
+// fresh rebuild where the uninterrupted run kept its list (a restart on 2 ranks then differed
+// from the uninterrupted run in the order of its sums, and so in round-off that grows).
+void SphSolver::loadState(const StateReader&, Model&) {
+  builtFor_ = kRestored;
+}
 
 bool SphSolver::needsRebuild(const Model& model) const {
   const auto& P = model.particles;
-  if (builtFor_ != P.numOwned || skin_ < 0) return true;
+  if ((builtFor_ != P.numOwned && builtFor_ != kRestored) || skin_ < 0) return true;
   auto x = P.x;
   auto h = P.h;
   auto xb = P.xb;

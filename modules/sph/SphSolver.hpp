@@ -67,7 +67,10 @@ class SphSolver : public Component {
  private:
   SphOptions opt_;
   NeighbourList list_;
-  int builtFor_ = -1;  // numOwned when the skin reference (ParticleSet xb, hb) was set
+  // numOwned when the skin reference (ParticleSet xb, hb) was set; kRestored after a restart
+  // read it (valid for the particles the restart places on this rank).
+  static constexpr int kRestored = -2;
+  int builtFor_ = -1;
   double skin_ = -1;
   std::vector<double> hmin_, hmax_, vmax_;
   ScalarView divv_;
