@@ -1,8 +1,9 @@
 // shrike INPUT.xml [--check] [--output DIR] [--quiet] [--restart FILE] | --parameters [--markdown]
 //        | --version
 // Exit codes: 0 success, 1 bad input (also a missing, corrupt or foreign checkpoint), 2 the run
-// failed, 3 internal error, 64 bad command line, 75 stopped by SIGTERM/SIGINT after writing a
-// checkpoint (continue with --restart).
+// failed, 3 internal error, 64 bad command line, 75 stopped by a signal (SIGTERM, SIGINT,
+// SIGUSR1, SIGUSR2) or before Checkpoint/Wall Time Limit after writing a checkpoint (continue
+// with --restart).
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -76,7 +77,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     sim.run();
-    if (sim.interrupted()) return shrike::kExitInterrupted;
+    if (sim.interrupted()) {
+      // Everything is written; a launcher that is ending the job must not keep the ranks in
+      // MPI_Finalize until it kills them (Session::finalizeWithin).
+      session.finalizeWithin(0.5, shrike::kExitInterrupted);
+      return shrike::kExitInterrupted;
+    }
   } catch (const shrike::InputError& e) {
     // Input errors are found identically on every rank: report once, exit cleanly.
     if (comm.root()) std::fprintf(stderr, "shrike: input error: %s\n", e.what());

@@ -4,7 +4,10 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <thread>
 
 #include "core/Error.hpp"
 
@@ -162,6 +165,15 @@ Session::Session(int& argc, char**& argv) {
 
 Session::~Session() {
   Kokkos::finalize();
+  if (finalizeSeconds_ >= 0) {
+    const auto seconds = std::chrono::duration<double>(finalizeSeconds_);
+    const int code = finalizeCode_;
+    std::thread([seconds, code] {
+      std::this_thread::sleep_for(seconds);
+      std::fflush(nullptr);
+      std::_Exit(code);
+    }).detach();
+  }
   MPI_Finalize();
 }
 

@@ -71,6 +71,17 @@ class Session {
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
+  // The process ends with `code` if MPI_Finalize has not returned `seconds` after it was
+  // called. For a run stopped by a signal, all written: when mpirun itself was told to end
+  // (SIGTERM, SIGINT), Open MPI 4.1 tears the job down and MPI_Finalize never returns; the
+  // ranks would wait in it for mpirun's SIGKILL.
+  void finalizeWithin(double seconds, int code) {
+    finalizeSeconds_ = seconds, finalizeCode_ = code;
+  }
+
+ private:
+  double finalizeSeconds_ = -1;
+  int finalizeCode_ = 0;
 };
 
 }  // namespace shrike

@@ -82,18 +82,57 @@ Spec checkpointSpec() {
       .nonNegative();
   s.integer("Keep", 2, "the newest checkpoints kept; older ones are removed").min(1);
   s.boolean("On Signal", true,
-            "on SIGTERM or SIGINT: write a checkpoint and the last result frame at the end of the "
-            "current step and stop with exit code 75");
+            "on SIGTERM, SIGINT, SIGUSR1 or SIGUSR2 (a batch system's time limit or its warning "
+            "ahead of it, Ctrl-C, mpirun passing a signal on): write a checkpoint and the last "
+            "result frame at the end of the current step and stop with exit code 75; false: the "
+            "signals keep their default action (the process ends at once)");
+  s.real("Wall Time Limit", 0, "min",
+         "elapsed wall-clock time (since shrike started, rank 0's clock) by which the run must "
+         "have stopped: it writes a checkpoint and the last result frame and stops with exit "
+         "code 75 at the end of the first step where the elapsed time plus a margin reaches "
+         "the limit; margin = 2 x (the longest checkpoint write of this run + the longest "
+         "step with its output), where before this run's first checkpoint the write is taken "
+         "as 5 % of the limit; 0: no limit")
+      .nonNegative();
   s.string("Directory", "", "directory of the checkpoints; empty: the output directory");
   return s;
 }
 
-// Set by the signal handler only; the time loop reads it once per step.
+// Set by the signal handler only (to the first signal of a run: a second one, also one that
+// arrives while the checkpoint is written, changes nothing); the time loop reads it once per
+// step.
 volatile std::sig_atomic_t gSignal = 0;
-extern "C" void onSignal(int sig) { gSignal = sig; }
+extern "C" void onSignal(int sig) {
+  if (gSignal == 0) gSignal = sig;
+}
 
-// SIGTERM and SIGINT handlers for the lifetime of a run (the previous ones restored after).
-class SignalGuard {
+// The signals that stop a run cleanly: what batch systems and launchers send. Open MPI's
+// mpirun forwards SIGUSR1 and SIGUSR2 to the ranks; on SIGTERM or SIGINT it sends the ranks
+// SIGCONT, then SIGTERM and SIGKILL, each after odls_base_sigkill_timeout seconds (README,
+// "Signals"). Slurm's srun sends SIGTERM to every rank, its --signal option SIGUSR1 or another
+// signal ahead of the time limit.
+constexpr int kStopSignals[] = {SIGTERM, SIGINT, SIGUSR1, SIGUSR2};
+
+std::string signalName(int sig) {
+  switch (sig) {
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGINT:
+      return "SIGINT";
+    case SIGUSR1:
+      return "SIGUSR1";
+    case SIGUSR2:
+      return "SIGUSR2";
+    default:
+      return "signal " + std::to_string(sig);
+  }
+}
+}  // namespace
+
+// The handlers of kStopSignals for the lifetime of a simulation (the previous ones restored
+// after), installed when it is set up: a signal during the set-up stops the run after its
+// first step.
+class Simulation::SignalGuard {
  public:
   explicit SignalGuard(bool on) : on_(on) {
     if (!on_) return;
@@ -102,22 +141,22 @@ class SignalGuard {
     a.sa_handler = onSignal;
     sigemptyset(&a.sa_mask);
     a.sa_flags = SA_RESTART;
-    sigaction(SIGTERM, &a, &oldTerm_);
-    sigaction(SIGINT, &a, &oldInt_);
+    for (size_t k = 0; k < std::size(kStopSignals); ++k) sigaction(kStopSignals[k], &a, &old_[k]);
   }
   ~SignalGuard() {
     if (!on_) return;
-    sigaction(SIGTERM, &oldTerm_, nullptr);
-    sigaction(SIGINT, &oldInt_, nullptr);
+    for (size_t k = 0; k < std::size(kStopSignals); ++k)
+      sigaction(kStopSignals[k], &old_[k], nullptr);
   }
   SignalGuard(const SignalGuard&) = delete;
   SignalGuard& operator=(const SignalGuard&) = delete;
 
  private:
   bool on_;
-  struct sigaction oldTerm_ {}, oldInt_ {};
+  struct sigaction old_[std::size(kStopSignals)]{};
 };
 
+namespace {
 // The checkpoint group of component k (names may hold any character but '/').
 std::string componentScope(size_t k, std::string name) {
   std::replace(name.begin(), name.end(), '/', '_');
@@ -185,12 +224,11 @@ struct Simulation::Outputs {
   double lastFrameTime = -1e300;
   // Checkpoints.
   int checkpointSteps = 0, keep = 2;
-  double checkpointWall = 0;  // s
-  bool onSignal = true;
+  double checkpointWall = 0, wallLimit = 0;  // s
 };
 
 Simulation::Simulation(const std::string& inputFile, RunOptions options)
-    : options_(std::move(options)) {
+    : options_(std::move(options)), started_(std::chrono::steady_clock::now()) {
   model_.inputFile = inputFile;
   model_.input = readInput(inputFile);
   model_.scheduler = &scheduler_;
@@ -220,6 +258,8 @@ std::string Simulation::checkpointDirectory() const {
 void Simulation::setup() {
   const Comm& comm = Comm::world();
   const Params& in = model_.input;
+  if (!options_.checkOnly && !signals_)
+    signals_ = std::make_unique<SignalGuard>(in.sublist("Checkpoint").boolean("On Signal"));
 
   // Mesh: every rank reads it (the decomposition then chooses what each rank owns).
   std::string meshFile = in.sublist("Mesh").string("File");
@@ -312,7 +352,7 @@ void Simulation::setup() {
   out_->checkpointSteps = ck.integer("Interval Steps");
   out_->checkpointWall = 60 * ck.real("Wall Interval");
   out_->keep = ck.integer("Keep");
-  out_->onSignal = ck.boolean("On Signal");
+  out_->wallLimit = 60 * ck.real("Wall Time Limit");
   const bool restart = !options_.restartFile.empty();
   if (restart)
     restore(options_.restartFile);
@@ -411,6 +451,18 @@ std::string Simulation::writeCheckpoint() {
       std::error_code ec;
       std::filesystem::remove(kept[k], ec);
     }
+    // A temporary of the series left by a run killed while writing (SIGKILL, a crash) never
+    // became a checkpoint: removed now that a complete one exists.
+    std::error_code ec;
+    const std::string head = prefix_ + ".ckpt.";
+    std::vector<std::filesystem::path> stale;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+      const std::string n = e.path().filename().string();
+      if (n.size() > head.size() + 7 && n.compare(0, head.size(), head) == 0 &&
+          n.compare(n.size() - 7, 7, ".h5.tmp") == 0)
+        stale.push_back(e.path());
+    }
+    for (const auto& path : stale) std::filesystem::remove(path, ec);
   }
   return file;
 }
@@ -592,39 +644,69 @@ long long Simulation::run() {
     if (comm.root() && !options_.quiet && !line.empty()) std::cout << line << std::endl;
   };
   say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items, true));
-  const SignalGuard signals(out_->onSignal);
-  const auto wallStart = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
+  const auto wallStart = Clock::now();
   double nextWall = out_->checkpointWall;
+  // Rank 0's measures for the wall time limit's margin (s): the longest step (with its output)
+  // and the longest checkpoint write of this run (none yet: 5 % of the limit).
+  double longestStep = 0, longestCheckpoint = -1;
+  const double limit = out_->wallLimit;
+  std::string stopped;  // the message of a stop before the end (said after the last frame)
   try {
-    while (model_.t.time < end * (1 - 1e-12) && (maxSteps < 0 || steps < maxSteps)) {
+    auto more = [&] {
+      return model_.t.time < end * (1 - 1e-12) && (maxSteps < 0 || steps < maxSteps);
+    };
+    while (more()) {
+      const auto stepStart = Clock::now();
       // Land exactly on the end time rather than overshooting it.
       if (model_.t.time + model_.t.dt > end) model_.t.dt = end - model_.t.time;
       scheduler_.step(model_);
       ++steps;
       output(false);
       say(out_->progress->update(model_.t.step, model_.t.time, model_.t.dt, items));
+      longestStep = std::max(longestStep, since(stepStart));
       // Checkpoints: every N steps, every T of wall time (rank 0's clock), at a signal on any
-      // rank; the ranks agree in one reduction.
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-      std::vector<double> due = {gSignal != 0 ? 1.0 : 0.0,
-                                 comm.root() && out_->checkpointWall > 0 && wall >= nextWall ? 1.0 : 0.0};
+      // rank, before the wall time limit (rank 0's clock); the ranks agree in one reduction.
+      const double wall = since(wallStart);
+      const double elapsed = since(started_);
+      const double margin =
+          2 * ((longestCheckpoint >= 0 ? longestCheckpoint : 0.05 * limit) + longestStep);
+      std::vector<double> due = {
+          double(gSignal), comm.root() && out_->checkpointWall > 0 && wall >= nextWall ? 1.0 : 0.0,
+          comm.root() && limit > 0 && elapsed + margin >= limit ? 1.0 : 0.0};
       comm.maxAll(due);
+      // A run that has just reached its end finishes instead (exit code 0).
+      const int sig = int(due[0]);
+      const bool stop = (sig != 0 || due[2] > 0) && more();
       const bool byStep = out_->checkpointSteps > 0 && model_.t.step % out_->checkpointSteps == 0;
-      if (due[0] > 0 || byStep || due[1] > 0) {
+      if (stop || byStep || due[1] > 0) {
+        const auto writeStart = Clock::now();
         const std::string file = writeCheckpoint();
+        longestCheckpoint = std::max(longestCheckpoint, since(writeStart));
         if (due[1] > 0) nextWall = wall + out_->checkpointWall;
-        if (due[0] > 0) {
+        if (stop) {
           interrupted_ = true;
-          // Said also with --quiet: the run did not reach its end.
-          if (comm.root())
-            std::cout << "stopped by a signal at step " << model_.t.step << "; checkpoint " << file
-                      << " (continue with --restart)" << std::endl;
+          std::ostringstream m;
+          m << "shrike: stopped by ";
+          if (sig != 0)
+            m << signalName(sig);
+          else
+            m << "the wall time limit (Checkpoint/Wall Time Limit = " << limit / 60 << " min; "
+              << elapsed << " s elapsed, " << margin << " s kept for the checkpoint)";
+          m << " at step " << model_.t.step << ", time " << model_.t.time << " ms: checkpoint "
+            << file << " and the last result frame written; continue with --restart " << file
+            << " (exit code " << kExitInterrupted << ")";
+          stopped = m.str();
           break;
         }
       }
     }
     output(true);
+    // Said also with --quiet: the run did not reach its end.
+    if (!stopped.empty() && comm.root()) std::cout << stopped << std::endl;
   } catch (const RunError& e) {
     if (!e.allRanks()) throw;  // found on one rank only: main ends every rank
     throw RunError(e.what() + onFault(), true);

@@ -2,6 +2,7 @@
 // scheduler, write results, history and progress.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -27,8 +28,9 @@ struct RunOptions {
   std::string restartFile;       // continue from this checkpoint (shrike --restart FILE)
 };
 
-// The exit code of a run stopped by SIGTERM or SIGINT after its last checkpoint (EX_TEMPFAIL:
-// the run can be continued with --restart).
+// The exit code of a run stopped by a signal (SIGTERM, SIGINT, SIGUSR1, SIGUSR2) or before its
+// wall time limit after its last checkpoint (EX_TEMPFAIL: the run can be continued with
+// --restart).
 constexpr int kExitInterrupted = 75;
 
 class Simulation {
@@ -46,7 +48,8 @@ class Simulation {
   const std::string& outputPrefix() const { return prefix_; }
   std::string resultsFile() const;
   std::string historyFile() const;
-  // True when run() stopped at a signal (after writing a checkpoint and the last frame).
+  // True when run() stopped at a signal or before the wall time limit (after writing a
+  // checkpoint and the last frame).
   bool interrupted() const { return interrupted_; }
   // Writes a checkpoint of the current state now (collective); returns its path.
   std::string writeCheckpoint();
@@ -59,8 +62,11 @@ class Simulation {
   std::string onFault();               // last frame and history row; what was written
   std::string writeFaultCheckpoint();  // the checkpoint writer's hook (issue 8)
   struct Outputs;
+  class SignalGuard;
   bool interrupted_ = false;
   RunOptions options_;
+  std::chrono::steady_clock::time_point started_;  // the wall time limit counts from here
+  std::unique_ptr<SignalGuard> signals_;           // from setup() on
   Model model_;
   Scheduler scheduler_;
   std::unique_ptr<Outputs> out_;

@@ -206,13 +206,29 @@ foreach(ranks "2;1" "1;2")
       PROCESSORS 2 TIMEOUT 300)
   endforeach()
 endforeach()
-# SIGTERM to the two ranks of a running job once it has a checkpoint: exit 75 after a last
-# checkpoint, then continued at 2 ranks to the end, agreeing with the uninterrupted run.
-add_test(NAME restart.sigterm.np2
-  COMMAND ${restart_check} --input ${PROJECT_SOURCE_DIR}/input/sph_collision.xml
-          --work ${CMAKE_CURRENT_BINARY_DIR}/restart/sigterm --end-time 0.004 --every 20
-          --np-first 2 --np-second 2 --signal --rtol 1e-9)
-set_tests_properties(restart.sigterm.np2 PROPERTIES LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
+# Signals as batch systems and launchers send them (README, "Signals"), each to a running 2-rank
+# job once it has a checkpoint: a checkpoint and the last frame at the end of the step, the stop
+# message naming the signal and the checkpoint, exit code 75, and a continuation on 2 ranks
+# that ends bit for bit as the uninterrupted run. SIGTERM to each rank (srun, a batch system's
+# time limit) and SIGUSR2 to each rank (Slurm's --signal); SIGUSR1 to mpirun, which forwards
+# it; SIGTERM and SIGINT to mpirun (a time limit that signals the launcher, Ctrl-C), which
+# sends the ranks SIGTERM after odls_base_sigkill_timeout (2 s here) and SIGKILL as long again
+# after that, and then reports its own exit code (1): the ranks' codes come from a wrapper.
+# Those two runs last longer than the kill timeout (end time 0.03 ms). Last, the wall time
+# limit (0.005 min) of a run that would take longer.
+set(signal_case --input ${PROJECT_SOURCE_DIR}/input/sph_collision.xml --every 20 --np-first 2
+    --np-second 2 --exact)
+foreach(t "sigterm;--signal;TERM;--to;ranks;--end-time;0.004"
+          "signal.usr2_ranks;--signal;USR2;--to;ranks;--end-time;0.004"
+          "signal.usr1_mpirun;--signal;USR1;--to;mpirun;--end-time;0.004"
+          "signal.term_mpirun;--signal;TERM;--to;mpirun;--kill-timeout;2;--end-time;0.03"
+          "signal.int_mpirun;--signal;INT;--to;mpirun;--kill-timeout;2;--end-time;0.03"
+          "wall_limit;--wall-limit;0.005;--end-time;0.012")
+  list(POP_FRONT t name)
+  add_test(NAME restart.${name}.np2
+    COMMAND ${restart_check} ${signal_case} --work ${CMAKE_CURRENT_BINARY_DIR}/restart/${name} ${t})
+  set_tests_properties(restart.${name}.np2 PROPERTIES LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
+endforeach()
 # Rank independence of the Sod tube (shortened as above) and the Hugoniot case (issue 4): every
 # particle's fields in the final frame (gathered by global id) and the history on 1 and 2 ranks,
 # over a short run, within 1e-8 (the collision and the ball on a wall: ranks.* above).
