@@ -229,6 +229,25 @@ foreach(t "sigterm;--signal;TERM;--to;ranks;--end-time;0.004"
     COMMAND ${restart_check} ${signal_case} --work ${CMAKE_CURRENT_BINARY_DIR}/restart/${name} ${t})
   set_tests_properties(restart.${name}.np2 PROPERTIES LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
 endforeach()
+# Restart bit for bit from every checkpoint (issue 18): a small bird on an elastic shell plate
+# (Particles to Surface), checkpoints every 40 steps, each while particles are in contact, each
+# continued on as many ranks as wrote it; and one written on SIGTERM in the middle of the
+# contact (the signal sent once the checkpoint of step 60 exists). At 1 and 2 ranks; every
+# history column (17 digits) and every variable of the last frame compared bit for bit.
+set(bird_shell --input ${PROJECT_SOURCE_DIR}/input/verification/bird_shell.xml --exact
+    --require-active contact_strike_active)
+foreach(np 1 2)
+  add_test(NAME restart.each.bird_shell.np${np}
+    COMMAND ${restart_check} ${bird_shell} --each --every 40 --np-first ${np} --np-second ${np}
+            --work ${CMAKE_CURRENT_BINARY_DIR}/restart/each.bird_shell.np${np})
+  add_test(NAME restart.signal.bird_shell.np${np}
+    COMMAND ${restart_check} ${bird_shell} --signal TERM --to ranks --every 60 --np-first ${np}
+            --np-second ${np} --work ${CMAKE_CURRENT_BINARY_DIR}/restart/signal.bird_shell.np${np})
+  set_tests_properties(restart.each.bird_shell.np${np} restart.signal.bird_shell.np${np} PROPERTIES
+    LABELS "verification" PROCESSORS ${np} TIMEOUT 300)
+endforeach()
+set_tests_properties(restart.each.bird_shell.np2 restart.signal.bird_shell.np2 PROPERTIES
+  LABELS "verification;np2")
 # Rank independence of the Sod tube (shortened as above) and the Hugoniot case (issue 4): every
 # particle's fields in the final frame (gathered by global id) and the history on 1 and 2 ranks,
 # over a short run, within 1e-8 (the collision and the ball on a wall: ranks.* above).
