@@ -143,16 +143,24 @@ class Simulation::SignalGuard {
     a.sa_flags = SA_RESTART;
     for (size_t k = 0; k < std::size(kStopSignals); ++k) sigaction(kStopSignals[k], &a, &old_[k]);
   }
+  // A run told to stop (a signal, the wall time limit) keeps ignoring the signals to its end:
+  // one more (a batch system or a user repeating it) while MPI_Finalize runs would otherwise
+  // end the rank by the default action, with 143 instead of 75.
   ~SignalGuard() {
     if (!on_) return;
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    const bool told = stopping_ || gSignal != 0;
     for (size_t k = 0; k < std::size(kStopSignals); ++k)
-      sigaction(kStopSignals[k], &old_[k], nullptr);
+      sigaction(kStopSignals[k], told ? &ignore : &old_[k], nullptr);
   }
   SignalGuard(const SignalGuard&) = delete;
   SignalGuard& operator=(const SignalGuard&) = delete;
+  void stopping() { stopping_ = true; }
 
  private:
-  bool on_;
+  bool on_, stopping_ = false;
   struct sigaction old_[std::size(kStopSignals)]{};
 };
 
@@ -689,6 +697,7 @@ long long Simulation::run() {
         if (due[1] > 0) nextWall = wall + out_->checkpointWall;
         if (stop) {
           interrupted_ = true;
+          if (signals_) signals_->stopping();
           std::ostringstream m;
           m << "shrike: stopped by ";
           if (sig != 0)

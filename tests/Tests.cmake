@@ -210,15 +210,16 @@ endforeach()
 # job once it has a checkpoint: a checkpoint and the last frame at the end of the step, the stop
 # message naming the signal and the checkpoint, exit code 75, and a continuation on 2 ranks
 # that ends bit for bit as the uninterrupted run. SIGTERM to each rank (srun, a batch system's
-# time limit) and SIGUSR2 to each rank (Slurm's --signal); SIGUSR1 to mpirun, which forwards
-# it; SIGTERM and SIGINT to mpirun (a time limit that signals the launcher, Ctrl-C), which
-# sends the ranks SIGTERM after odls_base_sigkill_timeout (2 s here) and SIGKILL as long again
-# after that, and then reports its own exit code (1): the ranks' codes come from a wrapper.
-# Those two runs last longer than the kill timeout (end time 0.03 ms). Last, the wall time
-# limit (0.005 min) of a run that would take longer.
+# time limit), sent again every 5 ms while the ranks stop (a second signal, also while the
+# checkpoint is written, changes nothing), and SIGUSR2 to each rank (Slurm's --signal); SIGUSR1
+# to mpirun, which forwards it; SIGTERM and SIGINT to mpirun (a time limit that signals the
+# launcher, Ctrl-C), which sends the ranks SIGTERM after odls_base_sigkill_timeout (2 s here)
+# and SIGKILL as long again after that, and then reports its own exit code (1): the ranks'
+# codes come from a wrapper. Those two runs last longer than the kill timeout (end time
+# 0.03 ms). Last, the wall time limit (0.005 min) of a run that would take longer.
 set(signal_case --input ${PROJECT_SOURCE_DIR}/input/sph_collision.xml --every 20 --np-first 2
     --np-second 2 --exact)
-foreach(t "sigterm;--signal;TERM;--to;ranks;--end-time;0.004"
+foreach(t "sigterm;--signal;TERM;--to;ranks;--repeat;100;--end-time;0.004"
           "signal.usr2_ranks;--signal;USR2;--to;ranks;--end-time;0.004"
           "signal.usr1_mpirun;--signal;USR1;--to;mpirun;--end-time;0.004"
           "signal.term_mpirun;--signal;TERM;--to;mpirun;--kill-timeout;2;--end-time;0.03"

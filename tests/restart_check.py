@@ -3,7 +3,7 @@
 
   restart_check.py --shrike EXE --mpiexec "mpirun ..." --input IN.xml --work DIR
                    [--end-time T] [--every N] [--np-first A] [--np-second B]
-                   [--signal TERM|INT|USR1|USR2 [--to ranks|mpirun] [--kill-timeout S]
+                   [--signal TERM|INT|USR1|USR2 [--to ranks|mpirun] [--kill-timeout S] [--repeat N]
                     | --wall-limit MIN | --each [--max-steps M] | --no-restart]
                    [--rtol R | --exact] [--require-active COLUMN] [--replace OLD NEW ...]
 
@@ -186,6 +186,8 @@ def main():
     ap.add_argument('--to', choices=['ranks', 'mpirun'], default='ranks')
     ap.add_argument('--kill-timeout', type=int,
                     help="mpirun's odls_base_sigkill_timeout (s), set in its environment")
+    ap.add_argument('--repeat', type=int, default=1,
+                    help='send the signal to the ranks this many times, 5 ms apart')
     ap.add_argument('--wall-limit', type=float, help="'Wall Time Limit' (min)")
     ap.add_argument('--each', action='store_true')
     ap.add_argument('--max-steps', type=int)
@@ -257,9 +259,21 @@ def main():
                 if not ranks:
                     p.kill()
                     sys.exit('FAIL: no rank processes found under mpirun')
-                for r in ranks:
-                    os.kill(int(r), sig)
-                print(f'SIG{a.signal} sent to {len(ranks)} rank(s) after {time.time() - t0:.1f} s')
+                # --repeat: the same signal again every 5 ms while the ranks live (while they
+                # finish the step and write the checkpoint: a second signal must change nothing).
+                sent = 0
+                for k in range(a.repeat):
+                    for r in ranks:
+                        try:
+                            os.kill(int(r), sig)
+                            sent += 1
+                        except ProcessLookupError:
+                            pass
+                    if p.poll() is not None:
+                        break
+                    time.sleep(0.005)
+                print(f'SIG{a.signal} sent to {len(ranks)} rank(s) after {time.time() - t0:.1f} s'
+                      + (f' ({sent} signals in all)' if a.repeat > 1 else ''))
         out, _ = p.communicate(timeout=300)
         seconds = time.time() - t0
         m = STOP.search(out or '')
