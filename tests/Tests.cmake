@@ -98,7 +98,7 @@ shrike_expect_error(cli.mesh_input EXIT 0 LABELS unit
   COMMAND $<TARGET_FILE:shrike> ${PROJECT_SOURCE_DIR}/input/ball_wall.xml --check)
 
 # Rank independence (VERIFICATION.md case 11): the same inputs on 1 and 2 ranks; histories
-# compared row by row (energies, momentum to 1e-8; particle count and mass exactly).
+# compared row by row (energies, momentum to 1e-8; particle count exactly, mass to 13 digits).
 # The FE cantilevers join them: their elements are split by RCB and the shared nodes' forces
 # (and, for the shells, moments) summed.
 # FE-FE contact (contact_fe_block): its interface's history columns are compared too.
