@@ -288,7 +288,9 @@ TEST(Checkpoint, MirrorPlanesContinueAsUninterrupted) {
             0.0);
 }
 
-// The rename protocol and the series: no temporary file left, only the newest K kept.
+// The rename protocol and the series: no temporary file left, only the newest K kept. A
+// temporary of the series left by a run killed while writing is removed by the next complete
+// checkpoint; one of another series stays.
 TEST(Checkpoint, KeepsTheNewestAndNoTemporary) {
   const ScratchDirectory dir("checkpoint-keep");
   std::string text = withSteps(readText(inputFile("rigid_spin.xml")), 50, 10);
@@ -297,6 +299,12 @@ TEST(Checkpoint, KeepsTheNewestAndNoTemporary) {
   const std::string in = writeScratchFile(dir, "keep.xml", text);
   Simulation s(in, quietRun(dir));
   s.setup();
+  const std::filesystem::path ck(s.checkpointDirectory());
+  if (Comm::world().root()) {
+    std::ofstream(ck / "keep.ckpt.000000999.h5.tmp") << "half a checkpoint";
+    std::ofstream(ck / "other.ckpt.000000001.h5.tmp") << "another series";
+  }
+  Comm::world().barrier();
   s.run();
   Comm::world().barrier();
   const auto series = checkpointSeries(s.checkpointDirectory(), "keep");
@@ -304,7 +312,9 @@ TEST(Checkpoint, KeepsTheNewestAndNoTemporary) {
   for (const auto& [k, p] : series) steps.push_back(k);
   EXPECT_EQ(steps, (std::vector<long long>{30, 40, 50}));
   for (const auto& e : std::filesystem::directory_iterator(std::string(dir)))
-    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+    if (e.path().filename() != "other.ckpt.000000001.h5.tmp")
+      EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  EXPECT_TRUE(std::filesystem::exists(ck / "other.ckpt.000000001.h5.tmp"));
 }
 
 // Missing, damaged and foreign checkpoints: InputError naming the file and the problem.
