@@ -100,7 +100,7 @@ shrike_expect_error(cli.mesh_input EXIT 0 LABELS unit
   COMMAND $<TARGET_FILE:shrike> ${PROJECT_SOURCE_DIR}/input/ball_wall.xml --check)
 
 # Rank independence (VERIFICATION.md case 11): the same inputs on 1 and 2 ranks; histories
-# compared row by row (energies, momentum to 1e-8; particle count and mass exactly).
+# compared row by row (energies, momentum to 1e-8; particle count exactly, mass to 13 digits).
 # The FE cantilevers join them: their elements are split by RCB and the shared nodes' forces
 # (and, for the shells, moments) summed.
 # FE-FE contact (contact_fe_block): its interface's history columns are compared too.
@@ -208,13 +208,49 @@ foreach(ranks "2;1" "1;2")
       PROCESSORS 2 TIMEOUT 300)
   endforeach()
 endforeach()
-# SIGTERM to the two ranks of a running job once it has a checkpoint: exit 75 after a last
-# checkpoint, then continued at 2 ranks to the end, agreeing with the uninterrupted run.
-add_test(NAME restart.sigterm.np2
-  COMMAND ${restart_check} --input ${PROJECT_SOURCE_DIR}/input/sph_collision.xml
-          --work ${CMAKE_CURRENT_BINARY_DIR}/restart/sigterm --end-time 0.004 --every 20
-          --np-first 2 --np-second 2 --signal --rtol 1e-9)
-set_tests_properties(restart.sigterm.np2 PROPERTIES LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
+# Signals as batch systems and launchers send them (README, "Signals"), each to a running 2-rank
+# job once it has a checkpoint: a checkpoint and the last frame at the end of the step, the stop
+# message naming the signal and the checkpoint, exit code 75, and a continuation on 2 ranks
+# that ends bit for bit as the uninterrupted run. SIGTERM to each rank (srun, a batch system's
+# time limit), sent again every 5 ms while the ranks stop (a second signal, also while the
+# checkpoint is written, changes nothing), and SIGUSR2 to each rank (Slurm's --signal); SIGUSR1
+# to mpirun, which forwards it; SIGTERM and SIGINT to mpirun (a time limit that signals the
+# launcher, Ctrl-C), which sends the ranks SIGTERM after odls_base_sigkill_timeout (2 s here)
+# and SIGKILL as long again after that, and then reports its own exit code (1): the ranks'
+# codes come from a wrapper. Those two runs last longer than the kill timeout (end time
+# 0.03 ms). Last, the wall time limit (0.005 min) of a run that would take longer.
+set(signal_case --input ${PROJECT_SOURCE_DIR}/input/sph_collision.xml --every 20 --np-first 2
+    --np-second 2 --exact)
+foreach(t "sigterm;--signal;TERM;--to;ranks;--repeat;100;--end-time;0.004"
+          "signal.usr2_ranks;--signal;USR2;--to;ranks;--end-time;0.004"
+          "signal.usr1_mpirun;--signal;USR1;--to;mpirun;--end-time;0.004"
+          "signal.term_mpirun;--signal;TERM;--to;mpirun;--kill-timeout;2;--end-time;0.03"
+          "signal.int_mpirun;--signal;INT;--to;mpirun;--kill-timeout;2;--end-time;0.03"
+          "wall_limit;--wall-limit;0.005;--end-time;0.012")
+  list(POP_FRONT t name)
+  add_test(NAME restart.${name}.np2
+    COMMAND ${restart_check} ${signal_case} --work ${CMAKE_CURRENT_BINARY_DIR}/restart/${name} ${t})
+  set_tests_properties(restart.${name}.np2 PROPERTIES LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
+endforeach()
+# Restart bit for bit from every checkpoint (issue 18): a small bird on an elastic shell plate
+# (Particles to Surface), checkpoints every 40 steps, each while particles are in contact, each
+# continued on as many ranks as wrote it; and one written on SIGTERM in the middle of the
+# contact (the signal sent once the checkpoint of step 60 exists). At 1 and 2 ranks; every
+# history column (17 digits) and every variable of the last frame compared bit for bit.
+set(bird_shell --input ${PROJECT_SOURCE_DIR}/input/verification/bird_shell.xml --exact
+    --require-active contact_strike_active)
+foreach(np 1 2)
+  add_test(NAME restart.each.bird_shell.np${np}
+    COMMAND ${restart_check} ${bird_shell} --each --every 40 --np-first ${np} --np-second ${np}
+            --work ${CMAKE_CURRENT_BINARY_DIR}/restart/each.bird_shell.np${np})
+  add_test(NAME restart.signal.bird_shell.np${np}
+    COMMAND ${restart_check} ${bird_shell} --signal TERM --to ranks --every 60 --np-first ${np}
+            --np-second ${np} --work ${CMAKE_CURRENT_BINARY_DIR}/restart/signal.bird_shell.np${np})
+  set_tests_properties(restart.each.bird_shell.np${np} restart.signal.bird_shell.np${np} PROPERTIES
+    LABELS "verification" PROCESSORS ${np} TIMEOUT 300)
+endforeach()
+set_tests_properties(restart.each.bird_shell.np2 restart.signal.bird_shell.np2 PROPERTIES
+  LABELS "verification;np2")
 # Bit for bit on any number of ranks (issue 18; theory.md §6.4): every history column and every
 # variable of the last frame with the same bits at 1, 2, 3 and 4 ranks (3 and 4 oversubscribed:
 # halos with several neighbours). ranks_check.py --set Reproducible false makes them fail.

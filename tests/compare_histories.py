@@ -2,7 +2,8 @@
 """Rank independence (VERIFICATION.md case 11): two time histories of the same run on different
 rank counts must agree. Usage: compare_histories.py A.csv B.csv [--rtol 1e-8] [--columns c1,c2]
 
-Every row: same step and time; particle count and mass identical; each compared column within
+Every row: same step and time; particle count and mass identical (the mass is an exact sum,
+theory.md §6.4); each compared column within
 rtol of the larger of its two values' magnitude (columns that are exactly zero in both pass).
 Momentum columns, which are round-off around zero in symmetric cases, are compared against the
 scale sum |m v| ~ sqrt(2 m KE) instead.
