@@ -182,7 +182,9 @@ shrike_gtest(Checkpoint LABELS unit)
 string(JOIN " " restart_mpiexec ${SHRIKE_MPIEXEC})
 set(restart_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py
     --shrike $<TARGET_FILE:shrike> "--mpiexec=${restart_mpiexec}")
-foreach(ranks "2;1" "1;2")
+# Bit for bit (--exact) across rank counts too: the sums do not depend on the decomposition
+# (theory.md §6.4); 2 -> 3 and 1 -> 4 ranks (oversubscribed) as well.
+foreach(ranks "2;1" "1;2" "2;3" "1;4")
   list(GET ranks 0 a)
   list(GET ranks 1 b)
   # FE-FE contact (Nodes to Surface, symmetric) with the block 0.05 mm above the plate, so that
@@ -203,7 +205,7 @@ foreach(ranks "2;1" "1;2")
     add_test(NAME restart.${name}.np${a}to${b}
       COMMAND ${restart_check} --input ${PROJECT_SOURCE_DIR}/input/${case}.xml
               --work ${CMAKE_CURRENT_BINARY_DIR}/restart/${name}.${a}to${b} ${args}
-              --np-first ${a} --np-second ${b} --rtol 1e-9)
+              --np-first ${a} --np-second ${b} --exact)
     set_tests_properties(restart.${name}.np${a}to${b} PROPERTIES LABELS "verification;np2"
       PROCESSORS 2 TIMEOUT 300)
   endforeach()
