@@ -16,10 +16,10 @@ import argparse
 import csv
 import os
 import re
-import shutil
 import subprocess
 import sys
 
+import case_input
 import netCDF4
 import numpy as np
 
@@ -52,13 +52,7 @@ def main():
     ap.add_argument('--set', nargs=2, action='append', default=[], metavar=('NAME', 'VALUE'))
     a = ap.parse_args()
 
-    shutil.rmtree(a.work, ignore_errors=True)
-    os.makedirs(a.work)
-    text = open(a.input).read()
-    for old, new in a.replace:
-        if old not in text:
-            sys.exit(f'FAIL: --replace: {old!r} is not in {a.input}')
-        text = text.replace(old, new, 1)
+    text = case_input.prepare(a.work, a.input, a.replace)
     if a.end_time is not None:
         text, n = re.subn(r'(<Parameter name="End Time" type="double" value=")[^"]*(")',
                           lambda m: m.group(1) + repr(a.end_time) + m.group(2), text)

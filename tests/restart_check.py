@@ -50,6 +50,7 @@ import subprocess
 import sys
 import time
 
+import case_input
 import netCDF4
 import numpy as np
 
@@ -198,13 +199,7 @@ def main():
     ap.add_argument('--replace', nargs=2, action='append', default=[], metavar=('OLD', 'NEW'))
     a = ap.parse_args()
 
-    shutil.rmtree(a.work, ignore_errors=True)
-    os.makedirs(a.work)
-    text = open(a.input).read()
-    for old, new in a.replace:
-        if old not in text:
-            sys.exit(f'FAIL: --replace: {old!r} is not in {a.input}')
-        text = text.replace(old, new, 1)
+    text = case_input.prepare(a.work, a.input, a.replace)
     mpi = a.mpiexec.split()
 
     def run(np_, xml, out, extra=(), expect=0):
