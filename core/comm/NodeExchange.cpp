@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <iostream>
 #include <type_traits>
 
 #include "core/Comm.hpp"
@@ -224,6 +225,26 @@ void MpiNodeExchange::planSlots(Model& model, const std::vector<std::pair<int, i
       }
     }
   }
+  // A slot node of both solid and shell elements: its slots are added in block order, while on
+  // one rank the solid and shell solvers add their forces in the order the solvers run, which
+  // may differ, so there the sums agree across rank counts to round-off only. Said once.
+  long long mixed = 0;
+  {
+    std::vector<unsigned char> kind(users.size(), 0);  // bit 0: a solid element, bit 1: a shell
+    for (size_t k = 0; k < elems.size(); ++k) {
+      const auto [b, e] = elems[k];
+      const unsigned char bit = model.elements[size_t(b)].type == ElementType::Shell4 ? 2 : 1;
+      const auto& c = conn[size_t(b)];
+      for (int a = 0; a < int(c.extent(1)); ++a) kind[size_t(c(e, a))] |= bit;
+    }
+    for (size_t i = 0; i < users.size(); ++i) mixed += slotIndex[i] >= 0 && kind[i] == 3;
+  }
+  mixed = comm.sumAll(mixed);
+  if (mixed > 0 && me == 0)
+    std::cout << "note: " << mixed << " node copies are shared by solid and shell elements and by "
+              << "several ranks: their element forces are added in block order here and solver by "
+              << "solver on one rank, so these results agree with other rank counts to round-off, "
+              << "not to the bit (docs/theory.md §6.4)" << std::endl;
   for (size_t b = 0; b < model.elements.size(); ++b) {
     auto& E = model.elements[b];
     if (blockSlot[b].extent(0) == 0) {
