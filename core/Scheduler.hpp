@@ -104,7 +104,7 @@ class Scheduler {
   void rebuild(Model& model);
   void integrateVelocities(Model& model, double dtMid);
   void integratePositions(Model& model, double dt);
-  void assembleNodes(Model& model);  // shared-node sums, a = f / m
+  void assembleNodes(Model& model);               // shared-node sums, a = f / m
   void checkState(const Model& model) const;      // non-finite values, bounding box
   void checkPositions(const Model& model) const;  // finite positions before the search
   Timer& timer(const std::string& name);

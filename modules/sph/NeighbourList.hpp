@@ -42,7 +42,6 @@ NeighbourList buildOrderedHalfList(const Vec3View& x, const ScalarView& h, const
 
 // The same pairs by testing every pair: the reference for tests.
 NeighbourList bruteForceNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
-                                      int numItems, double hMargin, double skin,
-                                      bool half = false);
+                                      int numItems, double hMargin, double skin, bool half = false);
 
 }  // namespace shrike
