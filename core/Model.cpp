@@ -60,11 +60,12 @@ void Model::sumAll(std::vector<ExactSum>& values) const {
   Comm::world().sumAll(values);
 }
 void Model::addNodeLoads(const NodeLoads& loads, const Vec3View& target) const {
-  std::vector<double> all;
-  {
+  std::vector<double> gathered;
+  if (Comm::world().size() > 1) {
     const ScopedTimer t(reductions_);
-    all = Comm::world().size() > 1 ? Comm::world().allGather(loads.data) : loads.data;
+    gathered = Comm::world().allGather(loads.data);
   }
+  const std::vector<double>& all = Comm::world().size() > 1 ? gathered : loads.data;
   const size_t n = all.size() / NodeLoads::kStride;
   if (n == 0) return;
   if (nodeIndexFor_ != nodes.count) {

@@ -47,7 +47,6 @@ struct NodeLoads {
       data.push_back(j < count ? double(node[j]) : -1.0), data.push_back(j < count ? w[j] : 0.0);
     data.insert(data.end(), F, F + 3);
   }
-  size_t size() const { return data.size() / kStride; }
 };
 
 // One rank's share of the GlobalSums, as exact sums (core/ExactSum.hpp): each item's term is

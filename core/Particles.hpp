@@ -62,6 +62,10 @@ struct ParticleSet {
   // field (it is not migrated, saved or output).
   GidView key;
   static constexpr int kMaxMirrorPlanes = 6;
+  // The key of a particle (not a mirror image) of global id `gid`.
+  static KOKKOS_INLINE_FUNCTION GlobalId orderKey(GlobalId gid) {
+    return gid * (GlobalId(1) << kMaxMirrorPlanes);
+  }
 
   // Calls f(view) for every per-particle view: one list, so that resizing, permuting and
   // packing for migration can never forget a field.

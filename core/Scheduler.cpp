@@ -97,7 +97,7 @@ void fillOrderKeys(ParticleSet& P, const MirrorGhosts& mirrors) {
   const int real = P.size() - mirrors.size();
   Kokkos::parallel_for(
       "shrike::order_keys", RangePolicy(0, real),
-      KOKKOS_LAMBDA(int i) { key(i) = gid(i) * (GlobalId(1) << ParticleSet::kMaxMirrorPlanes); });
+      KOKKOS_LAMBDA(int i) { key(i) = ParticleSet::orderKey(gid(i)); });
   if (!mirrors.empty()) mirrors.markKeys(key);
 }
 }  // namespace

@@ -44,7 +44,6 @@ std::shared_ptr<MpiNodeExchange> MpiNodeExchange::distribute(Model& model) {
   const Comm& comm = Comm::world();
   const int me = comm.rank(), P = comm.size();
   auto plan = std::make_shared<MpiNodeExchange>();
-  plan->shared_.assign(size_t(P), {});
   NodeData& N = model.nodes;
   if (N.count == 0) return plan;
   const int nn = N.count;
@@ -155,7 +154,7 @@ std::shared_ptr<MpiNodeExchange> MpiNodeExchange::distribute(Model& model) {
   N.forEachField([&](auto& v) { compact(v, keepNode, 1); });
   N.count = int(keepNode.size());
 
-  // 4. The counted copy, and the shared lists (in the common old order = gid order).
+  // 4. The counted copy (the lowest rank holding the node; rank 0 for a rigid body's).
   auto counted = Kokkos::create_mirror_view(N.counted);
   for (size_t j = 0; j < keepNode.size(); ++j) {
     const int i = keepNode[j];
@@ -164,9 +163,6 @@ std::shared_ptr<MpiNodeExchange> MpiNodeExchange::distribute(Model& model) {
       counted(j) = me == 0;
     else
       counted(j) = u.front() == me;
-    if (hbody(i) >= 0) continue;
-    for (int r : u)
-      if (r != me) plan->shared_[size_t(r)].push_back(int(j));
   }
   Kokkos::deep_copy(N.counted, counted);
   plan->planSlots(model, elems, owner, connGlobal, localOf, users, newIndex, hbody);

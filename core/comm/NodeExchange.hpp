@@ -19,11 +19,8 @@ class MpiNodeExchange : public NodeExchange {
   // counted copy of every node (the lowest rank holding it). Collective.
   static std::shared_ptr<MpiNodeExchange> distribute(Model& model);
   void assembleSlots(Model& model) override;
-  // Nodes shared with each other rank (local indices, ordered by global id), for tests.
-  const std::vector<std::vector<int>>& sharedWith() const { return shared_; }
 
  private:
-  std::vector<std::vector<int>> shared_;  // [rank] local node indices, gid order
   // The element slots (theory.md §6.4): rows of NodeData::slots sent to each rank (in the order
   // of the elements and their local nodes), rows received from each, and for every slot node
   // its sources in element order: a row of slots (>= 0) or -1 - position in the received rows.

@@ -437,6 +437,35 @@ void bucketCandidates(const FaceSet& F, const Vec3View& nodeX, const std::vector
   Kokkos::deep_copy(candStart, hs), Kokkos::deep_copy(candFace, hc);
 }
 
+void addContactLoads(Model& model, const FaceSet& F, int n, const IntView& face,
+                     const Kokkos::View<double* [4], Layout, MemSpace>& shape,
+                     const Vec3View& force, const GidView* keys, const IntView* slaveNode) {
+  NodeLoads loads;
+  if (n > 0) {
+    auto fc = Kokkos::create_mirror_view_and_copy(HostSpace(), face);
+    auto N = Kokkos::create_mirror_view_and_copy(HostSpace(), shape);
+    auto Fs = Kokkos::create_mirror_view_and_copy(HostSpace(), force);
+    HostMirror<GidView> key;
+    if (keys) key = Kokkos::create_mirror_view_and_copy(HostSpace(), *keys);
+    auto ngid = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.gid);
+    auto faceNodes = Kokkos::create_mirror_view_and_copy(HostSpace(), F.nodes);
+    HostMirror<IntView> sn;
+    if (slaveNode) sn = Kokkos::create_mirror_view_and_copy(HostSpace(), *slaveNode);
+    for (int s = 0; s < n; ++s) {
+      const int f = fc(s);
+      if (f < 0) continue;
+      GlobalId node[NodeLoads::kMaxNodes];
+      double w[NodeLoads::kMaxNodes];
+      int c = 0;
+      if (slaveNode) node[c] = ngid(sn(s)), w[c++] = 1;
+      for (int q = 0; q < 4; ++q) node[c] = ngid(faceNodes(f, q)), w[c++] = -N(s, q);
+      const double Fv[3] = {Fs(s, 0), Fs(s, 1), Fs(s, 2)};
+      loads.add(keys ? key(s) : GlobalId(s), c, node, w, Fv);
+    }
+  }
+  model.addNodeLoads(loads, model.nodes.fc);
+}
+
 void Diagnostics::update(Model& model, const ExactSum f[3], const ExactSum& dEnergy, int count,
                          double maxPen, bool first) {
   energy += dEnergy;

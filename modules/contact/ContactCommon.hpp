@@ -281,6 +281,14 @@ KOKKOS_INLINE_FUNCTION void addReaction(Access& contactForce, const FaceSet& F, 
     for (int d = 0; d < 3; ++d) contactForce(F.nodes(f, q), d) -= Nq[q] * Fs[d];
 }
 
+// This step's contact forces on the FE nodes from the slaves' records (theory.md eq. 52, §6.4):
+// slave s with face(s) >= 0 puts -N_a F on the face's nodes and, when `slaveNode` is given (FE
+// slaves), F on its own node; the records of every rank are added on every rank in the order of
+// keys(s), or of s itself without keys (Model::addNodeLoads), into the nodes' contact forces.
+void addContactLoads(Model& model, const FaceSet& F, int n, const IntView& face,
+                     const Kokkos::View<double* [4], Layout, MemSpace>& shape,
+                     const Vec3View& force, const GidView* keys, const IntView* slaveNode);
+
 // theory.md §5.3: the faces' boxes grown by `margin` binned on a grid; slave i (point pts[3i..],
 // active[i]) lists the faces whose grown box holds it and that allow(i, face) accepts (all when
 // allow is empty). Only faces reaching the active slaves' box are binned. CSR result.

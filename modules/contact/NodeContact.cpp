@@ -505,38 +505,14 @@ class NodeSurfaceContact : public ContactInterface {
         },
         ExactReducer<ExactSums<4>>(sums), count, Kokkos::Max<double>(maxPen));
     if (n == 0 || count == 0) maxPen = 0;
-    addForces(model);
+    // F on the slave node and -N_a F on the face's, in the order of the slaves on every rank
+    // (the slave list is the same on every rank).
+    addContactLoads(model, F_, n, prevFace_, prevN_, prevF_, nullptr, &slaveNode_);
     const ExactSum f[3] = {sums[0], sums[1], sums[2]};
     // Minus the work of the contact forces over the step just ended, ½ (F^{n-1} + F^n) . dx_rel
     // with dx_rel = v_rel^{n-1/2} dt (eq. (56)).
     diag_.update(model, f, sums[3], count, maxPen, first);
     if (first) diag_.reportInitial(model, p_, name_, "node(s)");
-  }
-
-  // This step's forces from the slaves' records (prevFace_, prevN_, prevF_): F on the slave
-  // node, -N_a F on the face's nodes (theory.md eq. 52), added on every rank in the order of
-  // the slaves (theory.md §6.4; the slave list is the same on every rank).
-  void addForces(Model& model) {
-    NodeLoads loads;
-    const int n = numSlaves_;
-    if (n > 0) {
-      auto pf = Kokkos::create_mirror_view_and_copy(HostSpace(), prevFace_);
-      auto pN = Kokkos::create_mirror_view_and_copy(HostSpace(), prevN_);
-      auto pF = Kokkos::create_mirror_view_and_copy(HostSpace(), prevF_);
-      auto sn = Kokkos::create_mirror_view_and_copy(HostSpace(), slaveNode_);
-      auto ngid = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.gid);
-      auto faceNodes = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.nodes);
-      for (int s = 0; s < n; ++s) {
-        const int f = pf(s);
-        if (f < 0) continue;
-        GlobalId node[5] = {ngid(sn(s)), 0, 0, 0, 0};
-        double w[5] = {1, 0, 0, 0, 0};
-        for (int q = 0; q < 4; ++q) node[1 + q] = ngid(faceNodes(f, q)), w[1 + q] = -pN(s, q);
-        const double F[3] = {pF(s, 0), pF(s, 1), pF(s, 2)};
-        loads.add(GlobalId(s), 5, node, w, F);
-      }
-    }
-    model.addNodeLoads(loads, model.nodes.fc);
   }
 
   Params p_;

@@ -282,7 +282,8 @@ class ParticleSurfaceContact : public ContactInterface {
         "shrike::contact_largest_pressure", RangePolicy(0, n),
         KOKKOS_LAMBDA(int i, double& mx) { mx = presv(i) > mx ? presv(i) : mx; },
         Kokkos::Max<double>(maxP));
-    addReactions(model, n);
+    // The reactions on the face's nodes, in the order of the particles' ids on every rank.
+    addContactLoads(model, F_, n, recFace_, recN_, recF_, &model.particles.gid, nullptr);
     const ExactSum f[3] = {sums[0], sums[1], sums[2]};
     recCount_ = n;
     // The contact energy (eq. (54)) gets this step's work in addStepWork.
@@ -332,30 +333,6 @@ class ParticleSurfaceContact : public ContactInterface {
         },
         ExactReducer<ExactSum>(work));
     diag_.energy += work;
-  }
-
-  // The reactions -N_a F on the face nodes of this step's contacts (theory.md eq. 52), from the
-  // records, added on every rank in the order of the particles' ids (theory.md §6.4).
-  void addReactions(Model& model, int n) {
-    NodeLoads loads;
-    if (n > 0) {
-      auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), model.particles.gid);
-      auto rf = Kokkos::create_mirror_view_and_copy(HostSpace(), recFace_);
-      auto rN = Kokkos::create_mirror_view_and_copy(HostSpace(), recN_);
-      auto rF = Kokkos::create_mirror_view_and_copy(HostSpace(), recF_);
-      auto ngid = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.gid);
-      auto faceNodes = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.nodes);
-      for (int i = 0; i < n; ++i) {
-        const int f = rf(i);
-        if (f < 0) continue;
-        GlobalId node[4];
-        double w[4];
-        for (int q = 0; q < 4; ++q) node[q] = ngid(faceNodes(f, q)), w[q] = -rN(i, q);
-        const double F[3] = {rF(i, 0), rF(i, 1), rF(i, 2)};
-        loads.add(gid(i), 4, node, w, F);
-      }
-    }
-    model.addNodeLoads(loads, model.nodes.fc);
   }
 
   // The contact records of the owned particles (face >= 0), every rank's, on every rank.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <vector>
 
 #include "core/CellGrid.hpp"
 #include "modules/sph/Kernel.hpp"
@@ -277,14 +276,12 @@ NeighbourList buildOrderedHalfList(const Vec3View& x, const ScalarView& h, const
       });
   // The centres by ascending key.
   auto hk = Kokkos::create_mirror_view_and_copy(HostSpace(), key);
-  std::vector<int> idx(static_cast<size_t>(numItems));
-  for (int i = 0; i < numItems; ++i) idx[size_t(i)] = i;
-  std::sort(idx.begin(), idx.end(),
-            [&](int a, int b) { return hk(a) != hk(b) ? hk(a) < hk(b) : a < b; });
   nl.order = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbours.order"),
                      size_t(numItems));
   auto ho = Kokkos::create_mirror_view(nl.order);
-  for (int i = 0; i < numItems; ++i) ho(i) = idx[size_t(i)];
+  for (int i = 0; i < numItems; ++i) ho(i) = i;
+  std::sort(ho.data(), ho.data() + numItems,
+            [&](int a, int b) { return hk(a) != hk(b) ? hk(a) < hk(b) : a < b; });
   Kokkos::deep_copy(nl.order, ho);
   return nl;
 }

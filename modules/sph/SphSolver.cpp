@@ -167,9 +167,8 @@ NeighbourList SphSolver::pairList(const Vec3View& x, const ScalarView& h, const 
       key = GidView("sph.key", size_t(P.size()));
       auto gid = P.gid;
       Kokkos::parallel_for(
-          "shrike::sph_keys", RangePolicy(0, P.size()), KOKKOS_LAMBDA(int i) {
-            key(i) = gid(i) * (GlobalId(1) << ParticleSet::kMaxMirrorPlanes);
-          });
+          "shrike::sph_keys", RangePolicy(0, P.size()),
+          KOKKOS_LAMBDA(int i) { key(i) = ParticleSet::orderKey(gid(i)); });
     }
     return buildOrderedHalfList(x, h, key, P.numOwned, P.size(), opt_.hMargin, skinFactor * skin_,
                                 &list_);
