@@ -102,6 +102,11 @@ std::shared_ptr<MpiNodeExchange> MpiNodeExchange::distribute(Model& model) {
       for (const auto& f : E.allFaces)
         for (int a = 0; a < 4; ++a) users[size_t(f[size_t(a)])] = allRanks;
   }
+  // Nodes of deformable elements tied to a rigid body ('Tied Node Set') are held by every rank
+  // with the body: their element forces are summed on every copy like a shared node's, so the
+  // body's resultant and its drive's work take them all, whichever rank has the elements.
+  for (int i = 0; i < nn; ++i)
+    if (hbody(i) >= 0 && !users[size_t(i)].empty()) users[size_t(i)] = allRanks;
   for (auto& u : users) std::sort(u.begin(), u.end());
 
   const std::vector<Kokkos::View<int**, Layout, HostSpace>> connGlobal = conn;  // mesh node numbers
@@ -173,7 +178,7 @@ std::shared_ptr<MpiNodeExchange> MpiNodeExchange::distribute(Model& model) {
       counted(j) = u.front() == me;
   }
   Kokkos::deep_copy(N.counted, counted);
-  plan->planSlots(model, elems, owner, connGlobal, localOf, users, newIndex, hbody);
+  plan->planSlots(model, elems, owner, connGlobal, localOf, users, newIndex);
   return plan;
 }
 
@@ -188,12 +193,12 @@ void MpiNodeExchange::planSlots(Model& model, const std::vector<std::pair<int, i
                                 const std::vector<Kokkos::View<int**, Layout, HostSpace>>& conn,
                                 const std::vector<int>& localOf,
                                 const std::vector<std::vector<int>>& users,
-                                const std::vector<int>& newIndex, const HostMirror<IntView>& body) {
+                                const std::vector<int>& newIndex) {
   const Comm& comm = Comm::world();
   const int me = comm.rank(), P = comm.size();
   slotSend_.assign(size_t(P), {});
   slotRecvCount_.assign(size_t(P), 0);
-  auto isSlotNode = [&](int i) { return body(i) < 0 && users[size_t(i)].size() > 1; };
+  auto isSlotNode = [&](int i) { return users[size_t(i)].size() > 1; };
   // Slot nodes this rank holds, and their sources in element order.
   std::vector<int> slotIndex(users.size(), -1);
   std::vector<std::vector<std::pair<int, int>>> sources;  // (rank, row): rank me = a local row

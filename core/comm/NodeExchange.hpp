@@ -28,7 +28,7 @@ class MpiNodeExchange : public NodeExchange {
                  const std::vector<int>& owner,
                  const std::vector<Kokkos::View<int**, Layout, HostSpace>>& conn,
                  const std::vector<int>& localOf, const std::vector<std::vector<int>>& users,
-                 const std::vector<int>& newIndex, const HostMirror<IntView>& body);
+                 const std::vector<int>& newIndex);
   std::vector<std::vector<int>> slotSend_;
   std::vector<int> slotRecvCount_;
   std::vector<int> slotNode_, slotOffset_, slotSource_;
