@@ -84,6 +84,18 @@ class BoundaryCondition : public Component {
   virtual void setup(Model&) {}
 };
 
+// A monitor: time-history columns measured on the model's state (Component::addSums), selected
+// by Type in the 'Monitors' list. It joins no phase and changes nothing.
+class Monitor : public BoundaryCondition {
+ public:
+  static constexpr const char* kKind = "Monitor";
+  // Called once the parts are built, before the decomposition (every rank holds every item);
+  // setup() follows after it.
+  virtual void prepare(Model&) {}
+  std::vector<Phase> phases() const override { return {}; }
+  void run(Phase, Model&) override {}
+};
+
 // A contact interface between parts (theory.md §5), selected by Type in the 'Contacts' list.
 class ContactInterface : public BoundaryCondition {
  public:

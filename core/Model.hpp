@@ -58,8 +58,15 @@ struct LocalSums {
   ExactSum mass;
   long long particles = 0;
   std::vector<std::pair<std::string, ExactSum>> extra;  // registration order
+  // The extra columns that are a largest value over the ranks instead of a sum: (index into
+  // extra, this rank's value). Maxima are exact, so they too are the same on any rank count.
+  std::vector<std::pair<size_t, double>> maxima;
   void column(const std::string& name, const ExactSum& v) { extra.emplace_back(name, v); }
   void column(const std::string& name, double v) { extra.emplace_back(name, ExactSum(v)); }
+  void maximum(const std::string& name, double v) {
+    maxima.emplace_back(extra.size(), v);
+    extra.emplace_back(name, ExactSum());
+  }
 };
 
 struct TimeState {

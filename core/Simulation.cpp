@@ -192,6 +192,9 @@ Spec inputSpec() {
               "named boundary conditions, each selected by its Type");
   s.instances("Contacts", "Contact",
               "named contact interfaces between parts, each selected by its Type");
+  s.instances("Monitors", "Monitor",
+              "named monitors, each selected by its Type: time-history columns measured on "
+              "the state (e.g. per-blade loads and deflections)");
   s.sublist("Time", timeSpec(), true);
   s.sublist("Output", outputSpec());
   s.sublist("Checkpoint", checkpointSpec());
@@ -300,6 +303,14 @@ void Simulation::setup() {
     contactList.back()->prepare(model_);
   }
 
+  // The monitors read what they measure while every rank holds the whole model.
+  const Params monitors = in.sublist("Monitors");
+  std::vector<std::shared_ptr<Monitor>> monitorList;
+  for (const auto& name : monitors.sublistNames()) {
+    monitorList.push_back(Factory<Monitor>::create(monitors.sublist(name)));
+    monitorList.back()->prepare(model_);
+  }
+
   // Parallel: every rank built every particle; RCB decides who owns which (theory.md §6).
   if (comm.size() > 1) {
     auto exchange = std::make_shared<MpiExchange>(MpiExchange::options(in.sublist("Parallel")));
@@ -318,6 +329,11 @@ void Simulation::setup() {
   for (const auto& c : contactList) {
     c->setup(model_);
     scheduler_.add(c);
+  }
+
+  for (const auto& m : monitorList) {
+    m->setup(model_);
+    scheduler_.add(m);
   }
 
   const Params time = in.sublist("Time");
@@ -584,6 +600,11 @@ GlobalSums Simulation::sums() const {
   s.mass = v[8].value();
   for (size_t k = 0; k < l.extra.size(); ++k)
     s.extra.emplace_back(l.extra[k].first, v[9 + k].value());
+  // The columns that are maxima (LocalSums::maximum): the same count on every rank.
+  std::vector<double> mx;
+  for (const auto& [k, x] : l.maxima) mx.push_back(x);
+  if (!mx.empty()) comm.maxAll(mx);
+  for (size_t j = 0; j < mx.size(); ++j) s.extra[l.maxima[j].first].second = mx[j];
   s.particles = comm.sumAll(l.particles);
   return s;
 }

@@ -128,6 +128,16 @@
       <Parameter name="Master Parts" type="Array(string)" value="{blades, hub}"/>
     </ParameterList>
   </ParameterList>
+  <ParameterList name="Monitors">
+    <!-- Per-blade history (theory.md §7.1): tip deflection relative to the hub, root force and
+         moment, largest plastic strain and damage, eroded mass of each of the 24 blades
+         (columns blades_01_tip_axial ... blades_24_eroded_mass). The roots are the blades'
+         'Tied Node Set', the frame the hub's rotation ('Tied To'). -->
+    <ParameterList name="blades">
+      <Parameter name="Type" type="string" value="Blades"/>
+      <Parameter name="Part" type="string" value="blades"/>
+    </ParameterList>
+  </ParameterList>
   <ParameterList name="Preload">
     <Parameter name="Parts" type="Array(string)" value="{blades}"/>
     <Parameter name="RPM" type="double" value="3500"/>

@@ -181,6 +181,10 @@ shrike_gtest(FeErosion LABELS verification)
 # Eroding contact (issue 17 part 3, theory.md §5.5): an SPH sphere perforating an eroding hex8
 # plate; the three-mesh study runs with SHRIKE_LONG_TESTS set (docs/verification.md).
 shrike_gtest(ErodingContact LABELS verification)
+# The blade monitor (issue 17 part 5, theory.md §7.1): per-blade tip deflection and root loads of
+# a pre-stressed three-blade rotor against the rotating bar's static solution; the material
+# columns against the element fields; 1, 2 and 3 ranks (the blades' roots tied to the hub).
+shrike_gtest(BladeMonitor LABELS verification RANKS 1 2 3)
 # Its restart: the eroded set and the exposed faces' offsets are in the checkpoint (step 300,
 # while the plate erodes), so the continued run is the uninterrupted one bit for bit.
 string(JOIN " " eroding_mpiexec ${SHRIKE_MPIEXEC})
@@ -287,10 +291,13 @@ set(ranks_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks_check.py
 # sphere on an elastic plate, FE-FE Nodes to Surface (the block 0.05 mm above the plate: 136 slave
 # nodes in contact); the small fan to 0.6 ms (SPH bird, rigid rotating blades); the pre-loaded
 # rotating bars (hex8, shells): the relaxation's damping and convergence from exact sums; the
-# sphere perforating an eroding plate (the surface rebuilt from the eroded set on every rank).
+# sphere perforating an eroding plate (the surface rebuilt from the eroded set on every rank); the
+# three-blade rotor (the forces of nodes tied to a rigid body summed on every rank's copy, as
+# the hub's resultant, its drive's work and the blade monitor's root loads need them).
 foreach(case sph_collision verification/sod verification/fe_cantilever verification/shell_cantilever
         verification/bird_shell verification/contact_sphere verification/contact_fe_block fan_birdstrike
-        verification/preload_bar verification/preload_shell_bar verification/eroding_perforation)
+        verification/preload_bar verification/preload_shell_bar verification/eroding_perforation
+        verification/blade_monitor)
   get_filename_component(name ${case} NAME)
   if(name STREQUAL "sod")
     set(args --end-time 0.03
@@ -310,6 +317,8 @@ foreach(case sph_collision verification/sod verification/fe_cantilever verificat
     set(args --end-time 0.6)
   elseif(name MATCHES "^preload")
     set(args --end-time 0.1)
+  elseif(name STREQUAL "blade_monitor")
+    set(args)  # its whole run: pre-load, 0.1 ms spinning; blade roots tied to the hub
   elseif(name STREQUAL "eroding_perforation")
     set(args)  # its whole run (0.03 ms): the perforation with the surface changing
   else()

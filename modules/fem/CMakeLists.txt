@@ -6,5 +6,6 @@ shrike_library(shrike_fem
   ShellPart.cpp
   ShellSolver.cpp
   RigidBody.cpp
+  BladeMonitor.cpp
 )
 shrike_link(shrike_fem shrike_core shrike_materials)

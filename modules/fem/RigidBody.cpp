@@ -72,6 +72,21 @@ V3 angularVelocity(const RigidBodyState& b, const Mat3& R, const V3& L) {
 }
 }  // namespace
 
+RigidPose rigidPose(const RigidBodyState& b, double t) {
+  RigidPose p;
+  if (!b.prescribed) {
+    p.R = b.R, p.c = b.com, p.c0 = b.com0;
+    return p;
+  }
+  // theta(t) with a linear ramp of the rate over `ramp`.
+  const double theta =
+      b.ramp > 0 && t < b.ramp ? 0.5 * b.omega * t * t / b.ramp : b.omega * (t - 0.5 * b.ramp);
+  p.R = rotation({theta * b.axis[0], theta * b.axis[1], theta * b.axis[2]});
+  p.c0 = b.center;
+  for (int d = 0; d < 3; ++d) p.c[size_t(d)] = b.center[size_t(d)] + b.velocity[size_t(d)] * t;
+  return p;
+}
+
 RigidBodies& rigidBodies(Model& model) {
   return model.scheduler->ensure<RigidBodies>([] { return std::make_shared<RigidBodies>(); });
 }
@@ -190,14 +205,8 @@ void RigidBodies::run(Phase, Model& model) {
   for (size_t k = 0; k < bodies_.size(); ++k) {
     RigidBodyState& b = bodies_[k];
     if (b.prescribed) {
-      // theta(t) with a linear ramp of the rate over `ramp`.
-      const double theta = b.ramp > 0 && t1 < b.ramp ? 0.5 * b.omega * t1 * t1 / b.ramp
-                                                     : b.omega * (t1 - 0.5 * b.ramp);
-      const V3 phi{theta * b.axis[0], theta * b.axis[1], theta * b.axis[2]};
-      Rn[k] = rotation(phi);
-      c0[k] = b.center;
-      for (int d = 0; d < 3; ++d)
-        cn[k][size_t(d)] = b.center[size_t(d)] + b.velocity[size_t(d)] * t1;
+      const RigidPose p = rigidPose(b, t1);
+      Rn[k] = p.R, c0[k] = p.c0, cn[k] = p.c;
       for (int d = 0; d < 3; ++d) b.com[size_t(d)] = b.com0[size_t(d)] + b.velocity[size_t(d)] * t1;
     } else {
       const V3 Lold = b.L, vold = b.vcom;

@@ -38,6 +38,14 @@ struct RigidBodyState {
   double kinetic = 0;       // free bodies: at t^n
 };
 
+// Where a body is at time t: a point X of the reference (t = 0) placement is at c + R (X - c0).
+// Prescribed bodies at any t; a free body at its latest state (t^n after a step).
+struct RigidPose {
+  Mat3 R{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  std::array<double, 3> c{0, 0, 0}, c0{0, 0, 0};
+};
+RigidPose rigidPose(const RigidBodyState& b, double t);
+
 class RigidBodies : public Component {
  public:
   std::string name() const override { return "rigid bodies"; }
