@@ -327,11 +327,16 @@ void ErodingSurface::prepare(Model& model, const std::vector<int>& parts) {
       E.allFaceNodesEverywhere = true;
 }
 
-void ErodingSurface::setup(Model& model, const std::vector<int>& parts) {
-  blocks_.clear();
-  for (size_t b = 0; b < model.elements.size(); ++b)
-    if (std::find(parts.begin(), parts.end(), model.elements[b].part) != parts.end())
-      blocks_.push_back(int(b));
+void ErodingSurface::setup(Model& model, const std::vector<int>& parts,
+                           const std::vector<int>& surfaceParts) {
+  const std::vector<int>& surface = surfaceParts.empty() ? parts : surfaceParts;
+  blocks_.clear(), surfaceBlocks_.clear();
+  for (size_t b = 0; b < model.elements.size(); ++b) {
+    const int part = model.elements[b].part;
+    if (std::find(parts.begin(), parts.end(), part) != parts.end()) blocks_.push_back(int(b));
+    if (std::find(surface.begin(), surface.end(), part) != surface.end())
+      surfaceBlocks_.push_back(int(b));
+  }
   known_.assign(model.elements.size(), {});
   for (int b : blocks_)
     known_[size_t(b)].assign(size_t(model.elements[size_t(b)].numElements()), 0);
@@ -372,7 +377,7 @@ FaceSet ErodingSurface::faces(Model& model) {
     keyList_.emplace_back(b, key);
     exposed_.push_back(built_ && !initialKeys_.count({b, key}) ? 1 : 0);
   };
-  for (int b : blocks_) {
+  for (int b : surfaceBlocks_) {
     const auto& E = model.elements[size_t(b)];
     const bool shell = E.type == ElementType::Shell4;
     auto add = [&](const std::array<int, 4>& n, double v) {
@@ -405,6 +410,30 @@ FaceSet ErodingSurface::faces(Model& model) {
   if (!built_) initialKeys_ = keys;
   built_ = true;
   return buildFaceSet(model, nodes, vol, bulk, half, two, part);
+}
+
+// theory.md eq. (75): every node of a followed deformable block is on one of its faces (every
+// rank holds them all, ErodingSurface::prepare), and a face lists its elements, so a node is
+// live while one face of it has a live element; the same on every rank.
+std::vector<char> ErodingSurface::liveNodes(const Model& model) const {
+  std::vector<char> live(size_t(model.nodes.count), 1), followed(size_t(model.nodes.count), 0);
+  std::vector<char> held(size_t(model.nodes.count), 0);
+  for (int b : blocks_) {
+    const auto& E = model.elements[size_t(b)];
+    if (E.body >= 0) continue;  // rigid: never erodes
+    for (size_t k = 0; k < E.allFaces.size(); ++k) {
+      const auto& el = E.allFaceElements[k];
+      const bool any = !eroded_.count({b, el[0]}) || (el[1] >= 0 && !eroded_.count({b, el[1]}));
+      for (int a = 0; a < 4; ++a) {
+        const size_t i = size_t(E.allFaces[k][size_t(a)]);
+        followed[i] = 1;
+        held[i] = held[i] || any;
+      }
+    }
+  }
+  for (size_t i = 0; i < live.size(); ++i)
+    if (followed[i]) live[i] = held[i];
+  return live;
 }
 
 std::vector<double> ErodingSurface::save() const {

@@ -120,7 +120,11 @@ class ErodingSurface {
  public:
   // Asks, before the decomposition, that the parts' interior face nodes be held by every rank.
   static void prepare(Model& model, const std::vector<int>& parts);
-  void setup(Model& model, const std::vector<int>& parts);
+  // Follows the erosion of the blocks of `parts`; the surface is that of the blocks of
+  // `surfaceParts` (a subset; all of `parts` when empty): "Nodes to Surface" also follows the
+  // erosion of slave parts whose faces are no masters.
+  void setup(Model& model, const std::vector<int>& parts,
+             const std::vector<int>& surfaceParts = {});
   // Gathers the elements that eroded since the last call on any rank (one small allGather,
   // Model::allGather); true if the set grew (the face set must then be rebuilt).
   bool update(Model& model);
@@ -131,13 +135,17 @@ class ErodingSurface {
   // The identity (block, 2 x list index + reversed) of each face of the last faces().
   const std::vector<std::pair<int, long long>>& keys() const { return keyList_; }
   long long erodedCount() const { return (long long)eroded_.size(); }
+  // theory.md eq. (75): per node of this rank, 0 when it is a node of the followed deformable
+  // blocks and every element of it there has eroded (it belongs to no live element), else 1.
+  std::vector<char> liveNodes(const Model& model) const;
   // Restart: the eroded elements known (block, gid), the same on every rank.
   std::vector<double> save() const;
   void load(Model& model, const std::vector<double>& v);
 
  private:
   void markKnown(Model& model);
-  std::vector<int> blocks_;  // FE blocks of the parts
+  std::vector<int> blocks_;         // FE blocks of the parts
+  std::vector<int> surfaceBlocks_;  // ... of those whose faces are the surface
   std::set<std::pair<int, long long>> eroded_;
   std::vector<std::vector<char>> known_;  // per block: this rank's elements already gathered
   std::set<std::pair<int, long long>> initialKeys_;  // (block, 2 x list index + reversed)

@@ -65,6 +65,13 @@ class NodeSurfaceContact : public ContactInterface {
              "slave parts (an eroding part, e.g. a Lagrangian bird, exposes its inner nodes: "
              "LS-DYNA's ERODING_NODES_TO_SURFACE)")
         .oneOf({"Exterior", "All"});
+    s.boolean("Eroding", false,
+              "eroding contact (LS-DYNA *CONTACT_ERODING_NODES_TO_SURFACE): the master surface "
+              "of eroding parts follows the erosion as in 'Particles to Surface' (with "
+              "'Symmetric' or 'Self Contact' the slave parts' surface too), every node of the "
+              "slave parts' solids is a slave (erosion exposes the inner ones) and a slave node "
+              "that belongs to no live element any more leaves the contact (theory.md §5.5); "
+              "parts only (no side sets)");
     s.string("Initial Penetration", "Report",
              "what to do with nodes inside a master at t = 0: 'Report' (count and largest "
              "depth printed; the penalty pushes them out) or 'Error' (stop before the run)")
@@ -77,7 +84,8 @@ class NodeSurfaceContact : public ContactInterface {
         name_(p.name()),
         opt_(penaltyOptions(p)),
         symmetric_(p.boolean("Symmetric")),
-        self_(p.boolean("Self Contact")) {
+        self_(p.boolean("Self Contact")),
+        eroding_(p.boolean("Eroding")) {
     if (p.strings("Slave Parts").empty() && p.strings("Slave Side Sets").empty() &&
         p.strings("Slave Node Sets").empty())
       p.fail(
@@ -87,6 +95,16 @@ class NodeSurfaceContact : public ContactInterface {
       p.fail(
           "'Master Parts' must name at least one FE part (or 'Master Side Sets' a side set, "
           "or set 'Self Contact' to true)");
+    for (const char* sets : {"Master Side Sets", "Slave Side Sets"})
+      if (eroding_ && !p.strings(sets).empty())
+        p.fail(std::string("'Eroding' needs the surfaces as parts: the faces of '") + sets +
+               "' cannot follow the erosion (name the parts in 'Master Parts' / 'Slave Parts', "
+               "or set 'Eroding' to false)");
+  }
+
+  // theory.md §5.5: every node of the eroding parts' blocks is held by every rank.
+  void prepare(Model& model) override {
+    if (eroding_) ErodingSurface::prepare(model, interfaceParts(model));
   }
 
   std::string name() const override { return "contact " + name_; }
@@ -139,7 +157,18 @@ class NodeSurfaceContact : public ContactInterface {
       faceRefs.insert(faceRefs.end(), slaveFaces.begin(), slaveFaces.end());
       std::sort(faceRefs.begin(), faceRefs.end());
     }
-    F_ = makeFaceSet(model, faceRefs);
+    if (eroding_) {
+      // theory.md §5.5: the eroding surface of the master parts (and of the slave parts when
+      // their faces are masters too); the erosion of every part of the interface is followed.
+      std::vector<int> surface = masters;
+      if (self_ || symmetric_) surface.insert(surface.end(), slaves.begin(), slaves.end());
+      std::sort(surface.begin(), surface.end());
+      erosion_.setup(model, interfaceParts(model), surface);
+      isSlavePart_ = isSlave;
+      F_ = erosion_.faces(model);
+    } else {
+      F_ = makeFaceSet(model, faceRefs);
+    }
     FaceSet own = makeFaceSet(model, slaveFaces);
     FaceSet other = symmetric_ ? makeFaceSet(model, masterRefs) : FaceSet{};
     // The slave nodes: every node of a slave face (pass 1) and of the slave node sets (pass 1)
@@ -188,6 +217,17 @@ class NodeSurfaceContact : public ContactInterface {
       }
     }
     if (symmetric_) addNodes(other, false);
+    if (eroding_) {
+      // Every node of the parts' deformable blocks (erosion exposes the inner ones), in the
+      // blocks' face order: the same list on every rank (each holds them all, prepare()).
+      for (const auto& E : model.elements) {
+        if (E.body >= 0) continue;
+        const bool slave = isSlave[size_t(E.part)], master = isMaster[size_t(E.part)];
+        if (!slave && !(master && symmetric_)) continue;
+        for (const auto& f : E.allFaces)
+          for (int a = 0; a < 4; ++a) addNode(f[size_t(a)], 0.0, slave);
+      }
+    }
     numSlaves_ = int(node.size());
     // The neighbourhood a node must not contact (theory.md §5.4): the nodes of the faces it
     // belongs to; a face with one of them is excluded. Every face of the model's exterior
@@ -195,12 +235,19 @@ class NodeSurfaceContact : public ContactInterface {
     std::vector<std::vector<int>> facesOfNode(size_t(model.nodes.count));
     std::vector<std::array<int, 4>> allFaces;
     for (const auto& E : model.elements) {
+      // An eroding part's faces: all of them, inner ones too (they may become exterior).
+      const bool inner =
+          eroding_ && E.body < 0 && (isSlave[size_t(E.part)] || isMaster[size_t(E.part)]);
       auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), E.faces);
-      for (size_t k = 0; k < f.extent(0); ++k) {
-        allFaces.push_back({f(k, 0), f(k, 1), f(k, 2), f(k, 3)});
+      auto addFace = [&](const std::array<int, 4>& q) {
+        allFaces.push_back(q);
         for (int a = 0; a < 4; ++a)
-          facesOfNode[size_t(f(k, a))].push_back(int(allFaces.size()) - 1);
-      }
+          facesOfNode[size_t(q[size_t(a)])].push_back(int(allFaces.size()) - 1);
+      };
+      if (inner)
+        for (const auto& q : E.allFaces) addFace(q);
+      else
+        for (size_t k = 0; k < f.extent(0); ++k) addFace({f(k, 0), f(k, 1), f(k, 2), f(k, 3)});
     }
     ring_.assign(node.size(), {});
     for (size_t s = 0; s < node.size(); ++s) {
@@ -214,44 +261,28 @@ class NodeSurfaceContact : public ContactInterface {
     // Which faces each slave may touch: pass 1 the master faces (and with Self Contact the
     // slave faces), pass 2 the slave faces.
     faceIsSlave_.assign(size_t(F_.count), 0);
-    for (int f = 0; f < F_.count; ++f)
-      faceIsSlave_[size_t(f)] =
-          std::binary_search(slaveFaces.begin(), slaveFaces.end(), faceRefs[size_t(f)]);
+    if (!eroding_)
+      for (int f = 0; f < F_.count; ++f)
+        faceIsSlave_[size_t(f)] =
+            std::binary_search(slaveFaces.begin(), slaveFaces.end(), faceRefs[size_t(f)]);
     pass1_ = pass1, pass2_ = pass2;
-    // The largest depth a solid face takes penetrations to, half its element's V / A (§5.2).
-    {
-      auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
-      auto fn = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.nodes);
-      auto fv = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.volume);
-      auto ft = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.twoSided);
-      depth_ = 0;
-      for (int f = 0; f < F_.count; ++f) {
-        if (ft(f)) continue;
-        double X[4][3], cr[3];
-        for (int a = 0; a < 4; ++a)
-          for (int d = 0; d < 3; ++d) X[a][d] = x(fn(f, a), d);
-        faceCross(X, cr);
-        const double A = 0.5 * std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
-        if (A > 0) depth_ = std::max(depth_, 0.5 * fv(f) / A);
-      }
-    }
     // The interface force is the force on the master parts: the reactions on their faces and,
     // in the second pass, the forces on their nodes (with no master parts: on the faces).
     selfOnly_ = masterRefs.empty();
-    faceMaster_ = IntView("contact.face_master", size_t(F_.count));
     slaveMaster_ = IntView("contact.slave_master", node.size());
-    auto hfm = Kokkos::create_mirror_view(faceMaster_);
     auto hsm = Kokkos::create_mirror_view(slaveMaster_);
-    for (int f = 0; f < F_.count; ++f) hfm(f) = selfOnly_ || !faceIsSlave_[size_t(f)];
     for (size_t k = 0; k < node.size(); ++k) hsm(k) = pass2[k];
-    Kokkos::deep_copy(faceMaster_, hfm), Kokkos::deep_copy(slaveMaster_, hsm);
-    faceNodes_ = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.nodes);
+    Kokkos::deep_copy(slaveMaster_, hsm);
+    surfaceChanged(model);
     slaveNode_ = IntView("contact.slave_nodes", node.size());
     slaveRadius_ = ScalarView("contact.slave_radius", node.size());
     auto hn = Kokkos::create_mirror_view(slaveNode_);
     auto hr = Kokkos::create_mirror_view(slaveRadius_);
     for (size_t s = 0; s < node.size(); ++s) hn(s) = node[s], hr(s) = radius[s];
     Kokkos::deep_copy(slaveNode_, hn), Kokkos::deep_copy(slaveRadius_, hr);
+    slaveLive_ = IntView("contact.slave_live", node.size());
+    Kokkos::deep_copy(slaveLive_, 1);
+    if (eroding_) updateLiveSlaves(model);
     // The rank that treats each slave (theory.md §5.4): the lowest rank owning an element of
     // the node in the element decomposition (RCB), so the slaves are shared out as the
     // elements are; a rigid body's node (every rank holds the whole body) by its index.
@@ -281,7 +312,14 @@ class NodeSurfaceContact : public ContactInterface {
 
   void run(Phase, Model& model) override {
     const bool first = !initialised_;
-    if (model.rebuild || stepsSinceSearch_ >= opt_.interval || first)
+    // theory.md §5.5: the surface and the slaves follow the elements eroded on any rank; the
+    // last step's forces complete their work on the faces they acted on first (eq. (56)).
+    const bool eroded = eroding_ && erosion_.update(model);
+    if (eroded) {
+      settleWork(model);
+      rebuildSurface(model);
+    }
+    if (model.rebuild || stepsSinceSearch_ >= opt_.interval || first || eroded)
       search(model, model.restartRebuild && stepsSinceSearch_ < opt_.interval);
     ++stepsSinceSearch_;
     computeForces(model, first);
@@ -298,6 +336,7 @@ class NodeSurfaceContact : public ContactInterface {
   // number of ranks it goes to the rank that treats the node there.
   void saveState(StateWriter& w, const Model& model) const override {
     diag_.save(w);
+    if (eroding_) w.values("eroded", erosion_.save());
     w.values("schedule", {double(stepsSinceSearch_), stiffnessDt_, double(F_.count)});
     std::vector<long long> keys;
     std::vector<double> rows;
@@ -306,6 +345,10 @@ class NodeSurfaceContact : public ContactInterface {
   }
   void loadState(const StateReader& r, Model& model) override {
     diag_.load(r);
+    if (eroding_) {
+      erosion_.load(model, r.values("eroded"));
+      rebuildSurface(model);
+    }
     const auto s = r.values("schedule");
     if (s.size() != 3) r.fail("contact '" + name_ + "': malformed state");
     if (long(s[2]) != F_.count)
@@ -345,6 +388,37 @@ class NodeSurfaceContact : public ContactInterface {
     initialised_ = true;  // no initial-penetration report, no reset of the energy
   }
 
+  // theory.md eq. (56) before the surface changes: the last step's force on each slave does
+  // its work over the step just ended on the face it acted on (its index is that of the old
+  // face set); the sum waits in pendingWork_ for this step's energy update. (Public: a Kokkos
+  // kernel cannot be in a private member function.)
+  void settleWork(Model& model) {
+    const int n = numSlaves_;
+    if (int(prevFace_.extent(0)) != n) return;
+    auto sn = slaveNode_;
+    auto pface = prevFace_;
+    auto pN = prevN_;
+    auto pF = prevF_;
+    auto nv = model.nodes.v;
+    const FaceSet F = F_;
+    const double halfDt = 0.5 * model.t.dtPrev;
+    ExactSum w;
+    Kokkos::parallel_reduce(
+        "shrike::contact_nodes_settle_work", RangePolicy(0, n),
+        KOKKOS_LAMBDA(int s, ExactSum& q) {
+          if (pface(s) < 0) return;
+          const int i = sn(s);
+          const double vh[3] = {nv(i, 0), nv(i, 1), nv(i, 2)};
+          const double Np[4] = {pN(s, 0), pN(s, 1), pN(s, 2), pN(s, 3)};
+          double vrel[3];
+          relativeVelocity(vh, nv, F, pface(s), Np, vrel);
+          q += -(halfDt * (pF(s, 0) * vrel[0] + pF(s, 1) * vrel[1] + pF(s, 2) * vrel[2]));
+          pface(s) = -1;
+        },
+        ExactReducer<ExactSum>(w));
+    pendingWork_ += w;
+  }
+
  private:
   static constexpr int kHistory = 8;  // face, 4 shape functions, 3 force components
 
@@ -380,6 +454,63 @@ class NodeSurfaceContact : public ContactInterface {
     Kokkos::deep_copy(prevFace_, -1);
   }
 
+  // The parts of the interface, slaves and masters (the eroding contact follows them all).
+  std::vector<int> interfaceParts(const Model& model) const {
+    std::vector<int> parts;
+    for (const char* key : {"Slave Parts", "Master Parts"})
+      for (const auto& n : p_.strings(key)) parts.push_back(partIndex(model, n, p_, key));
+    std::sort(parts.begin(), parts.end());
+    parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
+    return parts;
+  }
+
+  // After the face set changed: which faces are slave faces and master parts' faces, their
+  // nodes (exclusion rule) and the largest depth a solid face takes penetrations to, half its
+  // element's V / A (§5.2).
+  void surfaceChanged(Model& model) {
+    auto fp = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.part);
+    if (eroding_) {
+      faceIsSlave_.assign(size_t(F_.count), 0);
+      for (int f = 0; f < F_.count; ++f) faceIsSlave_[size_t(f)] = isSlavePart_[size_t(fp(f))];
+    }
+    faceMaster_ = IntView("contact.face_master", size_t(F_.count));
+    auto hfm = Kokkos::create_mirror_view(faceMaster_);
+    for (int f = 0; f < F_.count; ++f) hfm(f) = selfOnly_ || !faceIsSlave_[size_t(f)];
+    Kokkos::deep_copy(faceMaster_, hfm);
+    faceNodes_ = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.nodes);
+    auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
+    auto fv = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.volume);
+    auto ft = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.twoSided);
+    depth_ = 0;
+    for (int f = 0; f < F_.count; ++f) {
+      if (ft(f)) continue;
+      double X[4][3], cr[3];
+      for (int a = 0; a < 4; ++a)
+        for (int d = 0; d < 3; ++d) X[a][d] = x(faceNodes_(f, a), d);
+      faceCross(X, cr);
+      const double A = 0.5 * std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+      if (A > 0) depth_ = std::max(depth_, 0.5 * fv(f) / A);
+    }
+  }
+
+  // theory.md §5.5: the surface for the eroded set known now, and the slaves still live.
+  void rebuildSurface(Model& model) {
+    F_ = erosion_.faces(model);
+    surfaceChanged(model);
+    updateLiveSlaves(model);
+  }
+
+  // theory.md eq. (75): a slave node that belongs to no live element leaves the contact.
+  void updateLiveSlaves(Model& model) {
+    const std::vector<char> live = erosion_.liveNodes(model);
+    auto sn = Kokkos::create_mirror_view_and_copy(HostSpace(), slaveNode_);
+    auto h = Kokkos::create_mirror_view(slaveLive_);
+    for (int s = 0; s < numSlaves_; ++s) {
+      h(s) = live[size_t(sn(s))];
+    }
+    Kokkos::deep_copy(slaveLive_, h);
+  }
+
   // Face f is a candidate for slave s: the right pass, and not in the slave's neighbourhood.
   bool allowed(int s, int f) const {
     const bool slaveFace = faceIsSlave_[size_t(f)];
@@ -403,6 +534,7 @@ class NodeSurfaceContact : public ContactInterface {
     auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), N.v);
     auto sn = Kokkos::create_mirror_view_and_copy(HostSpace(), slaveNode_);
     auto sr = Kokkos::create_mirror_view_and_copy(HostSpace(), slaveRadius_);
+    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), slaveLive_);
     auto fh = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.halfThickness);
     const int n = numSlaves_;
     double vmax = 0, rmax = 0, hmax = 0;
@@ -413,7 +545,7 @@ class NodeSurfaceContact : public ContactInterface {
       vmax = std::max(vmax, std::sqrt(v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2)));
       rmax = std::max(rmax, sr(s));
       for (int d = 0; d < 3; ++d) pts[3 * size_t(s) + size_t(d)] = x(i, d);
-      active[size_t(s)] = treated_[size_t(s)];
+      active[size_t(s)] = treated_[size_t(s)] && hl(s);
     }
     for (int k = 0; k < F_.count; ++k) hmax = std::max(hmax, fh(k));
     std::vector<double> g = {vmax, largestFaceNodeSpeed(F_, N.v)};
@@ -445,6 +577,7 @@ class NodeSurfaceContact : public ContactInterface {
     auto cf = candFace_;
     auto sn = slaveNode_;
     auto sr = slaveRadius_;
+    auto live = slaveLive_;
     auto fmas = faceMaster_;
     auto smas = slaveMaster_;
     const double dt = model.t.dt > 0 ? model.t.dt : 0.0;
@@ -477,7 +610,7 @@ class NodeSurfaceContact : public ContactInterface {
             q[3] += -(halfDt * (pF(s, 0) * vrel[0] + pF(s, 1) * vrel[1] + pF(s, 2) * vrel[2]));
             pface(s) = -1;
           }
-          if (cs(s) == cs(s + 1)) return;
+          if (cs(s) == cs(s + 1) || !live(s)) return;
           const double p[3] = {nx(i, 0), nx(i, 1), nx(i, 2)};
           const FaceHit hit = findPenetratedFace(F, nx, cf, cs(s), cs(s + 1), p, sr(s), true);
           if (hit.face < 0) return;
@@ -526,15 +659,22 @@ class NodeSurfaceContact : public ContactInterface {
     const ExactSum f[3] = {sums[0], sums[1], sums[2]};
     // Minus the work of the contact forces over the step just ended, ½ (F^{n-1} + F^n) . dx_rel
     // with dx_rel = v_rel^{n-1/2} dt (eq. (56)).
-    diag_.update(model, f, sums[3], count, maxPen, first);
+    ExactSum dE = sums[3];
+    dE += pendingWork_;  // the work settled before the surface changed (settleWork)
+    pendingWork_ = ExactSum();
+    diag_.update(model, f, dE, count, maxPen, first);
     if (first) diag_.reportInitial(model, p_, name_, "node(s)");
   }
 
   Params p_;
   std::string name_;
   PenaltyOptions opt_;
-  bool symmetric_, self_;
+  bool symmetric_, self_, eroding_;
   FaceSet F_;
+  ErodingSurface erosion_;         // theory.md §5.5
+  std::vector<char> isSlavePart_;  // eroding: per part, a slave part
+  IntView slaveLive_;              // per slave: 1 while it belongs to a live element
+  ExactSum pendingWork_;           // settleWork's sum, for the next energy update
   Kokkos::View<int**, Layout, HostSpace> faceNodes_;
   std::vector<char> faceIsSlave_, pass1_, pass2_, treated_;  // treated_: by this rank
   std::vector<std::vector<int>> ring_;  // per slave: its node and its faces' nodes, sorted
