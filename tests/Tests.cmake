@@ -181,6 +181,9 @@ shrike_gtest(FeErosion LABELS verification)
 # Eroding contact (issue 17 part 3, theory.md §5.5): an SPH sphere perforating an eroding hex8
 # plate; the three-mesh study runs with SHRIKE_LONG_TESTS set (docs/verification.md).
 shrike_gtest(ErodingContact LABELS verification)
+# ... and through 'Nodes to Surface' (theory.md eqs. (75)-(76)): a free rigid hex8 projectile
+# perforating the eroding plate; its three-mesh study runs with SHRIKE_LONG_TESTS set.
+shrike_gtest(ErodingNodes LABELS verification)
 # Its restart: the eroded set and the exposed faces' offsets are in the checkpoint (step 300,
 # while the plate erodes), so the continued run is the uninterrupted one bit for bit.
 string(JOIN " " eroding_mpiexec ${SHRIKE_MPIEXEC})
