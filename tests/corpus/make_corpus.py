@@ -489,6 +489,11 @@ case("hourglass_stiffness_too_large", "a stiffness hourglass coefficient of 0.3 
 case("shell_hourglass_stiffness_zero", "a shell stiffness hourglass coefficient of 0 (no control at all)",
      doc(parts=[sph_box(), shell_plate(extra=[s("Hourglass Type", "Stiffness"), d("Hourglass Coefficient", "0")])]),
      r"Shrike/Parts/skin: parameter 'Hourglass Coefficient' = 0 is out of range for Hourglass Type = 'Stiffness': allowed \(0, 0.15\]")
+case("nodes_eroding_side_sets", "an eroding Nodes to Surface contact with a master side set (its faces cannot follow the erosion)",
+     doc(parts=[solid_box(name="block", lo="{0, 0, 0}", hi="{3, 3, 3}", cells="{1, 1, 1}"), solid_box()],
+         contacts=[L("impact", s("Type", "Nodes to Surface"), sa("Slave Parts", "{block}"),
+                     sa("Master Side Sets", "{plate_zmax}"), b("Eroding", "true"))]),
+     r"Shrike/Contacts/impact: 'Eroding' needs the surfaces as parts: the faces of 'Master Side Sets' cannot follow the erosion")
 
 
 def main():
