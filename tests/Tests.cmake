@@ -290,10 +290,12 @@ set(ranks_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks_check.py
 # sphere on an elastic plate, FE-FE Nodes to Surface (the block 0.05 mm above the plate: 136 slave
 # nodes in contact); the small fan to 0.6 ms (SPH bird, rigid rotating blades); the pre-loaded
 # rotating bars (hex8, shells): the relaxation's damping and convergence from exact sums; the
-# sphere perforating an eroding plate (the surface rebuilt from the eroded set on every rank).
+# sphere perforating an eroding plate (the surface rebuilt from the eroded set on every rank);
+# the rigid projectile through it by eroding Nodes to Surface (the slaves' liveness too).
 foreach(case sph_collision verification/sod verification/fe_cantilever verification/shell_cantilever
         verification/bird_shell verification/contact_sphere verification/contact_fe_block fan_birdstrike
-        verification/preload_bar verification/preload_shell_bar verification/eroding_perforation)
+        verification/preload_bar verification/preload_shell_bar verification/eroding_perforation
+        verification/eroding_rigid_perforation)
   get_filename_component(name ${case} NAME)
   if(name STREQUAL "sod")
     set(args --end-time 0.03
@@ -313,7 +315,7 @@ foreach(case sph_collision verification/sod verification/fe_cantilever verificat
     set(args --end-time 0.6)
   elseif(name MATCHES "^preload")
     set(args --end-time 0.1)
-  elseif(name STREQUAL "eroding_perforation")
+  elseif(name MATCHES "^eroding_")
     set(args)  # its whole run (0.03 ms): the perforation with the surface changing
   else()
     set(args --end-time 0.004)
