@@ -130,6 +130,25 @@ TEST(ErodingContact, ResidualVelocityConvergesWithTheMesh) {
   EXPECT_LT(std::fabs(c.residual - b.residual), std::fabs(b.residual - a.residual));
 }
 
+// The same study with the sphere refined with the plate (spacing h/2: 0.5, 0.333, 0.25 mm),
+// to tell the projectile's resolution from the plate's (docs/verification.md), judged as
+// ErodingNodes' study: at least first order in h (the second change at most half the first;
+// "smaller" alone passes this oscillating sequence). Long: only with SHRIKE_LONG_TESTS set.
+// It FAILS (-283.0, -394.5, -291.0 m/s: changes 111.4 then 103.5 m/s).
+TEST(ErodingContact, ResidualVelocityConvergesWithPlateAndSphereRefined) {
+  if (!std::getenv("SHRIKE_LONG_TESTS"))
+    GTEST_SKIP() << "set SHRIKE_LONG_TESTS to run the mesh study";
+  const Perforation a = perforate("", "t1"), b = perforate("{24, 24, 6}", "t2", "0.3333"),
+                    c = perforate("{32, 32, 8}", "t3", "0.25");
+  print("h = 1 mm, spacing 0.5 mm", a), print("h = 0.667 mm, spacing 0.333 mm", b);
+  print("h = 0.5 mm, spacing 0.25 mm", c);
+  for (const Perforation* r : {&a, &b, &c}) {
+    EXPECT_LT(r->deepest, 1.0);
+    EXPECT_LT(r->worstEnergy, 0.02);
+  }
+  EXPECT_LT(std::fabs(c.residual - b.residual), 0.5 * std::fabs(b.residual - a.residual));
+}
+
 // Bad input: the eroding surface cannot follow a side set's faces; the error names 'Eroding'.
 TEST(ErodingContact, SideSetsWithErodingAreRefused) {
   const ScratchDirectory dir("eroding-sideset");

@@ -127,8 +127,9 @@ TEST(ErodingNodes, RigidProjectilePerforatesThroughErodedElementsOnly) {
 }
 
 // The mesh study (docs/verification.md): plate h = 1, 0.667, 0.5 mm, the projectile's mesh
-// kept; the residual velocity's changes between successive meshes must decrease, and each
-// mesh keeps the contact and the energy balance.
+// kept; the residual velocity converges at least to first order in h (its second change at
+// most half the first, as the steps of h, 1/3 then 1/6 mm: a merely smaller change would
+// also pass an oscillating sequence), and each mesh keeps the contact and the energy balance.
 TEST(ErodingNodes, ResidualVelocityConvergesWithTheMesh) {
   const Perforation a = perforate("", "m1"), b = perforate("{24, 24, 6}", "m2"),
                     c = perforate("{32, 32, 8}", "m3");
@@ -138,7 +139,7 @@ TEST(ErodingNodes, ResidualVelocityConvergesWithTheMesh) {
     EXPECT_LT(r->deepestPlate, 1.0);
     EXPECT_LT(r->worstEnergy, 0.02);
   }
-  EXPECT_LT(std::fabs(c.residual - b.residual), std::fabs(b.residual - a.residual));
+  EXPECT_LT(std::fabs(c.residual - b.residual), 0.5 * std::fabs(b.residual - a.residual));
 }
 
 // Bad input: the eroding surface cannot follow a side set's faces; the error names the
