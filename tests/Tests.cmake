@@ -198,6 +198,16 @@ foreach(ranks "2;1" "1;2")
             --end-time 0.012 --every 300 --np-first ${a} --np-second ${b} --exact)
   set_tests_properties(restart.eroding_perforation.np${a}to${b} PROPERTIES LABELS "verification;np2"
     PROCESSORS 2 TIMEOUT 300)
+  # ... and the rigid projectile's eroding Nodes to Surface (the eroded set, the slaves' forces
+  # on the rebuilt surface), checkpointed at step 50 while the plate erodes.
+  add_test(NAME restart.eroding_rigid_perforation.np${a}to${b}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py --shrike $<TARGET_FILE:shrike>
+            "--mpiexec=${eroding_mpiexec}"
+            --input ${PROJECT_SOURCE_DIR}/input/verification/eroding_rigid_perforation.xml
+            --work ${CMAKE_CURRENT_BINARY_DIR}/restart/eroding_rigid_perforation.${a}to${b}
+            --end-time 0.02 --every 50 --np-first ${a} --np-second ${b} --exact)
+  set_tests_properties(restart.eroding_rigid_perforation.np${a}to${b} PROPERTIES
+    LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
 endforeach()
 
 # Checkpoint and restart (issue 8; docs/architecture.md): the continued run against the
