@@ -182,8 +182,10 @@ shrike_gtest(FeErosion LABELS verification)
 # plate; the three-mesh study runs with SHRIKE_LONG_TESTS set (docs/verification.md).
 shrike_gtest(ErodingContact LABELS verification)
 # ... and through 'Nodes to Surface' (theory.md eqs. (75)-(76)): a free rigid hex8 projectile
-# perforating the eroding plate; its three-mesh study runs with SHRIKE_LONG_TESTS set.
+# perforating the eroding plate; its three-mesh study at 1 rank (13 s; 80 s at 2 ranks on a
+# busy 2-core machine, and ranks.eroding_rigid_perforation.bits has the run's bits at 1-4 ranks).
 shrike_gtest(ErodingNodes LABELS verification)
+shrike_gtest(ErodingNodesMeshStudy LABELS verification RANKS 1)
 # Its restart: the eroded set and the exposed faces' offsets are in the checkpoint (step 300,
 # while the plate erodes), so the continued run is the uninterrupted one bit for bit.
 string(JOIN " " eroding_mpiexec ${SHRIKE_MPIEXEC})
