@@ -128,9 +128,10 @@ TEST(ErodingNodes, RigidProjectilePerforatesThroughErodedElementsOnly) {
 
 // The mesh study (docs/verification.md), at 1 rank in CI (13 s; at 2 ranks on the shared
 // 2-core machine 80 s, and ranks.eroding_rigid_perforation.bits shows the run is the same
-// bits at 1-4 ranks): plate h = 1, 0.667, 0.5 mm, the projectile's mesh kept; the residual velocity converges at least to first order in h (its second change at
-// most half the first, as the steps of h, 1/3 then 1/6 mm: a merely smaller change would
-// also pass an oscillating sequence), and each mesh keeps the contact and the energy balance.
+// bits at 1-4 ranks): plate h = 1, 0.667, 0.5 mm, the projectile's mesh kept. The residual
+// velocity converges at least to first order in h (its second change at most half the first,
+// as the steps of h, 1/3 then 1/6 mm: a merely smaller change would also pass an oscillating
+// sequence), and each mesh keeps the contact and the energy balance.
 TEST(ErodingNodesMeshStudy, ResidualVelocityConvergesWithTheMesh) {
   const Perforation a = perforate("", "m1"), b = perforate("{24, 24, 6}", "m2"),
                     c = perforate("{32, 32, 8}", "m3");
