@@ -181,6 +181,11 @@ shrike_gtest(FeErosion LABELS verification)
 # Eroding contact (issue 17 part 3, theory.md §5.5): an SPH sphere perforating an eroding hex8
 # plate; the three-mesh study runs with SHRIKE_LONG_TESTS set (docs/verification.md).
 shrike_gtest(ErodingContact LABELS verification)
+# ... and through 'Nodes to Surface' (theory.md eqs. (75)-(76)): a free rigid hex8 projectile
+# perforating the eroding plate; its three-mesh study at 1 rank (13 s; 80 s at 2 ranks on a
+# busy 2-core machine, and ranks.eroding_rigid_perforation.bits has the run's bits at 1-4 ranks).
+shrike_gtest(ErodingNodes LABELS verification)
+shrike_gtest(ErodingNodesMeshStudy LABELS verification RANKS 1)
 # The blade monitor (issue 17 part 5, theory.md §7.1): per-blade tip deflection and root loads of
 # a pre-stressed three-blade rotor against the rotating bar's static solution; the material
 # columns against the element fields; 1, 2 and 3 ranks (the blades' roots tied to the hub).
@@ -199,6 +204,16 @@ foreach(ranks "2;1" "1;2")
             --end-time 0.012 --every 300 --np-first ${a} --np-second ${b} --exact)
   set_tests_properties(restart.eroding_perforation.np${a}to${b} PROPERTIES LABELS "verification;np2"
     PROCESSORS 2 TIMEOUT 300)
+  # ... and the rigid projectile's eroding Nodes to Surface (the eroded set, the slaves' forces
+  # on the rebuilt surface), checkpointed at step 50 while the plate erodes.
+  add_test(NAME restart.eroding_rigid_perforation.np${a}to${b}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py --shrike $<TARGET_FILE:shrike>
+            "--mpiexec=${eroding_mpiexec}"
+            --input ${PROJECT_SOURCE_DIR}/input/verification/eroding_rigid_perforation.xml
+            --work ${CMAKE_CURRENT_BINARY_DIR}/restart/eroding_rigid_perforation.${a}to${b}
+            --end-time 0.02 --every 50 --np-first ${a} --np-second ${b} --exact)
+  set_tests_properties(restart.eroding_rigid_perforation.np${a}to${b} PROPERTIES
+    LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
 endforeach()
 
 # Checkpoint and restart (issue 8; docs/architecture.md): the continued run against the
@@ -291,13 +306,14 @@ set(ranks_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks_check.py
 # sphere on an elastic plate, FE-FE Nodes to Surface (the block 0.05 mm above the plate: 136 slave
 # nodes in contact); the small fan to 0.6 ms (SPH bird, rigid rotating blades); the pre-loaded
 # rotating bars (hex8, shells): the relaxation's damping and convergence from exact sums; the
-# sphere perforating an eroding plate (the surface rebuilt from the eroded set on every rank); the
+# sphere perforating an eroding plate (the surface rebuilt from the eroded set on every rank);
+# the rigid projectile through it by eroding Nodes to Surface (the slaves' liveness too); the
 # three-blade rotor (the forces of nodes tied to a rigid body summed on every rank's copy, as
 # the hub's resultant, its drive's work and the blade monitor's root loads need them).
 foreach(case sph_collision verification/sod verification/fe_cantilever verification/shell_cantilever
         verification/bird_shell verification/contact_sphere verification/contact_fe_block fan_birdstrike
         verification/preload_bar verification/preload_shell_bar verification/eroding_perforation
-        verification/blade_monitor)
+        verification/eroding_rigid_perforation verification/blade_monitor)
   get_filename_component(name ${case} NAME)
   if(name STREQUAL "sod")
     set(args --end-time 0.03
@@ -319,7 +335,7 @@ foreach(case sph_collision verification/sod verification/fe_cantilever verificat
     set(args --end-time 0.1)
   elseif(name STREQUAL "blade_monitor")
     set(args)  # its whole run: pre-load, 0.1 ms spinning; blade roots tied to the hub
-  elseif(name STREQUAL "eroding_perforation")
+  elseif(name MATCHES "^eroding_")
     set(args)  # its whole run (0.03 ms): the perforation with the surface changing
   else()
     set(args --end-time 0.004)

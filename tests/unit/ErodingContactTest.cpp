@@ -13,6 +13,7 @@
 #include "core/Error.hpp"
 #include "core/Simulation.hpp"
 #include "modules/contact/ContactCommon.hpp"
+#include "tests/unit/ErodingUtil.hpp"
 #include "tests/unit/SphVerificationUtil.hpp"
 
 using namespace shrike;
@@ -30,55 +31,7 @@ double deepestInLiveElement(Model& model) {
   std::vector<double> mine;
   for (int i = 0; i < P.numOwned; ++i)
     if (pst(i) == 0) mine.insert(mine.end(), {px(i, 0), px(i, 1), px(i, 2)});
-  const std::vector<double> pts = model.allGather(mine);
-  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
-  constexpr int side[6][4] = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6},
-                              {3, 0, 4, 7}, {0, 3, 2, 1}, {4, 5, 6, 7}};
-  double worst = 0;
-  for (const auto& E : model.elements) {
-    if (E.type != ElementType::Hex8 || E.body >= 0) continue;
-    auto conn = Kokkos::create_mirror_view_and_copy(HostSpace(), E.connectivity);
-    auto st = Kokkos::create_mirror_view_and_copy(HostSpace(), E.status);
-    auto vol = Kokkos::create_mirror_view_and_copy(HostSpace(), E.volume);
-    for (int e = 0; e < E.numElements(); ++e) {
-      if (st(e) != 0) continue;
-      double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-      for (int a = 0; a < 8; ++a)
-        for (int d = 0; d < 3; ++d)
-          lo[d] = std::min(lo[d], x(conn(e, a), d)), hi[d] = std::max(hi[d], x(conn(e, a), d));
-      double cen[6][3], nrm[6][3], amax = 0;
-      for (int s = 0; s < 6; ++s) {
-        double X[4][3];
-        for (int k = 0; k < 4; ++k)
-          for (int d = 0; d < 3; ++d) X[k][d] = x(conn(e, side[s][k]), d);
-        double nn[3];
-        contact::faceCross(X, nn);
-        const double ln = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-        amax = std::max(amax, 0.5 * ln);
-        for (int d = 0; d < 3; ++d) {
-          nrm[s][d] = nn[d] / ln;
-          cen[s][d] = 0.25 * (X[0][d] + X[1][d] + X[2][d] + X[3][d]);
-        }
-      }
-      const double allowed = 0.5 * vol(e) / amax;
-      for (size_t p = 0; p + 2 < pts.size(); p += 3) {
-        const double q[3] = {pts[p], pts[p + 1], pts[p + 2]};
-        if (q[0] < lo[0] || q[0] > hi[0] || q[1] < lo[1] || q[1] > hi[1] || q[2] < lo[2] ||
-            q[2] > hi[2])
-          continue;
-        double outside = -1e300;  // the largest signed distance out of a face plane
-        for (int s = 0; s < 6; ++s) {
-          double dd = 0;
-          for (int d = 0; d < 3; ++d) dd += (q[d] - cen[s][d]) * nrm[s][d];
-          outside = std::max(outside, dd);
-        }
-        if (outside < 0) worst = std::max(worst, -outside / allowed);
-      }
-    }
-  }
-  std::vector<double> w = {worst};
-  model.maxAll(w);
-  return w[0];
+  return deepestInside(model, model.allGather(mine), false);
 }
 
 struct Perforation {
@@ -175,6 +128,25 @@ TEST(ErodingContact, ResidualVelocityConvergesWithTheMesh) {
     EXPECT_LT(r->worstEnergy, 0.02);
   }
   EXPECT_LT(std::fabs(c.residual - b.residual), std::fabs(b.residual - a.residual));
+}
+
+// The same study with the sphere refined with the plate (spacing h/2: 0.5, 0.333, 0.25 mm),
+// to tell the projectile's resolution from the plate's (docs/verification.md), judged as
+// ErodingNodes' study: at least first order in h (the second change at most half the first;
+// "smaller" alone passes this oscillating sequence). Long: only with SHRIKE_LONG_TESTS set.
+// It FAILS (-283.0, -394.5, -291.0 m/s: changes 111.4 then 103.5 m/s).
+TEST(ErodingContact, ResidualVelocityConvergesWithPlateAndSphereRefined) {
+  if (!std::getenv("SHRIKE_LONG_TESTS"))
+    GTEST_SKIP() << "set SHRIKE_LONG_TESTS to run the mesh study";
+  const Perforation a = perforate("", "t1"), b = perforate("{24, 24, 6}", "t2", "0.3333"),
+                    c = perforate("{32, 32, 8}", "t3", "0.25");
+  print("h = 1 mm, spacing 0.5 mm", a), print("h = 0.667 mm, spacing 0.333 mm", b);
+  print("h = 0.5 mm, spacing 0.25 mm", c);
+  for (const Perforation* r : {&a, &b, &c}) {
+    EXPECT_LT(r->deepest, 1.0);
+    EXPECT_LT(r->worstEnergy, 0.02);
+  }
+  EXPECT_LT(std::fabs(c.residual - b.residual), 0.5 * std::fabs(b.residual - a.residual));
 }
 
 // Bad input: the eroding surface cannot follow a side set's faces; the error names 'Eroding'.
