@@ -3,9 +3,9 @@
 // *DATABASE_SECFORC and the element output). The blades are the connected pieces of a part's
 // mesh blocks; for each one the history gets
 //   tip deflection      the mean displacement of the tip nodes relative to the hub's rigid motion
-//                       (theory.md eq. (80)), axial, tangential and radial;
+//                       (theory.md eq. (77)), axial, tangential and radial;
 //   root force, moment  the force the blade's root nodes pass to the hub and its moment about the
-//                       root's centroid (eq. (81)), in the blade's rotating frame;
+//                       root's centroid (eq. (78)), in the blade's rotating frame;
 //   largest plastic strain and damage over the blade's material points, eroded mass.
 // Everything is set up from the mesh as read (the same on every rank) and summed exactly or taken
 // as a maximum, so the columns are the same bits on any number of ranks.
@@ -282,7 +282,7 @@ class BladeMonitor : public Monitor {
       const double e[3][3] = {
           {axis_[0], axis_[1], axis_[2]}, {B.et[0], B.et[1], B.et[2]}, {B.er[0], B.er[1], B.er[2]}};
       const std::string pre = columnPrefix(b);
-      // theory.md eq. (80): u = R^T (x - c) - (X - c0), the displacement in the hub's frame,
+      // theory.md eq. (77): u = R^T (x - c) - (X - c0), the displacement in the hub's frame,
       // averaged over the tip nodes.
       ExactSums<3> tipSum;
       auto tipNodes = tipNodes_;
@@ -305,7 +305,7 @@ class BladeMonitor : public Monitor {
       s.column(pre + "tip_tangential", tipSum[1]);
       s.column(pre + "tip_radial", tipSum[2]);
       if (hasRoot_) {
-        // theory.md eq. (81): F = sum f_i, M = sum (x_i - x_c) x f_i over the root nodes, x_c the
+        // theory.md eq. (78): F = sum f_i, M = sum (x_i - x_c) x f_i over the root nodes, x_c the
         // root centroid on the hub's motion; components along the blade's turned directions.
         double xc[3], g[3][3];
         for (int a = 0; a < 3; ++a) {

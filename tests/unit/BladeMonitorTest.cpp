@@ -1,4 +1,4 @@
-// The blade monitor (theory.md §7.1, eqs. (80), (81)) on a small rotor of three straight steel
+// The blade monitor (theory.md §7.1, eqs. (77), (78)) on a small rotor of three straight steel
 // blades pre-stressed at 10,000 rpm (input/verification/blade_monitor.xml), against the static
 // solution of a rotating bar of constant section A (PreloadTest.cpp; Timoshenko & Goodier §33):
 //   tip stretch   rho omega^2 / (2 E) [r1^2 (r1 - r0) - (r1^3 - r0^3) / 3],
