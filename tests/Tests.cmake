@@ -321,6 +321,23 @@ foreach(case sph_collision verification/sod verification/fe_cantilever verificat
   set_tests_properties(ranks.${name}.bits PROPERTIES LABELS "verification;np2" PROCESSORS 2
     TIMEOUT 300)
 endforeach()
+# Fewer items than ranks (issue 17): RCB asks Zoltan for at most one part per item, the other
+# ranks own nothing. One hex8 and one shell (the Johnson-Cook damage cases cut to one element,
+# through their failure) at 1, 2 and 3 ranks, the two-hex8 case at 3 ranks, two SPH particles
+# (sph_collision with one particle a block) at 3 ranks: the same bits as at 1 rank. Before the
+# fix, Zoltan's LB_Partition failed at set-up in every one of them.
+set(few_hex8 --input ${PROJECT_SOURCE_DIR}/input/verification/jc_damage_hex8_uniaxial.xml)
+set(few_shell --input ${PROJECT_SOURCE_DIR}/input/verification/jc_damage_shell_uniaxial.xml)
+foreach(t "one_hex8;${few_hex8};--replace;\"{2, 1, 1}\";\"{1, 1, 1}\";--replace;\"{2, 1, 1}\";\"{1, 1, 1}\";--np;1;2;3"
+          "one_shell;${few_shell};--replace;\"{2, 0, 0}\";\"{1, 0, 0}\";--replace;\"Cells U\" type=\"int\" value=\"2\";\"Cells U\" type=\"int\" value=\"1\";--np;1;2;3"
+          "two_hex8;${few_hex8};--np;1;3"
+          "two_particles;--input;${PROJECT_SOURCE_DIR}/input/sph_collision.xml;--replace;{-10.5, -5, -5};{-1.5, -0.5, -0.5};--replace;{-0.5, 5, 5};{-0.5, 0.5, 0.5};--replace;{0.5, -5, -5};{0.5, -0.5, -0.5};--replace;{10.5, 5, 5};{1.5, 0.5, 0.5};--np;1;2;3")
+  list(POP_FRONT t name)
+  add_test(NAME ranks.${name}.bits
+    COMMAND ${ranks_check} ${t} --work ${CMAKE_CURRENT_BINARY_DIR}/ranks/${name}.bits)
+  set_tests_properties(ranks.${name}.bits PROPERTIES LABELS "verification;np2" PROCESSORS 2
+    TIMEOUT 300)
+endforeach()
 # A pre-load state written at 1 rank and read at 1, 2 and 3: the same bits (the state is read
 # by global id; ranks.preload_bar.bits shows relaxing gives the same bits at any rank count).
 set(preload_state ${CMAKE_CURRENT_BINARY_DIR}/ranks/preload_state)

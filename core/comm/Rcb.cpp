@@ -28,6 +28,12 @@ std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<
   long long local = n, total = 0;
   MPI_Allreduce(&local, &total, 1, MPI_LONG_LONG, MPI_SUM, mpiWorld());
   if (total == 0) return {};
+  // Fewer items than ranks (a one-element mesh at 2 ranks, two elements at 3): Zoltan's RCB
+  // fails when it is asked for more parts than there are items (LB_Partition returns an error,
+  // found by the Johnson-Cook damage tests). Ask for one part per item instead; the ranks
+  // past them own nothing, which the element and particle plans allow (empty ranks).
+  const int numParts = int(std::min<long long>(size, total));
+  if (numParts == 1) return std::vector<int>(size_t(n), 0);
   // Zoltan2 reads x, y, z with a stride of 3 from one interleaved array.
   static const double dummy[3] = {0, 0, 0};
   const double* base = n > 0 ? xyz.data() : dummy;
@@ -36,7 +42,7 @@ std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<
   Teuchos::ParameterList params("zoltan2");
   params.set("algorithm", "rcb");
   params.set("imbalance_tolerance", imbalanceTolerance);
-  params.set("num_global_parts", size);
+  params.set("num_global_parts", numParts);
   params.sublist("zoltan_parameters").set("DEBUG_LEVEL", "0");
   // Dots on a cut all go to the same side. Zoltan otherwise splits a plane of equal coordinates
   // (a lattice layer) between the two sides to meet the tolerance; the parts' boxes then touch
@@ -51,7 +57,7 @@ std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<
   std::vector<int> ids;
   std::vector<double> sizes;
   if (!partSizes.empty() && Comm::world().root())
-    for (int r = 0; r < size; ++r) ids.push_back(r), sizes.push_back(partSizes[size_t(r)]);
+    for (int r = 0; r < numParts; ++r) ids.push_back(r), sizes.push_back(partSizes[size_t(r)]);
   if (!partSizes.empty()) problem.setPartSizes(int(ids.size()), ids.data(), sizes.data());
   problem.solve();
   const int* parts = problem.getSolution().getPartListView();

@@ -11,8 +11,8 @@
 //     factors enter ef;
 //   - JohnsonCookDamage.Hex8FailsAtTheFailureStrain: hex8 elements in a uniform state driven by
 //     node velocities (input/verification/jc_damage_hex8_*.xml: two identical elements, one per
-//     rank at 2 ranks, as Zoltan does not partition a single element over two ranks); they
-//     erode (STATUS 1, no stress) and DAMAGE / FAILED_POINTS are in the Exodus results;
+//     rank at 2 ranks; a single element at 2 ranks runs too since issue 17, ranks.one_hex8.bits);
+//     they erode (STATUS 1, no stress) and DAMAGE / FAILED_POINTS are in the Exodus results;
 //   - JohnsonCookDamage.ShellFailsAtTheFailureStrain: the same with Johnson-Cook shells
 //     (jc_damage_shell_*.xml), plane stress.
 #include <gtest/gtest.h>
