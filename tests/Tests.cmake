@@ -433,6 +433,9 @@ endforeach()
 # Johnson-Cook damage and failure (issue 17 part 2, theory.md eqs. (58)-(62)): particles, one
 # hex8 and one shell fail at the analytic failure strain in tension, shear and biaxial tension.
 shrike_gtest(JohnsonCookDamage LABELS verification)
+# 'Failed Layers' (issue 17): a Johnson-Cook shell bent while stretched, its layers failing from
+# the top fibre, erodes at the failure of its 1st, 2nd, 3rd layer as asked.
+shrike_gtest(ShellFailedLayers LABELS verification)
 # Damage constants that give a failure strain ef <= 0 where it is used (theory.md eq. (62)), and
 # a shell part whose 'Failed Layers' exceeds its layers: refused, naming the parameters.
 # The pre-load stage (theory.md §4.5): its parts, rotation and state file; a relaxation that
@@ -464,6 +467,10 @@ shrike_expect_error(cli.bad.jc_damage_d5 EXIT 1 LABELS unit
   COMMAND ${shrike_exe} --check ${shrike_bad}/jc_damage_d5.xml
   MATCH "jc_damage_d5.xml: Shrike/Materials/titanium: Johnson-Cook damage: 'D5' = -1[.]5 makes the temperature factor 1 [+] D5 T[*] = -0[.]5 not positive at the melt"
         "D5 > -1 is needed")
+# A Velocity condition's 'Angular Velocity' with a component its RX/RY/RZ do not prescribe.
+shrike_expect_error(cli.bad.angular_velocity_not_prescribed EXIT 1 LABELS unit
+  COMMAND ${shrike_exe} --check ${shrike_bad}/angular_velocity_not_prescribed.xml
+  MATCH "angular_velocity_not_prescribed.xml: Shrike/Boundary Conditions/bent: 'Angular Velocity' has a non-zero y component, but 'RY' is false: it would not be prescribed")
 shrike_expect_error(cli.bad.shell_failed_layers EXIT 1 LABELS unit
   COMMAND ${shrike_exe} --check ${shrike_bad}/shell_failed_layers.xml
   MATCH "shell_failed_layers.xml: Shrike/Parts/sheet: 'Failed Layers' = 4 exceeds 'Integration Points' = 3")

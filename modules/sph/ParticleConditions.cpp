@@ -81,16 +81,26 @@ class PrescribedVelocity : public BoundaryCondition {
     s.boolean("X", true, "prescribe the x component");
     s.boolean("Y", true, "prescribe the y component");
     s.boolean("Z", true, "prescribe the z component");
-    s.boolean("RX", false, "FE nodes with rotations (shells): fix the x angular velocity");
-    s.boolean("RY", false, "FE nodes with rotations (shells): fix the y angular velocity");
-    s.boolean("RZ", false, "FE nodes with rotations (shells): fix the z angular velocity");
+    s.boolean("RX", false,
+              "FE nodes with rotations (shells): prescribe the x angular velocity (to the x "
+              "component of 'Angular Velocity')");
+    s.boolean("RY", false, "FE nodes with rotations (shells): prescribe the y angular velocity");
+    s.boolean("RZ", false, "FE nodes with rotations (shells): prescribe the z angular velocity");
+    s.vec3("Angular Velocity", {0, 0, 0}, "rad/ms",
+           "FE nodes with rotations (shells): the angular velocity that RX, RY, RZ prescribe "
+           "(0: a clamped edge)");
     return s;
   }
-  explicit PrescribedVelocity(const Params& p) : p_(p), v_(p.vec3("Velocity")) {
+  explicit PrescribedVelocity(const Params& p)
+      : p_(p), v_(p.vec3("Velocity")), w_(p.vec3("Angular Velocity")) {
     mask_[0] = p.boolean("X"), mask_[1] = p.boolean("Y"), mask_[2] = p.boolean("Z");
     rot_[0] = p.boolean("RX"), rot_[1] = p.boolean("RY"), rot_[2] = p.boolean("RZ");
     if (!mask_[0] && !mask_[1] && !mask_[2] && !rot_[0] && !rot_[1] && !rot_[2])
       p.fail("X, Y, Z, RX, RY and RZ are all false: nothing to prescribe");
+    for (int d = 0; d < 3; ++d)
+      if (w_[size_t(d)] != 0 && !rot_[d])
+        p.fail(std::string("'Angular Velocity' has a non-zero ") + "xyz"[d] + " component, but 'R" +
+               "XYZ"[d] + "' is false: it would not be prescribed");
   }
   void setup(Model& model) override {
     std::tie(bit_, nodeBit_) = setBits(model, p_, p_.string("Set"));
@@ -101,9 +111,10 @@ class PrescribedVelocity : public BoundaryCondition {
   void run(Phase, Model& model) override { apply(model); }
   bool preload() const override { return true; }  // supports of the relaxed parts
 
- private:
+  // Public: it holds device kernels (STYLE.md, kernels that nvcc accepts).
   void apply(Model& model) {
     const double val[3] = {v_[0], v_[1], v_[2]};
+    const double om[3] = {w_[0], w_[1], w_[2]};
     const bool m[3] = {mask_[0], mask_[1], mask_[2]};
     const bool r[3] = {rot_[0], rot_[1], rot_[2]};
     if (bit_ >= 0) {
@@ -129,13 +140,15 @@ class PrescribedVelocity : public BoundaryCondition {
             if (!(sets(i) & bit)) return;
             for (int d = 0; d < 3; ++d) {
               if (m[d]) v(i, d) = val[d];
-              if (r[d]) w(i, d) = 0;  // a clamped edge (theory.md §4.3)
+              if (r[d]) w(i, d) = om[d];  // 0: a clamped edge (theory.md §4.3)
             }
           });
     }
   }
+
+ private:
   Params p_;
-  std::array<double, 3> v_;
+  std::array<double, 3> v_, w_;
   bool mask_[3], rot_[3];
   int bit_ = -1, nodeBit_ = -1;
 };
