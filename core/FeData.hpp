@@ -73,6 +73,7 @@ struct ElementBlockData {
   double thickness = 0;    // shells
   int layers = 0;          // shells: through-thickness integration points
   int failedLayers = 1;    // shells: the element erodes when this many layers have failed
+  double density = 0;      // the material's reference density (shells: the nodes' inertia share)
   Int2DView connectivity;  // (element, local node) -> index into NodeData
   // (element, local node) -> row of NodeData::slots where the element puts its contribution to
   // that node instead of adding it, or -1 (added at once). Set by the node plan for the nodes

@@ -58,8 +58,17 @@ struct LocalSums {
   ExactSum mass;
   long long particles = 0;
   std::vector<std::pair<std::string, ExactSum>> extra;  // registration order
-  void column(const std::string& name, const ExactSum& v) { extra.emplace_back(name, v); }
-  void column(const std::string& name, double v) { extra.emplace_back(name, ExactSum(v)); }
+  // A column another component already gave is added to (the hex8 and the shells' shares of
+  // the eroded mass and energies): one column, exact sums, so the order does not matter.
+  void column(const std::string& name, const ExactSum& v) {
+    for (auto& [n, x] : extra)
+      if (n == name) {
+        x += v;
+        return;
+      }
+    extra.emplace_back(name, v);
+  }
+  void column(const std::string& name, double v) { column(name, ExactSum(v)); }
 };
 
 struct TimeState {

@@ -178,6 +178,9 @@ shrike_gtest(ContactNodes LABELS verification)
 # they cover the touched faces, excluded faces not felt, bad sets reported.
 shrike_gtest(ContactSurfaces LABELS verification)
 shrike_gtest(FeErosion LABELS verification)
+# Eroded shells' mass and energies in the history (issue 17, theory.md eqs. (73)-(74)): a
+# spinning strip torn at its centre; live + eroded shares = the totals, the balance closes.
+shrike_gtest(ShellErodedEnergy LABELS verification)
 # Eroding contact (issue 17 part 3, theory.md §5.5): an SPH sphere perforating an eroding hex8
 # plate; the three-mesh study runs with SHRIKE_LONG_TESTS set (docs/verification.md).
 shrike_gtest(ErodingContact LABELS verification)

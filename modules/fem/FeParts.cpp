@@ -154,6 +154,7 @@ int addFeBlock(Model& model, const MeshData& mesh, int blockIndex, const std::st
   auto hmass = Kokkos::create_mirror_view(E.mass);
   auto hvol = Kokkos::create_mirror_view(E.volume);
   const double rho0 = mat.density();
+  E.density = rho0;
   for (int e = 0; e < ne; ++e) {
     double x[8], y[8], z[8];
     for (int a = 0; a < npe; ++a) {

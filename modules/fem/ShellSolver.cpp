@@ -416,7 +416,51 @@ void ShellSolver::addSums(const Model& model, LocalSums& s) const {
         ExactReducer<ExactSum>(sum));
     s.internal += sum;
   }
+  addErodedSums(model, s);
   s.hourglass += hourglass_;
+}
+
+// theory.md eqs. (73), (74) for shells, as for the hex8 (SolidSolver::addSums): the eroded
+// shells' mass, the kinetic energy of their share of the node masses and rotational inertias
+// (m_e/4 and m_e/4 (t^2 + A_0)/8 at each node, theory.md §4.3, A_0 = m_e / (rho_0 t)) at the
+// integer-time velocities, and the internal energy of their layers. Already inside the totals
+// (the mass stays on the nodes, the layers keep their energy): a breakdown, into the same
+// columns as the hex8's.
+void ShellSolver::addErodedSums(const Model& model, LocalSums& s) const {
+  ExactSum em, ek, ei;
+  for (const auto& E : model.elements) {
+    if (!isShell(E)) continue;
+    const shell4::Layers L = shell4::gaussLayers(E.layers);
+    const int nl = L.n;
+    const double th = E.thickness, rho0 = E.density;
+    auto mass = E.mass;
+    auto e = E.e;
+    auto st = E.status;
+    auto conn = E.connectivity;
+    auto v = model.nodes.vs;
+    auto w = model.nodes.ws;
+    ExactSums<3> q;
+    Kokkos::parallel_reduce(
+        "shrike::shell4_eroded_sums", RangePolicy(0, E.numElements()),
+        KOKKOS_LAMBDA(int el, ExactSums<3>& u) {
+          if (st(el) == 0) return;
+          double v2 = 0, w2 = 0;
+          for (int a = 0; a < 4; ++a)
+            for (int d = 0; d < 3; ++d) {
+              v2 += v(conn(el, a), d) * v(conn(el, a), d);
+              w2 += w(conn(el, a), d) * w(conn(el, a), d);
+            }
+          const double share = mass(el) / 4, A0 = mass(el) / (rho0 * th);
+          u[0] += mass(el);
+          u[1] += 0.5 * share * v2 + 0.5 * share * (th * th + A0) / 8 * w2;
+          for (int k = 0; k < nl; ++k) u[2] += mass(el) * L.weight[k] * e(el * nl + k);
+        },
+        ExactReducer<ExactSums<3>>(q));
+    em += q[0], ek += q[1], ei += q[2];
+  }
+  s.column("eroded_mass", em);
+  s.column("eroded_kinetic_energy", ek);
+  s.column("eroded_internal_energy", ei);
 }
 
 void ShellSolver::afterPreload(Model& model) {

@@ -33,6 +33,7 @@ class ShellSolver : public Component {
   void afterPreload(Model& model) override;
 
   void computeForces(Model& model);
+  void addErodedSums(const Model& model, LocalSums& s) const;    // public: a kernel (STYLE.md)
   double hourglassEnergy() const { return hourglass_.value(); }  // this rank's
 
  private:

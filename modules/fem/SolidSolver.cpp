@@ -521,7 +521,7 @@ void SolidSolver::addSums(const Model& model, LocalSums& s) const {
     auto e = E.e;
     auto st = E.status;
     auto conn = E.connectivity;
-    auto v = model.nodes.v;
+    auto v = model.nodes.vs;  // the integer-time velocity of the kinetic sum (theory.md §8)
     ExactSums<3> q;
     Kokkos::parallel_reduce(
         "shrike::hex8_eroded_sums", RangePolicy(0, E.numElements()),
