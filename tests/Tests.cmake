@@ -325,15 +325,15 @@ foreach(case sph_collision verification/sod verification/fe_cantilever verificat
     TIMEOUT 300)
 endforeach()
 # Fewer items than ranks (issue 17): RCB asks Zoltan for at most one part per item, the other
-# ranks own nothing. One hex8 and one shell (the Johnson-Cook damage cases cut to one element,
-# through their failure) at 1, 2 and 3 ranks, the two-hex8 case at 3 ranks, two SPH particles
-# (sph_collision with one particle a block) at 3 ranks: the same bits as at 1 rank. Before the
-# fix, Zoltan's LB_Partition failed at set-up in every one of them.
+# ranks own nothing. One hex8 and one shell (the Johnson-Cook damage cases, one element each,
+# through their failure) at 1, 2 and 3 ranks, the hex8 case with two elements at 3 ranks, two
+# SPH particles (sph_collision with one particle a block) at 3 ranks: the same bits as at 1
+# rank. Before the fix, Zoltan's LB_Partition failed at set-up in every one of them.
 set(few_hex8 --input ${PROJECT_SOURCE_DIR}/input/verification/jc_damage_hex8_uniaxial.xml)
 set(few_shell --input ${PROJECT_SOURCE_DIR}/input/verification/jc_damage_shell_uniaxial.xml)
-foreach(t "one_hex8;${few_hex8};--replace;\"{2, 1, 1}\";\"{1, 1, 1}\";--replace;\"{2, 1, 1}\";\"{1, 1, 1}\";--np;1;2;3"
-          "one_shell;${few_shell};--replace;\"{2, 0, 0}\";\"{1, 0, 0}\";--replace;\"Cells U\" type=\"int\" value=\"2\";\"Cells U\" type=\"int\" value=\"1\";--np;1;2;3"
-          "two_hex8;${few_hex8};--np;1;3"
+foreach(t "one_hex8;${few_hex8};--np;1;2;3"
+          "one_shell;${few_shell};--np;1;2;3"
+          "two_hex8;${few_hex8};--replace;\"{1, 1, 1}\";\"{2, 1, 1}\";--replace;\"{1, 1, 1}\";\"{2, 1, 1}\";--np;1;3"
           "two_particles;--input;${PROJECT_SOURCE_DIR}/input/sph_collision.xml;--replace;{-10.5, -5, -5};{-1.5, -0.5, -0.5};--replace;{-0.5, 5, 5};{-0.5, 0.5, 0.5};--replace;{0.5, -5, -5};{0.5, -0.5, -0.5};--replace;{10.5, 5, 5};{1.5, 0.5, 0.5};--np;1;2;3")
   list(POP_FRONT t name)
   add_test(NAME ranks.${name}.bits
@@ -434,7 +434,8 @@ foreach(name 001_xml_truncated_mid_tag 043_nan_end_time 127_mesh_truncated_heade
 endforeach()
 
 # Johnson-Cook damage and failure (issue 17 part 2, theory.md eqs. (58)-(62)): particles, one
-# hex8 and one shell fail at the analytic failure strain in tension, shear and biaxial tension.
+# hex8 and one shell (one element, also at 2 ranks) fail at the analytic failure strain in
+# tension, shear and biaxial tension.
 shrike_gtest(JohnsonCookDamage LABELS verification)
 # 'Failed Layers' (issue 17): a Johnson-Cook shell bent while stretched, its layers failing from
 # the top fibre, erodes at the failure of its 1st, 2nd, 3rd layer as asked.

@@ -1,6 +1,6 @@
 <ParameterList name="Shrike">
   <Parameter name="Title" type="string" value="Johnson-Cook damage: hex8 in equibiaxial tension (s* = 2/3)"/>
-  <!-- A 2 x 1 x 1 mm block of two identical hex8 (two so that each of two ranks holds one) with symmetry planes x = 0, y = 0, z = 0, pulled at x = 2 at 2 m/s and at y = 1 at 1 m/s (strain rates 1/ms), its z face free: equibiaxial tension, triaxiality s* = 2/3, failure at ef = -0.09 + 0.25 exp(-1/3) = 0.08913 (theory.md eq. (59)). -->
+  <!-- A 1 x 1 x 1 mm hex8 (one element: at 2 ranks one rank holds it, the other none) with symmetry planes x = 0, y = 0, z = 0, pulled at x = 1 at 1 m/s and at y = 1 at 1 m/s (strain rates 1/ms), its z face free: equibiaxial tension, triaxiality s* = 2/3, failure at ef = -0.09 + 0.25 exp(-1/3) = 0.08913 (theory.md eq. (59)). -->
   <ParameterList name="Materials">
     <!-- Ti-6Al-4V, Johnson-Cook strength as input/fan_birdstrike_titanium.xml (Lesuer 2000),
          isothermal, and the triaxiality part of its damage: D1 = -0.09, D2 = 0.25, D3 = -0.5
@@ -27,8 +27,8 @@
       <Parameter name="Material" type="string" value="titanium"/>
       <Parameter name="Generate" type="string" value="Box"/>
       <Parameter name="Lower Corner" type="Array(double)" value="{0, 0, 0}"/>
-      <Parameter name="Upper Corner" type="Array(double)" value="{2, 1, 1}"/>
-      <Parameter name="Cells" type="Array(double)" value="{2, 1, 1}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{1, 1, 1}"/>
+      <Parameter name="Cells" type="Array(double)" value="{1, 1, 1}"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Boundary Conditions">
@@ -56,7 +56,7 @@
     <ParameterList name="pull_x">
       <Parameter name="Type" type="string" value="Velocity"/>
       <Parameter name="Set" type="string" value="cube_xmax"/>
-      <Parameter name="Velocity" type="Array(double)" value="{2, 0, 0}"/>
+      <Parameter name="Velocity" type="Array(double)" value="{1, 0, 0}"/>
       <Parameter name="Y" type="bool" value="false"/>
       <Parameter name="Z" type="bool" value="false"/>
     </ParameterList>

@@ -1,6 +1,6 @@
 <ParameterList name="Shrike">
   <Parameter name="Title" type="string" value="Johnson-Cook damage: hex8 in shear (s* = 0)"/>
-  <!-- A 2 x 1 x 1 mm block of two identical hex8 (two so that each of two ranks holds one) in simple shear: its y = 0 face held, its y = 1 face moved along x at 1 m/s, every node prescribed. The volume stays constant, so p = 0 and s* = 0 exactly: failure at ef = D1 + D2 = 0.16 (theory.md eq. (59)). -->
+  <!-- A 1 x 1 x 1 mm hex8 (one element: at 2 ranks one rank holds it, the other none) in simple shear: its y = 0 face held, its y = 1 face moved along x at 1 m/s, every node prescribed. The volume stays constant, so p = 0 and s* = 0 exactly: failure at ef = D1 + D2 = 0.16 (theory.md eq. (59)). -->
   <ParameterList name="Materials">
     <!-- Ti-6Al-4V, Johnson-Cook strength as input/fan_birdstrike_titanium.xml (Lesuer 2000),
          isothermal, and the triaxiality part of its damage: D1 = -0.09, D2 = 0.25, D3 = -0.5
@@ -27,8 +27,8 @@
       <Parameter name="Material" type="string" value="titanium"/>
       <Parameter name="Generate" type="string" value="Box"/>
       <Parameter name="Lower Corner" type="Array(double)" value="{0, 0, 0}"/>
-      <Parameter name="Upper Corner" type="Array(double)" value="{2, 1, 1}"/>
-      <Parameter name="Cells" type="Array(double)" value="{2, 1, 1}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{1, 1, 1}"/>
+      <Parameter name="Cells" type="Array(double)" value="{1, 1, 1}"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Boundary Conditions">

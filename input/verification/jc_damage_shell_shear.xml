@@ -1,6 +1,6 @@
 <ParameterList name="Shrike">
   <Parameter name="Title" type="string" value="Johnson-Cook damage: shells in shear (s* = 0)"/>
-  <!-- A 2 x 1 mm strip of two identical SHELL4 (two so that each of two ranks holds one; 0.1 mm, 3 layers) kept flat, in simple shear: its y = 0 edge held, its y = 1 edge moved along x at 1 m/s. The in-plane rate is traceless, so s_xx + s_yy = 0 and s* = 0: failure at ef = 0.16 (theory.md eq. (59)). -->
+  <!-- A 1 x 1 mm SHELL4 (one element: at 2 ranks one rank holds it, the other none; 0.1 mm, 3 layers) kept flat, in simple shear: its y = 0 edge held, its y = 1 edge moved along x at 1 m/s. The in-plane rate is traceless, so s_xx + s_yy = 0 and s* = 0: failure at ef = 0.16 (theory.md eq. (59)). -->
   <ParameterList name="Materials">
     <!-- Ti-6Al-4V, Johnson-Cook strength as input/fan_birdstrike_titanium.xml (Lesuer 2000),
          isothermal, and the triaxiality part of its damage: D1 = -0.09, D2 = 0.25, D3 = -0.5
@@ -29,9 +29,9 @@
       <Parameter name="Integration Points" type="int" value="3"/>
       <Parameter name="Generate" type="string" value="Plate"/>
       <Parameter name="Origin" type="Array(double)" value="{0, 0, 0}"/>
-      <Parameter name="Edge U" type="Array(double)" value="{2, 0, 0}"/>
+      <Parameter name="Edge U" type="Array(double)" value="{1, 0, 0}"/>
       <Parameter name="Edge V" type="Array(double)" value="{0, 1, 0}"/>
-      <Parameter name="Cells U" type="int" value="2"/>
+      <Parameter name="Cells U" type="int" value="1"/>
       <Parameter name="Cells V" type="int" value="1"/>
     </ParameterList>
   </ParameterList>

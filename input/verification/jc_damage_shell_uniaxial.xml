@@ -1,6 +1,6 @@
 <ParameterList name="Shrike">
   <Parameter name="Title" type="string" value="Johnson-Cook damage: shells in uniaxial tension (s* = 1/3)"/>
-  <!-- A 2 x 1 mm strip of two identical SHELL4 (two so that each of two ranks holds one; 0.1 mm, 3 layers) kept flat (z and rotations fixed), held in x at x = 0 and in y at y = 0, pulled at x = 2 at 2 m/s (strain rate 1/ms), its y = 1 edge free: uniaxial (plane) stress, s* = 1/3, failure at ef = 0.12162 (theory.md eq. (59)). -->
+  <!-- A 1 x 1 mm SHELL4 (one element: at 2 ranks one rank holds it, the other none; 0.1 mm, 3 layers) kept flat (z and rotations fixed), held in x at x = 0 and in y at y = 0, pulled at x = 1 at 1 m/s (strain rate 1/ms), its y = 1 edge free: uniaxial (plane) stress, s* = 1/3, failure at ef = 0.12162 (theory.md eq. (59)). -->
   <ParameterList name="Materials">
     <!-- Ti-6Al-4V, Johnson-Cook strength as input/fan_birdstrike_titanium.xml (Lesuer 2000),
          isothermal, and the triaxiality part of its damage: D1 = -0.09, D2 = 0.25, D3 = -0.5
@@ -29,9 +29,9 @@
       <Parameter name="Integration Points" type="int" value="3"/>
       <Parameter name="Generate" type="string" value="Plate"/>
       <Parameter name="Origin" type="Array(double)" value="{0, 0, 0}"/>
-      <Parameter name="Edge U" type="Array(double)" value="{2, 0, 0}"/>
+      <Parameter name="Edge U" type="Array(double)" value="{1, 0, 0}"/>
       <Parameter name="Edge V" type="Array(double)" value="{0, 1, 0}"/>
-      <Parameter name="Cells U" type="int" value="2"/>
+      <Parameter name="Cells U" type="int" value="1"/>
       <Parameter name="Cells V" type="int" value="1"/>
     </ParameterList>
   </ParameterList>
@@ -73,7 +73,7 @@
     <ParameterList name="pull_x">
       <Parameter name="Type" type="string" value="Velocity"/>
       <Parameter name="Set" type="string" value="sheet_u1"/>
-      <Parameter name="Velocity" type="Array(double)" value="{2, 0, 0}"/>
+      <Parameter name="Velocity" type="Array(double)" value="{1, 0, 0}"/>
       <Parameter name="Y" type="bool" value="false"/>
       <Parameter name="Z" type="bool" value="false"/>
     </ParameterList>

@@ -9,10 +9,10 @@
 //     Material::update as the SPH solver calls it) given the strain rate, the density that makes
 //     the pressure -s* q, and an internal energy for T* = 0 or 0.2; the rate and temperature
 //     factors enter ef;
-//   - JohnsonCookDamage.Hex8FailsAtTheFailureStrain: hex8 elements in a uniform state driven by
-//     node velocities (input/verification/jc_damage_hex8_*.xml: two identical elements, one per
-//     rank at 2 ranks; a single element at 2 ranks runs too since issue 17, ranks.one_hex8.bits);
-//     they erode (STATUS 1, no stress) and DAMAGE / FAILED_POINTS are in the Exodus results;
+//   - JohnsonCookDamage.Hex8FailsAtTheFailureStrain: a hex8 element in a uniform state driven by
+//     node velocities (input/verification/jc_damage_hex8_*.xml: one element, held by one of the
+//     ranks at 2 ranks since issue 17's fix of RCB for fewer items than ranks); it erodes
+//     (STATUS 1, no stress) and DAMAGE / FAILED_POINTS are in the Exodus results;
 //   - JohnsonCookDamage.ShellFailsAtTheFailureStrain: the same with Johnson-Cook shells
 //     (jc_damage_shell_*.xml), plane stress.
 #include <gtest/gtest.h>
@@ -127,10 +127,10 @@ struct ElementRun {
   double triaxMin = 1e9, triaxMax = -1e9;  // over the plastic steps before failure
   long long active = -1;                   // elements still active at the end
   double stressAfter = 0;                  // largest |stress| of a failed element
-  std::vector<double> exodus;  // last frame: smallest DAMAGE, FAILED_POINTS, STATUS (rank 0)
+  std::vector<double> exodus;              // last frame: DAMAGE, FAILED_POINTS, STATUS (rank 0)
 };
 
-// Runs `input` (two identical elements in block 0, one per rank at 2 ranks) to its end time,
+// Runs `input` (one element in block 0, on one rank at 2 ranks) to its end time,
 // watching the elements after every step.
 ElementRun runElement(const std::string& input, const std::string& dirName) {
   const ScratchDirectory dir(dirName);
@@ -188,7 +188,7 @@ ElementRun runElement(const std::string& input, const std::string& dirName) {
     r.damage = c.maxAll(d), r.epMin = c.minAll(lo), r.epMax = c.maxAll(hi);
   }
   if (c.root()) {
-    // The last frame's DAMAGE, FAILED_POINTS and STATUS of the elements (the smallest).
+    // The last frame's DAMAGE, FAILED_POINTS and STATUS of the element.
     const std::string file = sim.resultsFile();
     int cpu = 8, io = 0;
     float version = 0;
@@ -207,9 +207,9 @@ ElementRun runElement(const std::string& input, const std::string& dirName) {
         for (int v = 0; v < nv; ++v)
           if (std::string(names[size_t(v)]) == want) index = v + 1;
         EXPECT_GT(index, 0) << "no element variable " << want << " in " << file;
-        std::vector<double> val(2, -1);
-        if (index > 0) ex_get_var(id, steps, EX_ELEM_BLOCK, index, 1, 2, val.data());
-        r.exodus.push_back(std::min(val[0], val[1]));
+        double val = -1;
+        if (index > 0) ex_get_var(id, steps, EX_ELEM_BLOCK, index, 1, 1, &val);
+        r.exodus.push_back(val);
       }
       ex_close(id);
     }
