@@ -61,8 +61,17 @@ struct LocalSums {
   // The extra columns that are a largest value over the ranks instead of a sum: (index into
   // extra, this rank's value). Maxima are exact, so they too are the same on any rank count.
   std::vector<std::pair<size_t, double>> maxima;
-  void column(const std::string& name, const ExactSum& v) { extra.emplace_back(name, v); }
-  void column(const std::string& name, double v) { extra.emplace_back(name, ExactSum(v)); }
+  // A column another component already gave is added to (the hex8 and the shells' shares of
+  // the eroded mass and energies): one column, exact sums, so the order does not matter.
+  void column(const std::string& name, const ExactSum& v) {
+    for (auto& [n, x] : extra)
+      if (n == name) {
+        x += v;
+        return;
+      }
+    extra.emplace_back(name, v);
+  }
+  void column(const std::string& name, double v) { column(name, ExactSum(v)); }
   void maximum(const std::string& name, double v) {
     maxima.emplace_back(extra.size(), v);
     extra.emplace_back(name, ExactSum());

@@ -178,6 +178,9 @@ shrike_gtest(ContactNodes LABELS verification)
 # they cover the touched faces, excluded faces not felt, bad sets reported.
 shrike_gtest(ContactSurfaces LABELS verification)
 shrike_gtest(FeErosion LABELS verification)
+# Eroded shells' mass and energies in the history (issue 17, theory.md eqs. (73)-(74)): a
+# spinning strip torn at its centre; live + eroded shares = the totals, the balance closes.
+shrike_gtest(ShellErodedEnergy LABELS verification)
 # Eroding contact (issue 17 part 3, theory.md §5.5): an SPH sphere perforating an eroding hex8
 # plate; the three-mesh study runs with SHRIKE_LONG_TESTS set (docs/verification.md).
 shrike_gtest(ErodingContact LABELS verification)
@@ -346,6 +349,23 @@ foreach(case sph_collision verification/sod verification/fe_cantilever verificat
   set_tests_properties(ranks.${name}.bits PROPERTIES LABELS "verification;np2" PROCESSORS 2
     TIMEOUT 300)
 endforeach()
+# Fewer items than ranks (issue 17): RCB asks Zoltan for at most one part per item, the other
+# ranks own nothing. One hex8 and one shell (the Johnson-Cook damage cases, one element each,
+# through their failure) at 1, 2 and 3 ranks, the hex8 case with two elements at 3 ranks, two
+# SPH particles (sph_collision with one particle a block) at 3 ranks: the same bits as at 1
+# rank. Before the fix, Zoltan's LB_Partition failed at set-up in every one of them.
+set(few_hex8 --input ${PROJECT_SOURCE_DIR}/input/verification/jc_damage_hex8_uniaxial.xml)
+set(few_shell --input ${PROJECT_SOURCE_DIR}/input/verification/jc_damage_shell_uniaxial.xml)
+foreach(t "one_hex8;${few_hex8};--np;1;2;3"
+          "one_shell;${few_shell};--np;1;2;3"
+          "two_hex8;${few_hex8};--replace;\"{1, 1, 1}\";\"{2, 1, 1}\";--replace;\"{1, 1, 1}\";\"{2, 1, 1}\";--np;1;3"
+          "two_particles;--input;${PROJECT_SOURCE_DIR}/input/sph_collision.xml;--replace;{-10.5, -5, -5};{-1.5, -0.5, -0.5};--replace;{-0.5, 5, 5};{-0.5, 0.5, 0.5};--replace;{0.5, -5, -5};{0.5, -0.5, -0.5};--replace;{10.5, 5, 5};{1.5, 0.5, 0.5};--np;1;2;3")
+  list(POP_FRONT t name)
+  add_test(NAME ranks.${name}.bits
+    COMMAND ${ranks_check} ${t} --work ${CMAKE_CURRENT_BINARY_DIR}/ranks/${name}.bits)
+  set_tests_properties(ranks.${name}.bits PROPERTIES LABELS "verification;np2" PROCESSORS 2
+    TIMEOUT 300)
+endforeach()
 # A pre-load state written at 1 rank and read at 1, 2 and 3: the same bits (the state is read
 # by global id; ranks.preload_bar.bits shows relaxing gives the same bits at any rank count).
 set(preload_state ${CMAKE_CURRENT_BINARY_DIR}/ranks/preload_state)
@@ -439,8 +459,12 @@ foreach(name 001_xml_truncated_mid_tag 043_nan_end_time 127_mesh_truncated_heade
 endforeach()
 
 # Johnson-Cook damage and failure (issue 17 part 2, theory.md eqs. (58)-(62)): particles, one
-# hex8 and one shell fail at the analytic failure strain in tension, shear and biaxial tension.
+# hex8 and one shell (one element, also at 2 ranks) fail at the analytic failure strain in
+# tension, shear and biaxial tension.
 shrike_gtest(JohnsonCookDamage LABELS verification)
+# 'Failed Layers' (issue 17): a Johnson-Cook shell bent while stretched, its layers failing from
+# the top fibre, erodes at the failure of its 1st, 2nd, 3rd layer as asked.
+shrike_gtest(ShellFailedLayers LABELS verification)
 # Damage constants that give a failure strain ef <= 0 where it is used (theory.md eq. (62)), and
 # a shell part whose 'Failed Layers' exceeds its layers: refused, naming the parameters.
 # The pre-load stage (theory.md §4.5): its parts, rotation and state file; a relaxation that
@@ -472,6 +496,10 @@ shrike_expect_error(cli.bad.jc_damage_d5 EXIT 1 LABELS unit
   COMMAND ${shrike_exe} --check ${shrike_bad}/jc_damage_d5.xml
   MATCH "jc_damage_d5.xml: Shrike/Materials/titanium: Johnson-Cook damage: 'D5' = -1[.]5 makes the temperature factor 1 [+] D5 T[*] = -0[.]5 not positive at the melt"
         "D5 > -1 is needed")
+# A Velocity condition's 'Angular Velocity' with a component its RX/RY/RZ do not prescribe.
+shrike_expect_error(cli.bad.angular_velocity_not_prescribed EXIT 1 LABELS unit
+  COMMAND ${shrike_exe} --check ${shrike_bad}/angular_velocity_not_prescribed.xml
+  MATCH "angular_velocity_not_prescribed.xml: Shrike/Boundary Conditions/bent: 'Angular Velocity' has a non-zero y component, but 'RY' is false: it would not be prescribed")
 shrike_expect_error(cli.bad.shell_failed_layers EXIT 1 LABELS unit
   COMMAND ${shrike_exe} --check ${shrike_bad}/shell_failed_layers.xml
   MATCH "shell_failed_layers.xml: Shrike/Parts/sheet: 'Failed Layers' = 4 exceeds 'Integration Points' = 3")
