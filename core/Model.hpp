@@ -76,6 +76,14 @@ struct LocalSums {
     maxima.emplace_back(extra.size(), v);
     extra.emplace_back(name, ExactSum());
   }
+  // The extra columns that are a ratio of two sums over the ranks (a mean over items whose
+  // number changes): (index into extra, which holds the numerator; this rank's denominator).
+  // The value is 0 where the denominator is.
+  std::vector<std::pair<size_t, ExactSum>> ratios;
+  void ratio(const std::string& name, const ExactSum& numerator, const ExactSum& denominator) {
+    ratios.emplace_back(extra.size(), denominator);
+    extra.emplace_back(name, numerator);
+  }
 };
 
 struct TimeState {

@@ -592,6 +592,7 @@ GlobalSums Simulation::sums() const {
   std::vector<ExactSum> v = {l.kinetic,     l.internal,    l.hourglass,   l.contact, l.external,
                              l.momentum[0], l.momentum[1], l.momentum[2], l.mass};
   for (const auto& [n, x] : l.extra) v.push_back(x);
+  for (const auto& [k, x] : l.ratios) v.push_back(x);  // the ratios' denominators
   comm.sumAll(v);  // exact: the same bits on any number of ranks
   GlobalSums s;
   s.kinetic = v[0].value(), s.internal = v[1].value(), s.hourglass = v[2].value();
@@ -600,6 +601,11 @@ GlobalSums Simulation::sums() const {
   s.mass = v[8].value();
   for (size_t k = 0; k < l.extra.size(); ++k)
     s.extra.emplace_back(l.extra[k].first, v[9 + k].value());
+  for (size_t j = 0; j < l.ratios.size(); ++j) {
+    const double den = v[9 + l.extra.size() + j].value();
+    auto& x = s.extra[l.ratios[j].first].second;
+    x = den != 0 ? x / den : 0.0;
+  }
   // The columns that are maxima (LocalSums::maximum): the same count on every rank.
   std::vector<double> mx;
   for (const auto& [k, x] : l.maxima) mx.push_back(x);

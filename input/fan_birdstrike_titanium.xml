@@ -20,8 +20,8 @@
        relaxed state is written to fan_titanium.preload.h5 in the output directory: a study of
        bird speeds can replace 'Write State' by 'Read State' naming that file. No blade-hub or
        blade-blade contact. The titanium has Johnson-Cook damage (below): an
-       element fails and erodes at damage 1 (theory.md eqs. (58)-(62)); the eroded faces do
-       not join the contact surface yet (issue 17 part 3). -->
+       element fails and erodes at damage 1 (theory.md eqs. (58)-(62)); the contact's surface
+       follows the erosion ('Eroding', theory.md §5.5). -->
   <ParameterList name="Mesh">
     <Parameter name="File" type="string" value="meshes/fan.e"/>
   </ParameterList>
@@ -126,6 +126,9 @@
       <Parameter name="Type" type="string" value="Particles to Surface"/>
       <Parameter name="Slave Parts" type="Array(string)" value="{bird}"/>
       <Parameter name="Master Parts" type="Array(string)" value="{blades, hub}"/>
+      <!-- The blades' elements fail at damage 1 and erode: the faces they expose join the
+           surface the bird meets, theirs leave it (theory.md §5.5). -->
+      <Parameter name="Eroding" type="bool" value="true"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Monitors">

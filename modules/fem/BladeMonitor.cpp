@@ -134,13 +134,16 @@ class BladeMonitor : public Monitor {
     auto sets = Kokkos::create_mirror_view_and_copy(HostSpace(), N.sets);
     Pieces pieces(N.count);
     std::vector<char> inPart(size_t(N.count), 0);
+    std::vector<int> elementsAt(size_t(N.count), 0);  // the part's elements at each node
     const int pid = model.partId(part_);
     for (const auto& E : model.elements) {
       if (E.part != pid || E.body >= 0) continue;
       auto conn = Kokkos::create_mirror_view_and_copy(HostSpace(), E.connectivity);
       for (int e = 0; e < E.numElements(); ++e)
-        for (int a = 0; a < int(conn.extent(1)); ++a)
+        for (int a = 0; a < int(conn.extent(1)); ++a) {
           inPart[size_t(conn(e, a))] = 1, pieces.join(conn(e, 0), conn(e, a));
+          ++elementsAt[size_t(conn(e, a))];
+        }
     }
     std::vector<int> firsts;
     for (int i = 0; i < N.count; ++i)
@@ -206,7 +209,7 @@ class BladeMonitor : public Monitor {
         for (int d = 0; d < 3; ++d) B.rootCentroid[size_t(d)] += X(i)[size_t(d)];
         ++B.roots;
       }
-      items_.emplace(gid(i), Item{b, tip, root});
+      items_.emplace(gid(i), Item{b, tip, root, elementsAt[size_t(i)]});
     }
     for (int b = 0; hasRoot_ && b < blades_; ++b) {
       BladeRef& B = ref_[size_t(b)];
@@ -233,32 +236,46 @@ class BladeMonitor : public Monitor {
     auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), N.gid);
     auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
     std::vector<int> nodeBlade(size_t(N.count), -1);
-    std::vector<std::vector<int>> tips(static_cast<size_t>(blades_)),
-        rootNodes(static_cast<size_t>(blades_));
+    std::vector<std::vector<int>> rootNodes(static_cast<size_t>(blades_));
+    std::vector<double> tipWeight(size_t(N.count), 0.0);
     for (int i = 0; i < N.count; ++i) {
       auto it = items_.find(gid(i));
       if (it == items_.end()) continue;
       const Item& item = it->second;
       nodeBlade[size_t(i)] = item.blade;
+      if (item.tip) tipWeight[size_t(i)] = 1.0 / item.elements;
       if (!counted(i)) continue;
-      if (item.tip) tips[size_t(item.blade)].push_back(i);
       if (item.root) rootNodes[size_t(item.blade)].push_back(i);
     }
-    tipNodes_ = grouped("shrike::blade_monitor.tips", tips, tipOffsets_);
     rootNodes_ = grouped("shrike::blade_monitor.roots", rootNodes, rootOffsets_);
     const int pid = model.partId(part_);
     for (size_t k = 0; k < model.elements.size(); ++k) {
       const ElementBlockData& E = model.elements[k];
       if (E.part != pid || E.body >= 0) continue;
       auto conn = Kokkos::create_mirror_view_and_copy(HostSpace(), E.connectivity);
-      std::vector<std::vector<int>> els(static_cast<size_t>(blades_));
+      std::vector<std::vector<int>> els(static_cast<size_t>(blades_)),
+          tipEls(static_cast<size_t>(blades_)), tipNodes(static_cast<size_t>(blades_));
+      std::vector<std::vector<double>> tipWeights(static_cast<size_t>(blades_));
       for (int el = 0; el < E.numElements(); ++el) {
         const int b = nodeBlade[size_t(conn(el, 0))];
-        if (b >= 0) els[size_t(b)].push_back(el);
+        if (b < 0) continue;
+        els[size_t(b)].push_back(el);
+        for (int a = 0; a < int(conn.extent(1)); ++a)
+          if (tipWeight[size_t(conn(el, a))] > 0) {
+            tipEls[size_t(b)].push_back(el), tipNodes[size_t(b)].push_back(conn(el, a));
+            tipWeights[size_t(b)].push_back(tipWeight[size_t(conn(el, a))]);
+          }
       }
       ElementGroup g;
       g.block = k;
       g.elements = grouped("shrike::blade_monitor.elements", els, g.offsets);
+      g.tipElements = grouped("shrike::blade_monitor.tip_elements", tipEls, g.tipOffsets);
+      g.tipNodes = grouped("shrike::blade_monitor.tip_nodes", tipNodes, g.tipOffsets);
+      std::vector<double> w;
+      for (const auto& l : tipWeights) w.insert(w.end(), l.begin(), l.end());
+      g.tipWeights = ScalarView("shrike::blade_monitor.tip_weights", w.size());
+      Kokkos::deep_copy(g.tipWeights, Kokkos::View<double*, HostSpace, Kokkos::MemoryUnmanaged>(
+                                          w.data(), w.size()));
       groups_.push_back(g);
     }
   }
@@ -283,27 +300,38 @@ class BladeMonitor : public Monitor {
           {axis_[0], axis_[1], axis_[2]}, {B.et[0], B.et[1], B.et[2]}, {B.er[0], B.er[1], B.er[2]}};
       const std::string pre = columnPrefix(b);
       // theory.md eq. (77): u = R^T (x - c) - (X - c0), the displacement in the hub's frame,
-      // averaged over the tip nodes.
-      ExactSums<3> tipSum;
-      auto tipNodes = tipNodes_;
-      const double wTip = B.tips > 0 ? 1.0 / B.tips : 0.0;
-      Kokkos::parallel_reduce(
-          "shrike::blade_monitor_tip",
-          RangePolicy(tipOffsets_[size_t(b)], tipOffsets_[size_t(b) + 1]),
-          KOKKOS_LAMBDA(int j, ExactSums<3>& q) {
-            const int i = tipNodes(j);
-            double u[3];
-            for (int a = 0; a < 3; ++a) {
-              u[a] = -(x0(i, a) - c0[a]);
-              for (int d = 0; d < 3; ++d) u[a] += R[d][a] * (x(i, d) - c[d]);
-            }
-            for (int k = 0; k < 3; ++k)
-              q[k] += wTip * (u[0] * e[k][0] + u[1] * e[k][1] + u[2] * e[k][2]);
-          },
-          ExactReducer<ExactSums<3>>(tipSum));
-      s.column(pre + "tip_axial", tipSum[0]);
-      s.column(pre + "tip_tangential", tipSum[1]);
-      s.column(pre + "tip_radial", tipSum[2]);
+      // averaged over the tip nodes through their live elements: each element adds its tip
+      // nodes with the weight 1 / (the node's elements), so an intact tip is the plain mean
+      // and nodes freed by erosion drop out.
+      ExactSums<4> tipSum;
+      for (const auto& grp : groups_) {
+        const int lo = grp.tipOffsets[size_t(b)], hi = grp.tipOffsets[size_t(b) + 1];
+        if (hi == lo) continue;
+        auto st = model.elements[grp.block].status;
+        auto tel = grp.tipElements;
+        auto tnd = grp.tipNodes;
+        auto tw = grp.tipWeights;
+        ExactSums<4> part;
+        Kokkos::parallel_reduce(
+            "shrike::blade_monitor_tip", RangePolicy(lo, hi),
+            KOKKOS_LAMBDA(int j, ExactSums<4>& q) {
+              if (st(tel(j)) != 0) return;
+              const int i = tnd(j);
+              double u[3];
+              for (int a = 0; a < 3; ++a) {
+                u[a] = -(x0(i, a) - c0[a]);
+                for (int d = 0; d < 3; ++d) u[a] += R[d][a] * (x(i, d) - c[d]);
+              }
+              for (int k = 0; k < 3; ++k)
+                q[k] += tw(j) * (u[0] * e[k][0] + u[1] * e[k][1] + u[2] * e[k][2]);
+              q[3] += tw(j);
+            },
+            ExactReducer<ExactSums<4>>(part));
+        tipSum += part;
+      }
+      s.ratio(pre + "tip_axial", tipSum[0], tipSum[3]);
+      s.ratio(pre + "tip_tangential", tipSum[1], tipSum[3]);
+      s.ratio(pre + "tip_radial", tipSum[2], tipSum[3]);
       if (hasRoot_) {
         // theory.md eq. (78): F = sum f_i, M = sum (x_i - x_c) x f_i over the root nodes, x_c the
         // root centroid on the hub's motion; components along the blade's turned directions.
@@ -393,11 +421,16 @@ class BladeMonitor : public Monitor {
   struct Item {
     int blade = -1;
     bool tip = false, root = false;
+    int elements = 0;  // of the part at the node
   };
   struct ElementGroup {
     size_t block = 0;
     IntView elements;          // the block's elements of blade b at offsets[b] ... offsets[b+1]
     std::vector<int> offsets;  // blades + 1
+    // (element, tip node, weight) entries of blade b at tipOffsets[b] ... tipOffsets[b+1].
+    IntView tipElements, tipNodes;
+    ScalarView tipWeights;
+    std::vector<int> tipOffsets;
   };
   // Lists of items per blade in one view, with the offsets of each blade's range.
   static IntView grouped(const std::string& label, const std::vector<std::vector<int>>& lists,
@@ -433,8 +466,8 @@ class BladeMonitor : public Monitor {
   V3 axis_{1, 0, 0};
   std::vector<BladeRef> ref_;
   std::unordered_map<GlobalId, Item> items_;  // mesh node id -> its blade and role
-  IntView tipNodes_, rootNodes_;
-  std::vector<int> tipOffsets_, rootOffsets_;
+  IntView rootNodes_;
+  std::vector<int> rootOffsets_;
   std::vector<ElementGroup> groups_;
 };
 

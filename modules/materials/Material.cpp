@@ -206,8 +206,12 @@ void returnMapping(const MaterialPoints& pts, int id, double dt, double G, const
           const double scale = (left > 0 && th > 0) ? left / q : 0.0;
           for (int k = 0; k < 6; ++k) s[k] *= scale;
           ep(i) += dep;
-          // theory.md eq. (58), with the pressure of this step (the EOS ran first).
-          if (damage.on) dmg(i) += damage.increment(yield, dep, scale * q, p(i), rate, e(i));
+          // theory.md eq. (58), with the pressure of this step (the EOS ran first); held at 1,
+          // failure (one step past ε_f can add orders of magnitude at the EFMIN floor).
+          if (damage.on) {
+            const double dn = dmg(i) + damage.increment(yield, dep, scale * q, p(i), rate, e(i));
+            dmg(i) = dn < 1 ? dn : 1.0;
+          }
         }
         for (int k = 0; k < 6; ++k) S(i, k) = s[k];
       });

@@ -150,3 +150,79 @@ TEST(BladeMonitor, MaterialColumnsFollowTheElements) {
   EXPECT_EQ(historyColumn(s, column(3, "max_plastic_strain")), 0.0);
   EXPECT_EQ(historyColumn(s, column(3, "max_damage")), 0.0);
 }
+
+// Erosion at a tip: the nodes it frees leave the tip's mean (eq. (77) through live elements).
+// Blade 1's two tip elements (r = 290 ... 300 mm) share two of their six tip nodes; one erodes
+// and its four free nodes are moved 100 mm along the axis: the tip deflection stays that of
+// the remaining element's nodes (a plain mean over all six would move by 67 mm).
+TEST(BladeMonitor, NodesFreedByErosionLeaveTheTip) {
+  const ScratchDirectory dir("blade-monitor-erosion");
+  Simulation sim(inputFile("blade_monitor.xml"), quietRun(dir));
+  sim.setup();
+  Model& model = sim.model();
+  const double before = historyColumn(sim.sums(), column(1, "tip_axial"));
+  // Blade 1 lies along +y: its tip elements have all their nodes at y >= 290 - 1e-9 about the
+  // axis x; the one with the lower mesh id erodes.
+  auto x0 = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x0);
+  auto ngid = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.gid);
+  std::vector<double> tipEls;  // (element id, its node ids ...) of this rank's tip elements
+  for (auto& E : model.elements) {
+    if (E.body >= 0) continue;
+    auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), E.gid);
+    auto conn = Kokkos::create_mirror_view_and_copy(HostSpace(), E.connectivity);
+    for (int el = 0; el < E.numElements(); ++el) {
+      bool tip = true;
+      for (int a = 0; a < 8; ++a)
+        tip = tip && x0(conn(el, a), 1) > 290 - 1e-9 && std::fabs(x0(conn(el, a), 2)) < 10;
+      if (!tip) continue;
+      tipEls.push_back(double(gid(el)));
+      for (int a = 0; a < 8; ++a) tipEls.push_back(double(ngid(conn(el, a))));
+    }
+  }
+  const std::vector<double> all = model.allGather(tipEls);
+  ASSERT_EQ(all.size(), 18u);  // two elements, nine numbers each
+  const int gone = all[0] < all[9] ? 0 : 9, kept = 9 - gone;
+  std::vector<long long> freed;
+  for (int a = 1; a <= 8; ++a) {
+    bool shared = false;
+    for (int b = 1; b <= 8; ++b) shared = shared || all[size_t(gone + a)] == all[size_t(kept + b)];
+    if (!shared) freed.push_back((long long)all[size_t(gone + a)]);
+  }
+  ASSERT_EQ(freed.size(), 4u);
+  for (auto& E : model.elements) {
+    if (E.body >= 0) continue;
+    auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), E.gid);
+    auto status = Kokkos::create_mirror_view_and_copy(HostSpace(), E.status);
+    for (int el = 0; el < E.numElements(); ++el)
+      if (double(gid(el)) == all[size_t(gone)]) status(el) = 1;
+    Kokkos::deep_copy(E.status, status);
+  }
+  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
+  for (int i = 0; i < model.nodes.count; ++i)
+    if (std::find(freed.begin(), freed.end(), (long long)ngid(i)) != freed.end()) x(i, 0) += 100;
+  Kokkos::deep_copy(model.nodes.x, x);
+  const double after = historyColumn(sim.sums(), column(1, "tip_axial"));
+  // The reference: the kept element's tip nodes (r = 300 mm), each with the weight 1 / (its
+  // elements): 1 for its own two, 1/2 for the two it shares; the axial displacement at t = 0.
+  auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.counted);
+  std::vector<double> u;  // (weight, axial displacement) of this rank's counted copies
+  for (int i = 0; i < model.nodes.count; ++i) {
+    if (!counted(i) || !(x0(i, 1) > 300 - 1e-9) || !(std::fabs(x0(i, 2)) < 10)) continue;
+    for (int a = 1; a <= 8; ++a)
+      if (double(ngid(i)) == all[size_t(kept + a)]) {
+        bool shared = false;
+        for (int b = 1; b <= 8; ++b) shared = shared || all[size_t(gone + b)] == double(ngid(i));
+        u.push_back(shared ? 0.5 : 1.0), u.push_back(x(i, 0) - x0(i, 0));
+      }
+  }
+  const std::vector<double> nodes = model.allGather(u);
+  ASSERT_EQ(nodes.size(), 8u);  // four tip nodes
+  double num = 0, den = 0;
+  for (size_t k = 0; k < nodes.size(); k += 2) num += nodes[k] * nodes[k + 1], den += nodes[k];
+  if (Comm::world().root())
+    std::printf(
+        "[ BladeMonitor ] tip axial deflection %.4e mm intact, %.4e mm after the erosion "
+        "(the kept element's tip nodes: %.4e mm)\n",
+        before, after, num / den);
+  EXPECT_NEAR(after, num / den, 1e-12);
+}
