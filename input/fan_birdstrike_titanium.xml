@@ -20,8 +20,7 @@
        relaxed state is written to fan_titanium.preload.h5 in the output directory: a study of
        bird speeds can replace 'Write State' by 'Read State' naming that file. No blade-hub or
        blade-blade contact. The titanium has Johnson-Cook damage (below): an
-       element fails and erodes at damage 1 (theory.md eqs. (58)-(62)); the contact's surface
-       follows the erosion ('Eroding', theory.md §5.5). -->
+       element fails and erodes at damage 1 (theory.md eqs. (58)-(62)). -->
   <ParameterList name="Mesh">
     <Parameter name="File" type="string" value="meshes/fan.e"/>
   </ParameterList>
@@ -126,9 +125,10 @@
       <Parameter name="Type" type="string" value="Particles to Surface"/>
       <Parameter name="Slave Parts" type="Array(string)" value="{bird}"/>
       <Parameter name="Master Parts" type="Array(string)" value="{blades, hub}"/>
-      <!-- The blades' elements fail at damage 1 and erode: the faces they expose join the
-           surface the bird meets, theirs leave it (theory.md §5.5). -->
-      <Parameter name="Eroding" type="bool" value="true"/>
+      <!-- No blade element fails at 150 m/s (largest damage 0.81), so the surface stays fixed;
+           the severe case (fan_birdstrike_titanium_severe.xml), where blades fail, sets
+           'Eroding' (it holds every blade node on every rank: the pre-load runs 3-4 times
+           slower at 2 ranks, FanTitanium 243 s instead of 68 s). -->
     </ParameterList>
   </ParameterList>
   <ParameterList name="Monitors">
