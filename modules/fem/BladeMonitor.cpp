@@ -53,6 +53,22 @@ struct Pieces {
   }
 };
 
+// The largest value of a per-point field over the elements els(lo) ... els(hi - 1), 0 if none.
+double largest(const char* label, const ScalarView& field, const IntView& els, int lo, int hi,
+               int ppe) {
+  double m = 0;
+  Kokkos::parallel_reduce(
+      label, RangePolicy(lo, hi),
+      KOKKOS_LAMBDA(int j, double& r) {
+        for (int q = 0; q < ppe; ++q) {
+          const double v = field(els(j) * ppe + q);
+          if (v > r) r = v;
+        }
+      },
+      Kokkos::Max<double>(m));
+  return m > 0 ? m : 0.0;
+}
+
 // What one blade is in the reference configuration (the mesh as read).
 struct BladeRef {
   V3 er{0, 0, 0}, et{0, 0, 0};  // radial and tangential unit vectors at its centroid
@@ -378,30 +394,13 @@ class BladeMonitor : public Monitor {
         const int lo = grp.offsets[size_t(b)], hi = grp.offsets[size_t(b) + 1];
         if (hi == lo) continue;
         auto els = grp.elements;
-        auto epsp = E.epsp;
-        auto damage = E.damage;
+        const auto& epsp = E.epsp;
+        const auto& damage = E.damage;
         auto mass = E.mass;
         auto st = E.status;
         const int ppe = E.pointsPerElement();
-        double ep = 0, dm = 0;
-        Kokkos::parallel_reduce(
-            "shrike::blade_monitor_plastic_strain", RangePolicy(lo, hi),
-            KOKKOS_LAMBDA(int j, double& m) {
-              for (int q = 0; q < ppe; ++q) {
-                const double v = epsp(els(j) * ppe + q);
-                if (v > m) m = v;
-              }
-            },
-            Kokkos::Max<double>(ep));
-        Kokkos::parallel_reduce(
-            "shrike::blade_monitor_damage", RangePolicy(lo, hi),
-            KOKKOS_LAMBDA(int j, double& m) {
-              for (int q = 0; q < ppe; ++q) {
-                const double v = damage(els(j) * ppe + q);
-                if (v > m) m = v;
-              }
-            },
-            Kokkos::Max<double>(dm));
+        const double ep = largest("shrike::blade_monitor_plastic_strain", epsp, els, lo, hi, ppe);
+        const double dm = largest("shrike::blade_monitor_damage", damage, els, lo, hi, ppe);
         ExactSum em;
         Kokkos::parallel_reduce(
             "shrike::blade_monitor_eroded_mass", RangePolicy(lo, hi),
