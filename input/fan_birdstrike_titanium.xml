@@ -15,7 +15,7 @@
        3500 rpm; the blades start with the rigid rotation's velocity v = omega x x.
        PRE-STRESS (issue 17, theory.md §4.5): the 'Preload' section relaxes the blades to their
        centrifugally stretched state at 3500 rpm before the bird is released (dynamic
-       relaxation, 8,200 steps to the tolerance 1e-2, about 50 s on 2 ranks); the run starts
+       relaxation, 20,200 steps to the tolerance 1e-3, about 145 s on 2 ranks); the run starts
        from it and the tips no longer ring (without it they swing 0 ... 1.3 mm radially). The
        relaxed state is written to fan_titanium.preload.h5 in the output directory: a study of
        bird speeds can replace 'Write State' by 'Read State' naming that file. No blade-hub or
@@ -145,9 +145,11 @@
     <Parameter name="Parts" type="Array(string)" value="{blades}"/>
     <Parameter name="RPM" type="double" value="3500"/>
     <Parameter name="Axis" type="Array(double)" value="{1, 0, 0}"/>
-    <!-- 1e-2: the blades' slow untwisting converges last; the tips' radial stretch is steady
-         to 0.1 % before the impact and the undisturbed blades' within 2.3 % over 1 ms. -->
-    <Parameter name="Tolerance" type="double" value="1e-2"/>
+    <!-- 1e-3: the blades' slow untwisting converges last. With 1e-2 (8,184 steps, 48 s on 2
+         ranks) the relaxed tip stretch was 10 % short (0.759 mm against 0.841) and the
+         undisturbed tips drifted 5.3 % of it within 1 ms, 24 % by 3.3 ms; with 1e-3 (20,186
+         steps, 145 s) 0.52 % within 1 ms (docs/fan_birdstrike.md). -->
+    <Parameter name="Tolerance" type="double" value="1e-3"/>
     <Parameter name="Report Interval" type="int" value="1000"/>
     <Parameter name="Write State" type="string" value="fan_titanium.preload.h5"/>
   </ParameterList>
