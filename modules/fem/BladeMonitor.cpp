@@ -195,6 +195,7 @@ class BladeMonitor : public Monitor {
       B.er = unit(r), B.et = cross(axis_, B.er);
       B.angle = std::atan2(dot(B.er, cross(axis_, perpendicular())), dot(B.er, perpendicular())) *
                 180 / M_PI;
+      if (std::fabs(B.angle) < 1e-9) B.angle = 0;  // no "-0.0 deg" in the log
     }
     std::vector<double> smin(size_t(blades_), 1e300), smax(size_t(blades_), -1e300);
     for (int i = 0; i < N.count; ++i) {
