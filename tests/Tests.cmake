@@ -167,6 +167,8 @@ shrike_gtest(ShellEnergy LABELS verification)
 # The stiffness hourglass control (issue 17 part 4): the elastic plate under the sphere, the
 # shell strip.
 shrike_gtest(HourglassStiffness LABELS verification)
+# Rounded edges and corners for particles (theory.md eq. (50a)).
+shrike_gtest(ContactEdges LABELS verification)
 shrike_gtest(ContactFriction LABELS verification)
 # Robustness: no leak at a rigid cube's corner, edge and four-face junction, none through a thin
 # plate at 1,000 m/s with searches 50 steps apart.

@@ -181,18 +181,58 @@ KOKKOS_INLINE_FUNCTION void faceCross(const double X[4][3], double nn[3]) {
   nn[2] = d1[0] * d2[1] - d1[1] * d2[0];
 }
 
+// theory.md eq. (50a): the gap of a point p (contact thickness r) in front of face f (corners X)
+// whose projection falls outside it, to the nearest point c of the face's boundary:
+// g = |p - c| - t_s/2 - r along n = (p - c)/|p - c| (the face's edges and corners rounded, as
+// Radioss's TYPE7 gap around edges). Kept in `best` when penetrated and less deep than it.
+KOKKOS_INLINE_FUNCTION void edgeGap(const FaceSet& F, int f, const double X[4][3],
+                                    const double p[3], double r, FaceHit& best) {
+  const double reach = r + F.halfThickness(f);
+  if (!(reach > 0)) return;
+  double nn[3];
+  faceCross(X, nn);
+  double e2 = 1e300, c[3] = {0, 0, 0}, xi = 0, eta = 0;
+  const double cxi[4] = {-1, 1, 1, -1}, ceta[4] = {-1, -1, 1, 1};  // the corners' (xi, eta)
+  for (int k = 0; k < 4; ++k) {
+    const int k1 = (k + 1) % 4;
+    double e[3], w[3], ee = 0, we = 0;
+    for (int d = 0; d < 3; ++d) e[d] = X[k1][d] - X[k][d], w[d] = p[d] - X[k][d];
+    for (int d = 0; d < 3; ++d) ee += e[d] * e[d], we += w[d] * e[d];
+    double t = ee > 0 ? we / ee : 0.0;
+    t = t < 0 ? 0.0 : (t > 1 ? 1.0 : t);
+    double q[3], q2 = 0;
+    for (int d = 0; d < 3; ++d) q[d] = X[k][d] + t * e[d], q2 += (p[d] - q[d]) * (p[d] - q[d]);
+    if (q2 < e2) {
+      e2 = q2;
+      for (int d = 0; d < 3; ++d) c[d] = q[d];
+      xi = (1 - t) * cxi[k] + t * cxi[k1], eta = (1 - t) * ceta[k] + t * ceta[k1];
+    }
+  }
+  const double dist = kmath::sqrt(e2);
+  if (!(dist > 0) || dist >= reach) return;
+  const double side = (p[0] - c[0]) * nn[0] + (p[1] - c[1]) * nn[1] + (p[2] - c[2]) * nn[2];
+  // In front of a solid's face (behind it is inside the solid); a shell's edge is round all
+  // round, in its plane too.
+  if (!F.twoSided(f) && !(side > 0)) return;
+  if (!(dist > best.d)) return;
+  best.face = f, best.d = dist, best.g = dist - reach, best.xi = xi, best.eta = eta;
+  for (int d = 0; d < 3; ++d) best.n[d] = (p[d] - c[d]) / dist;
+}
+
 // theory.md eq. (50): projects p (contact thickness r) on the candidate faces cand[c0, c1) and
 // returns the face it penetrates (g < 0); hit.face < 0 if none. Which face when several qualify:
 // `nearest` false (particles), the penetrated face the point is least deep behind; `nearest`
 // true (FE nodes, §5.4), the face nearest to the point (distance to the face clamped to its
 // edges), penetrated or not, and contact only if that face is penetrated: a node just outside a
 // solid's face is not taken as deep behind the neighbouring face whose 2 % extension reaches it.
+// Particles (not `nearest`) also meet the faces' rounded edges and corners (theory.md eq. (50a)):
+// when no face's projection takes the point, the gap to the nearest point of a face's boundary.
 KOKKOS_INLINE_FUNCTION FaceHit findPenetratedFace(const FaceSet& F, const Vec3View& nx,
                                                   const IntView& cand, int c0, int c1,
                                                   const double p[3], double r,
                                                   bool nearest = false) {
   const double tol = 0.02;  // faces extended by 2 % so that slaves cannot slip at edges
-  FaceHit hit;
+  FaceHit hit, edge;
   double bestDist2 = 1e300;
   for (int c = c0; c < c1; ++c) {
     const int f = cand(c);
@@ -213,7 +253,10 @@ KOKKOS_INLINE_FUNCTION FaceHit findPenetratedFace(const FaceSet& F, const Vec3Vi
     if (pc2 > reach * reach) continue;
     double xi, eta;
     projectOnQuad(X, p, xi, eta);
-    if (kmath::fabs(xi) > 1 + tol || kmath::fabs(eta) > 1 + tol) continue;
+    if (kmath::fabs(xi) > 1 + tol || kmath::fabs(eta) > 1 + tol) {
+      if (!nearest) edgeGap(F, f, X, p, r, edge);
+      continue;
+    }
     double Nq[4];
     quadShape(xi, eta, Nq);
     double s[3] = {0, 0, 0};
@@ -259,6 +302,9 @@ KOKKOS_INLINE_FUNCTION FaceHit findPenetratedFace(const FaceSet& F, const Vec3Vi
     }
   }
   if (nearest && hit.g >= 0) hit.face = -1;
+  // theory.md eq. (50a): the rounded edges only where no face's projection takes the point, so a
+  // point over a face (or over the shared edge of two) keeps the plane gap (50).
+  if (!nearest && hit.face < 0 && edge.face >= 0) return edge;
   return hit;
 }
 

@@ -368,6 +368,77 @@ TEST(WilbeckBird, QuarterModelIsTheWholeBird) {
 }
 
 namespace {
+// One particle against a rounded edge (theory.md eq. (50a)), run to the end: the drift of the
+// total energy (with the contact energy) and the contact energy left at the end, relative to the
+// initial energy, the largest number of contacts, and the final velocity.
+struct EdgeBounce {
+  double energyDrift = 0, contactLeft = 0, maxActive = 0;
+  std::array<double, 3> v{};
+};
+EdgeBounce bounceOffEdge(const std::string& input, const std::string& scratch) {
+  const ScratchDirectory dir(scratch);
+  Simulation sim(inputFile(input), quietRun(dir));
+  sim.setup();
+  Model& model = sim.model();
+  const double end = model.input.sublist("Time").real("End Time");
+  const GlobalSums s0 = sim.sums();
+  EdgeBounce b;
+  while (model.t.time < end * (1 - 1e-12)) {
+    if (model.t.time + model.t.dt > end) model.t.dt = end - model.t.time;
+    sim.scheduler().step(model);
+    const GlobalSums s = sim.sums();
+    b.maxActive = std::max(b.maxActive, historyColumn(s, "contact_edge_active"));
+  }
+  const GlobalSums s = sim.sums();
+  b.energyDrift = std::fabs(s.total() - s0.total()) / s0.total();
+  b.contactLeft = std::fabs(s.contact) / s0.total();
+  const int ball = model.partId("ball");
+  for (int d = 0; d < 3; ++d) {
+    std::array<double, 3> e{};
+    e[size_t(d)] = 1;
+    b.v[size_t(d)] = meanVelocity(model, ball, false, e);
+  }
+  return b;
+}
+}  // namespace
+
+// Rounded edges (theory.md eq. (50a)): a particle (r = 0.5 mm) at 20 m/s along the bisector of a
+// fixed rigid block's convex edge, and in the plane of a rigid shell plate straight at its free
+// edge, meets only the edge; the undamped penalty spring gives its energy back, so it leaves at
+// its speed, straight back (reference: the elastic rebound off a round obstacle hit centrally,
+// speed and direction kept). Tolerances: the speed within 1 % and the contact energy left
+// within 1 % of the initial energy (a penalty spring integrated over ten steps returns the
+// energy to O(omega dt): measured 0.25-0.35 % and 0.49 %), 0.1 m/s across the direction, the
+// balance (the step's exact work, theory.md eq. (54)) to 1e-9. Without the rounding the
+// particle meets the faces only inside their 2 % extension, 0.01 mm from the edge, already
+// 0.49 mm (block) or 1 mm (shell) deep, and is thrown off with the spring's energy.
+TEST(ContactEdges, ParticleBouncesOffRoundedEdges) {
+  struct Case {
+    const char* input;
+    std::array<double, 3> out;  // the expected direction of the rebound
+  };
+  const double c = std::sqrt(0.5);
+  for (const Case& k :
+       {Case{"contact_edge.xml", {c, 0, c}}, Case{"contact_shell_edge.xml", {1, 0, 0}}}) {
+    const EdgeBounce b = bounceOffEdge(k.input, "contact-edge");
+    const double along = b.v[0] * k.out[0] + b.v[1] * k.out[1] + b.v[2] * k.out[2];
+    double across2 = 0;
+    for (int d = 0; d < 3; ++d) across2 += std::pow(b.v[size_t(d)] - along * k.out[size_t(d)], 2);
+    if (Comm::world().root())
+      std::printf(
+          "[ ContactEdges ] %s: energy drift %.2e, contact energy left %.2e, up to %.0f "
+          "contact(s), leaves at %.4f m/s along the expected direction, %.2e m/s across "
+          "it (arrived at 20)\n",
+          k.input, b.energyDrift, b.contactLeft, b.maxActive, along, std::sqrt(across2));
+    EXPECT_GT(b.maxActive, 0) << k.input << ": it never touched";
+    EXPECT_LT(b.energyDrift, 1e-9) << k.input;
+    EXPECT_LT(b.contactLeft, 0.01) << k.input;
+    EXPECT_NEAR(along, 20.0, 0.2) << k.input;
+    EXPECT_LT(std::sqrt(across2), 0.1) << k.input;
+  }
+}
+
+namespace {
 // A block sliding on a held shell plate under gravity with mu = 0.3: the slope of its velocity
 // over [1, 14] ms (the deceleration) and its velocity at the end.
 std::array<double, 2> slide(const std::string& input, const std::string& scratch, bool fe) {
