@@ -287,8 +287,11 @@ void MpiNodeExchange::assembleSlots(Model& model) {
   NodeData& N = model.nodes;
   if (slotNode_.empty() && N.slots.extent(0) == 0) return;
   auto slots = Kokkos::create_mirror_view_and_copy(HostSpace(), N.slots);
-  std::vector<std::vector<double>> out(static_cast<size_t>(P));
-  std::vector<double> in;
+  // Kept buffers: sized once, reused every step (fresh megabytes each step cost page faults:
+  // with every blade node held by every rank, 76 % of a relaxation step).
+  std::vector<std::vector<double>>& out = slotOut_;
+  std::vector<double>& in = slotIn_;
+  out.resize(static_cast<size_t>(P));
   std::vector<int> start(size_t(P) + 1, 0);
   for (int r = 0; r < P; ++r)
     start[size_t(r) + 1] = start[size_t(r)] + 6 * slotRecvCount_[size_t(r)];

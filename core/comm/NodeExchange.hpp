@@ -32,6 +32,8 @@ class MpiNodeExchange : public NodeExchange {
   std::vector<std::vector<int>> slotSend_;
   std::vector<int> slotRecvCount_;
   std::vector<int> slotNode_, slotOffset_, slotSource_;
+  std::vector<std::vector<double>> slotOut_;  // the send buffers, one a rank, kept
+  std::vector<double> slotIn_;                // the receive buffer, kept
 };
 
 }  // namespace shrike

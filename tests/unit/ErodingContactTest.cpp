@@ -114,9 +114,10 @@ TEST(ErodingContact, SpherePerforatesThroughErodedElementsOnly) {
 
 // The mesh study (docs/verification.md): plate h, h/1.5, h/2 (the sphere's spacing kept); the
 // residual velocity's changes between successive meshes must decrease. Long: only with
-// SHRIKE_LONG_TESTS set. It FAILS today (-283.0, -319.4, -361.2 m/s: the changes grow,
-// 36.3 then 41.8 m/s; docs/verification.md), likely the mesh dependence of erosion at a fixed
-// plastic strain (no regularization).
+// SHRIKE_LONG_TESTS set. It FAILS today (-281.5, -322.0, -361.2 m/s with the rounded edges of
+// theory.md eq. (50a), changes 40.5 then 39.1 m/s; -283.0, -319.4, -361.2 before, 36.3 then
+// 41.8 m/s; docs/verification.md). Not the erosion criterion: a rigid projectile converges on
+// the same plates (ErodingNodes); the SPH side is not yet separated.
 TEST(ErodingContact, ResidualVelocityConvergesWithTheMesh) {
   if (!std::getenv("SHRIKE_LONG_TESTS"))
     GTEST_SKIP() << "set SHRIKE_LONG_TESTS to run the mesh study";
