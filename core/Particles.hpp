@@ -47,6 +47,10 @@ struct ParticleSet {
   ScalarView c;       // sound speed
   ScalarView epsp;    // equivalent plastic strain
   ScalarView damage;  // Johnson-Cook damage D (theory.md eq. (58))
+  // Contact history (theory.md eq. (52b)): the interface that holds the particle (0: none), its
+  // gap at the last step (< 0 while in contact) and the part of it not counted (<= 0).
+  IntView contactOwner;
+  ScalarView contactGap, contactOffset;
   SymTensorView S;    // deviatoric stress (Voigt xx yy zz xy yz zx)
   // Rates (theory.md eqs. 12-16).
   ScalarView drho, de;
@@ -77,12 +81,40 @@ struct ParticleSet {
     f(drho), f(de), f(D), f(W), f(Binv), f(gid), f(material), f(part), f(status), f(neighbours),
         f(sets);
     f(damage);
+    f(contactOwner), f(contactGap), f(contactOffset);
   }
   // The names of the views in forEachField's order (view labels "particles.<name>", messages).
-  static constexpr const char* kFieldNames[] = {
-      "x",    "v",   "a",        "vs",   "x0",     "xb",         "hb",   "m",     "rho", "e",
-      "h",    "h0",  "p",        "c",    "epsp",   "S",          "drho", "de",    "D",   "W",
-      "Binv", "gid", "material", "part", "status", "neighbours", "sets", "damage"};
+  static constexpr const char* kFieldNames[] = {"x",
+                                                "v",
+                                                "a",
+                                                "vs",
+                                                "x0",
+                                                "xb",
+                                                "hb",
+                                                "m",
+                                                "rho",
+                                                "e",
+                                                "h",
+                                                "h0",
+                                                "p",
+                                                "c",
+                                                "epsp",
+                                                "S",
+                                                "drho",
+                                                "de",
+                                                "D",
+                                                "W",
+                                                "Binv",
+                                                "gid",
+                                                "material",
+                                                "part",
+                                                "status",
+                                                "neighbours",
+                                                "sets",
+                                                "damage",
+                                                "contact_owner",
+                                                "contact_gap",
+                                                "contact_offset"};
   // One name per field of forEachField (checked by the Particles unit test).
   static constexpr int kNumFields = int(sizeof(kFieldNames) / sizeof(kFieldNames[0]));
 

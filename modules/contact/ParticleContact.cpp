@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <unordered_map>
 
@@ -78,7 +79,8 @@ class ParticleSurfaceContact : public ContactInterface {
         probeRadius_(p.real("Probe Radius")),
         probeCenter_(p.vec3("Probe Center")),
         probeFraction_(p.real("Probe Fraction")),
-        eroding_(p.boolean("Eroding")) {
+        eroding_(p.boolean("Eroding")),
+        id_(int(std::hash<std::string>{}(p.name()) & 0x3fffffff) + 1) {
     if (p.strings("Master Parts").empty() && p.strings("Master Side Sets").empty())
       p.fail("'Master Parts' must name at least one FE part (or 'Master Side Sets' a side set)");
     if (eroding_ && !p.strings("Master Side Sets").empty())
@@ -278,6 +280,12 @@ class ParticleSurfaceContact : public ContactInterface {
     auto penv = pen_;
     auto presv = pres_;
     auto pp = P.p;
+    auto cOwner = P.contactOwner;
+    auto cGap = P.contactGap;
+    auto cOff = P.contactOffset;
+    const int me = id_;
+    // At t = 0 an initial penetration is pushed out ('Initial Penetration'), not absorbed.
+    const bool history = !first;
     Kokkos::parallel_reduce(
         "shrike::contact_particles_to_surface", RangePolicy(0, n),
         KOKKOS_LAMBDA(int i, ExactSums<4>& q, int& cnt) {
@@ -285,11 +293,16 @@ class ParticleSurfaceContact : public ContactInterface {
           presv(i) = -1e300;
           rface(i) = -1;
           if (offsets) hface(i) = -1;
-          if (st(i) != 0) return;
+          // The contact history is this interface's if no other holds the particle.
+          const bool mine = cOwner(i) == me || cOwner(i) == 0;
+          const auto leave = [&]() {
+            if (cOwner(i) == me) cOwner(i) = 0, cGap(i) = 0, cOff(i) = 0;
+          };
+          if (st(i) != 0) return leave();
           const double r = 0.5 * thick * kmath::cbrt(m(i) / rho0(mat(i)));
           const double p[3] = {x(i, 0), x(i, 1), x(i, 2)};
           const FaceHit hit = findPenetratedFace(F, nx, cf, cs(i), cs(i + 1), p, r);
-          if (hit.face < 0) return;
+          if (hit.face < 0) return leave();
           const int best = hit.face;
           // theory.md eq. (72a): on a face exposed by erosion, the penetration a particle
           // has when it first meets the face is its zero.
@@ -298,14 +311,37 @@ class ParticleSurfaceContact : public ContactInterface {
             hface(i) = best, hgap(i) = hit.g;
             if (exposed(best)) g = offF(i) == best ? hit.g - off(i) : 0.0;
           }
-          if (!(g < 0)) return;
+          if (!(g < 0)) return leave();
           double Nq[4];
           quadShape(hit.xi, hit.eta, Nq);
           const double k = penaltyStiffness(opt, F, nx, best, m(i), dtk);
-          // Relative velocity of the particle against the face point.
+          // Relative velocity of the particle against the face point (integer time and half
+          // step).
           const double vp[3] = {vs(i, 0), vs(i, 1), vs(i, 2)};
           double vr[3];
           relativeVelocity(vp, nvs, F, best, Nq, vr);
+          const double vh0[3] = {vh(i, 0), vh(i, 1), vh(i, 2)};
+          double vrh[3];
+          relativeVelocity(vh0, nvh, F, best, Nq, vrh);
+          if (mine) {
+            // theory.md eq. (52b): the gap can deepen by the relative approach over the step
+            // (twice it, for the step's change); a deeper jump (a particle met by a face it was
+            // already behind) is not loaded into the spring but kept as an offset, which rises
+            // with the gap as the particle leaves.
+            double o = cOwner(i) == me ? cOff(i) : 0.0;
+            if (history) {
+              const double base = cOwner(i) == me ? cGap(i) : 0.0;
+              const double an = -(vr[0] * hit.n[0] + vr[1] * hit.n[1] + vr[2] * hit.n[2]);
+              const double ah = -(vrh[0] * hit.n[0] + vrh[1] * hit.n[1] + vrh[2] * hit.n[2]);
+              const double vn = an > ah ? an : ah;  // the approach speed (> 0 approaching)
+              const double allow = 2 * (vn > 0 ? vn : 0.0) * dt;
+              if (g - base < -allow) o += g - base + allow;
+            }
+            o = o > g ? o : g;
+            cOwner(i) = me, cGap(i) = g, cOff(i) = o;
+            g -= o;
+            if (!(g < 0)) return;
+          }
           const double fn = normalForce(opt, k, g, m(i), hit.n, vr);  // >= 0
           double Fp[3] = {fn * hit.n[0], fn * hit.n[1], fn * hit.n[2]};
           addFriction(opt, fn, hit.n, vr, m(i), dt, Fp);
@@ -318,9 +354,6 @@ class ParticleSurfaceContact : public ContactInterface {
           // The record for this step's work (addStepWork): face, shape functions, force and
           // the half-step relative velocity v^{n-1/2}.
           rface(i) = best;
-          const double vh0[3] = {vh(i, 0), vh(i, 1), vh(i, 2)};
-          double vrh[3];
-          relativeVelocity(vh0, nvh, F, best, Nq, vrh);
           for (int q = 0; q < 4; ++q) rN(i, q) = Nq[q];
           for (int d = 0; d < 3; ++d) rF(i, d) = Fp[d], rV(i, d) = vrh[d];
           cnt += 1;
@@ -534,6 +567,7 @@ class ParticleSurfaceContact : public ContactInterface {
   std::vector<char> slavePart_;
   FaceSet F_;
   bool eroding_ = false;
+  int id_ = 0;  // this interface in the particles' contact history (contactOwner), from its name
   ErodingSurface erosion_;
   // eq. (72a): particle id -> (exposed face's identity, offset <= 0), the same on every rank.
   std::map<long long, std::pair<std::pair<int, long long>, double>> offsets_;

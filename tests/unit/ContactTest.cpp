@@ -373,9 +373,11 @@ namespace {
 // initial energy, the largest number of contacts, and the final velocity.
 struct EdgeBounce {
   double energyDrift = 0, contactLeft = 0, maxActive = 0;
+  double deepestMet = 0;  // the most negative gap in the particles' contact history (eq. (52b))
   std::array<double, 3> v{};
 };
-EdgeBounce bounceOffEdge(const std::string& input, const std::string& scratch) {
+EdgeBounce bounceOffEdge(const std::string& input, const std::string& scratch,
+                         const std::string& iface = "edge") {
   const ScratchDirectory dir(scratch);
   Simulation sim(inputFile(input), quietRun(dir));
   sim.setup();
@@ -387,7 +389,12 @@ EdgeBounce bounceOffEdge(const std::string& input, const std::string& scratch) {
     if (model.t.time + model.t.dt > end) model.t.dt = end - model.t.time;
     sim.scheduler().step(model);
     const GlobalSums s = sim.sums();
-    b.maxActive = std::max(b.maxActive, historyColumn(s, "contact_edge_active"));
+    b.maxActive = std::max(b.maxActive, historyColumn(s, "contact_" + iface + "_active"));
+    auto gap = Kokkos::create_mirror_view_and_copy(HostSpace(), model.particles.contactGap);
+    std::vector<double> deepest = {0};
+    for (int i = 0; i < model.particles.numOwned; ++i) deepest[0] = std::max(deepest[0], -gap(i));
+    model.maxAll(deepest);
+    b.deepestMet = std::min(b.deepestMet, -deepest[0]);
   }
   const GlobalSums s = sim.sums();
   b.energyDrift = std::fabs(s.total() - s0.total()) / s0.total();
@@ -436,6 +443,26 @@ TEST(ContactEdges, ParticleBouncesOffRoundedEdges) {
     EXPECT_NEAR(along, 20.0, 0.2) << k.input;
     EXPECT_LT(std::sqrt(across2), 0.1) << k.input;
   }
+}
+
+// Contact history (theory.md eq. (52b)): a particle inside a rigid block's middle element column,
+// met by the end face it is already 0.75 mm behind (three times its contact thickness) when it
+// enters that face's candidate list, leaves through it at its speed (reference: no force, since the
+// penetration was not made by an approach; tolerance 1e-9 of the speed, no contact energy left).
+// Without the history the spring's stored energy throws it back.
+TEST(ContactEdges, FaceMetFromBehindGivesNoKick) {
+  const EdgeBounce b = bounceOffEdge("contact_inside.xml", "contact-inside", "inside");
+  if (Comm::world().root())
+    std::printf(
+        "[ ContactEdges ] contact_inside.xml: met %.3f mm deep, up to %.0f contact(s) "
+        "with a force, leaves at (%.9f, %.2e, %.2e) m/s (moved at 20 along x), contact "
+        "energy left %.2e, energy drift %.2e\n",
+        -b.deepestMet, b.maxActive, b.v[0], b.v[1], b.v[2], b.contactLeft, b.energyDrift);
+  EXPECT_LT(b.deepestMet, -0.5) << "the end face never met it deep";
+  EXPECT_NEAR(b.v[0], 20.0, 20e-9);
+  EXPECT_LT(std::fabs(b.v[1]) + std::fabs(b.v[2]), 1e-9);
+  EXPECT_LT(b.contactLeft, 1e-9);
+  EXPECT_LT(b.energyDrift, 1e-9);
 }
 
 namespace {
