@@ -51,7 +51,7 @@ struct ParticleSet {
   // gap at the last step (< 0 while in contact) and the part of it not counted (<= 0).
   IntView contactOwner;
   ScalarView contactGap, contactOffset;
-  SymTensorView S;    // deviatoric stress (Voigt xx yy zz xy yz zx)
+  SymTensorView S;  // deviatoric stress (Voigt xx yy zz xy yz zx)
   // Rates (theory.md eqs. 12-16).
   ScalarView drho, de;
   SymTensorView D;  // strain rate

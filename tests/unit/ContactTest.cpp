@@ -54,8 +54,9 @@ double meanVelocity(Model& model, int part, bool fe, const std::array<double, 3>
 // history columns; `masterPart` (empty: every node) the nodes whose CONTACT_FORCE must sum to
 // the interface's force; `fePart` (empty: the SPH particles) the part whose mean vertical
 // velocity is reported at the end.
-Record runCase(const std::string& input, const std::string& scratch, const std::string& iface = "impact",
-               const std::string& masterPart = "", const std::string& fePart = "") {
+Record runCase(const std::string& input, const std::string& scratch,
+               const std::string& iface = "impact", const std::string& masterPart = "",
+               const std::string& fePart = "") {
   const ScratchDirectory dir(scratch);
   Simulation sim(input, quietRun(dir));
   sim.setup();
@@ -72,7 +73,8 @@ Record runCase(const std::string& input, const std::string& scratch, const std::
     sim.scheduler().step(model);
     const GlobalSums s = sim.sums();
     for (int d = 0; d < 3; ++d)
-      r.worstMomentum = std::max(r.worstMomentum, std::fabs(s.momentum[size_t(d)] - s0.momentum[size_t(d)]) / p0);
+      r.worstMomentum =
+          std::max(r.worstMomentum, std::fabs(s.momentum[size_t(d)] - s0.momentum[size_t(d)]) / p0);
     r.worstEnergy = std::max(r.worstEnergy, std::fabs(s.total() - s0.total()) / s0.total());
     r.maxPenetration = std::max(r.maxPenetration, historyColumn(s, col + "max_penetration"));
     r.maxActive = std::max(r.maxActive, historyColumn(s, col + "active"));
@@ -126,11 +128,12 @@ Record runCase(const std::string& input, const std::string& scratch, const std::
 TEST(ContactSphere, OnFreeElasticPlate) {
   const Record r = runCase(inputFile("contact_sphere.xml"), "contact-sphere");
   if (Comm::world().root())
-    std::printf("[ ContactSphere ] elastic plate: momentum drift %.2e, energy drift %.3f %%, "
-                "largest penetration %.2e mm, up to %.0f contacts, hourglass %.1f %% of the "
-                "energy, sphere vz at the end %.3f mm/ms\n",
-                r.worstMomentum, 100 * r.worstEnergy, r.maxPenetration, r.maxActive,
-                100 * r.hourglassShare, r.finalVz);
+    std::printf(
+        "[ ContactSphere ] elastic plate: momentum drift %.2e, energy drift %.3f %%, "
+        "largest penetration %.2e mm, up to %.0f contacts, hourglass %.1f %% of the "
+        "energy, sphere vz at the end %.3f mm/ms\n",
+        r.worstMomentum, 100 * r.worstEnergy, r.maxPenetration, r.maxActive, 100 * r.hourglassShare,
+        r.finalVz);
   EXPECT_GT(r.maxActive, 0) << "the sphere never touched the plate";
   EXPECT_LT(r.worstNodalSum, 1e-9 * r.peakForce) << "CONTACT_FORCE does not sum to the force";
   EXPECT_LT(r.worstMomentum, 1e-9);
@@ -140,11 +143,13 @@ TEST(ContactSphere, OnFreeElasticPlate) {
 
 // Fixed rigid plate: the elastic sphere rebounds; energy within 1 %; penetration bounded.
 TEST(ContactSphere, OnRigidPlate) {
-  const Record r = runCase(inputFile("contact_sphere_rigid.xml"), "contact-sphere-rigid", "impact", "plate");
+  const Record r =
+      runCase(inputFile("contact_sphere_rigid.xml"), "contact-sphere-rigid", "impact", "plate");
   if (Comm::world().root())
-    std::printf("[ ContactSphere ] rigid plate: energy drift %.3f %%, largest penetration %.2e mm, "
-                "up to %.0f contacts, sphere vz at the end %.3f mm/ms (impact at -20)\n",
-                100 * r.worstEnergy, r.maxPenetration, r.maxActive, r.finalVz);
+    std::printf(
+        "[ ContactSphere ] rigid plate: energy drift %.3f %%, largest penetration %.2e mm, "
+        "up to %.0f contacts, sphere vz at the end %.3f mm/ms (impact at -20)\n",
+        100 * r.worstEnergy, r.maxPenetration, r.maxActive, r.finalVz);
   EXPECT_GT(r.maxActive, 0);
   EXPECT_LT(r.worstNodalSum, 1e-9 * r.peakForce) << "CONTACT_FORCE does not sum to the force";
   EXPECT_LT(r.worstEnergy, 0.01);
@@ -159,17 +164,20 @@ TEST(ContactSphere, OnRigidPlate) {
 // energy with the contact energy stays within 1 %.
 TEST(ContactSphere, DampingDissipatesIntoContactEnergy) {
   const ScratchDirectory dir("contact-damping");
-  const Record undamped = runCase(inputFile("contact_sphere_rigid.xml"), "contact-undamped", "impact", "plate");
-  const std::string master = "<Parameter name=\"Master Parts\" type=\"Array(string)\" value=\"{plate}\"/>";
-  const std::string input =
-      editedInput(dir, "damped.xml", inputFile("contact_sphere_rigid.xml"),
-                  {{master, master + "<Parameter name=\"Damping\" type=\"double\" value=\"0.5\"/>"}});
+  const Record undamped =
+      runCase(inputFile("contact_sphere_rigid.xml"), "contact-undamped", "impact", "plate");
+  const std::string master =
+      "<Parameter name=\"Master Parts\" type=\"Array(string)\" value=\"{plate}\"/>";
+  const std::string input = editedInput(
+      dir, "damped.xml", inputFile("contact_sphere_rigid.xml"),
+      {{master, master + "<Parameter name=\"Damping\" type=\"double\" value=\"0.5\"/>"}});
   const Record r = runCase(input, "contact-damped", "impact", "plate");
   if (Comm::world().root())
-    std::printf("[ ContactSphere ] damping 0.5: rebound vz %.3f mm/ms (undamped %.3f), contact "
-                "energy at the end %.4e J (undamped %.4e), energy drift %.3f %% (undamped %.3f %%)\n",
-                r.finalVz, undamped.finalVz, r.finalContactEnergy, undamped.finalContactEnergy,
-                100 * r.worstEnergy, 100 * undamped.worstEnergy);
+    std::printf(
+        "[ ContactSphere ] damping 0.5: rebound vz %.3f mm/ms (undamped %.3f), contact "
+        "energy at the end %.4e J (undamped %.4e), energy drift %.3f %% (undamped %.3f %%)\n",
+        r.finalVz, undamped.finalVz, r.finalContactEnergy, undamped.finalContactEnergy,
+        100 * r.worstEnergy, 100 * undamped.worstEnergy);
   EXPECT_GT(r.maxActive, 0);
   EXPECT_GT(r.finalVz, 0.0) << "the sphere still leaves the plate";
   EXPECT_LT(r.finalVz, undamped.finalVz) << "the damping took no energy from the rebound";
@@ -198,12 +206,15 @@ TEST(ContactSphere, PressureProbe) {
     worst = std::max(worst, std::fabs(probe * area - std::fabs(fz)));
     peakForce = std::max(peakForce, std::fabs(fz));
     runningMax = std::max(runningMax, probe);
-    worstPeak = std::max(worstPeak, std::fabs(historyColumn(s, "contact_impact_probe_peak") - runningMax));
+    worstPeak =
+        std::max(worstPeak, std::fabs(historyColumn(s, "contact_impact_probe_peak") - runningMax));
     touching += fz != 0;
   }
   if (Comm::world().root())
-    std::printf("[ ContactSphere ] probe: |p A - |F_z|| <= %.2e kN (peak force %.3f kN, %d steps "
-                "in contact), peak %.4f GPa\n", worst, peakForce, touching, runningMax);
+    std::printf(
+        "[ ContactSphere ] probe: |p A - |F_z|| <= %.2e kN (peak force %.3f kN, %d steps "
+        "in contact), peak %.4f GPa\n",
+        worst, peakForce, touching, runningMax);
   EXPECT_GT(touching, 10);
   EXPECT_LT(worst, 1e-12 * peakForce);
   EXPECT_EQ(worstPeak, 0.0);
@@ -228,18 +239,20 @@ TEST(WilbeckBird, ImpulseAndSteadyForce) {
     const GlobalSums s = sim.sums();
     const double f = historyColumn(s, "contact_strike_force_x"), t = model.t.time;
     impulse += 0.5 * (f + fPrev) * (t - tPrev);
-    if (t > 0.2 * T && t < 0.8 * T) steady += 0.5 * (f + fPrev) * (t - tPrev), steadyTime += t - tPrev;
+    if (t > 0.2 * T && t < 0.8 * T)
+      steady += 0.5 * (f + fPrev) * (t - tPrev), steadyTime += t - tPrev;
     peak = std::max(peak, historyColumn(s, "contact_strike_max_pressure"));
     fPrev = f, tPrev = t;
   }
   const double Fsteady = steady / steadyTime;
   if (Comm::world().root())
-    std::printf("[ WilbeckBird ] mass %.4f kg; impulse %.2f kN ms vs m u0 = %.2f (%+.2f %%); mean "
-                "force over [0.2, 0.8] L/u0 %.1f kN vs rho0 A u0^2 = %.1f (%+.1f %%); peak contact "
-                "pressure %.4f GPa vs P_H = %.4f (%.0f %%)\n",
-                mass, impulse, mass * u0, 100 * (impulse / (mass * u0) - 1), Fsteady,
-                rho0 * A * u0 * u0, 100 * (Fsteady / (rho0 * A * u0 * u0) - 1), peak,
-                rho0 * Us * u0, 100 * peak / (rho0 * Us * u0));
+    std::printf(
+        "[ WilbeckBird ] mass %.4f kg; impulse %.2f kN ms vs m u0 = %.2f (%+.2f %%); mean "
+        "force over [0.2, 0.8] L/u0 %.1f kN vs rho0 A u0^2 = %.1f (%+.1f %%); peak contact "
+        "pressure %.4f GPa vs P_H = %.4f (%.0f %%)\n",
+        mass, impulse, mass * u0, 100 * (impulse / (mass * u0) - 1), Fsteady, rho0 * A * u0 * u0,
+        100 * (Fsteady / (rho0 * A * u0 * u0) - 1), peak, rho0 * Us * u0,
+        100 * peak / (rho0 * Us * u0));
   EXPECT_NEAR(impulse / (mass * u0), 1.0, 0.03);
   EXPECT_NEAR(Fsteady / (rho0 * A * u0 * u0), 1.0, 0.15);
 }
@@ -260,7 +273,8 @@ TEST(ContactRobustness, NoLeakAtCornersEdgesJunctionsNorThroughAThinPlate) {
   Model& model = sim.model();
   const std::vector<std::string> parts = {"corner", "edge", "junction", "fast"};
   const double s3 = 1 / std::sqrt(3.0), s2 = 1 / std::sqrt(2.0);
-  const std::array<std::array<double, 3>, 4> dir3 = {{{-s3, -s3, -s3}, {s2, 0, -s2}, {0, 0, 1}, {1, 0, 0}}};
+  const std::array<std::array<double, 3>, 4> dir3 = {
+      {{-s3, -s3, -s3}, {s2, 0, -s2}, {0, 0, 1}, {1, 0, 0}}};
   const std::array<double, 4> speed = {200, 200, 200, 1000};
   std::vector<int> id;
   for (const auto& n : parts) id.push_back(model.partId(n));
@@ -279,7 +293,8 @@ TEST(ContactRobustness, NoLeakAtCornersEdgesJunctionsNorThroughAThinPlate) {
     std::vector<double> w = {-1e300, -1e300, 0, -1e300};  // cube, plate, through, now
     for (int i = 0; i < P.numOwned; ++i) {
       const auto dd = depths(x(i, 0), x(i, 1), x(i, 2));
-      w[0] = std::max(w[0], dd[0]), w[1] = std::max(w[1], dd[1]), w[3] = std::max({w[3], dd[0], dd[1]});
+      w[0] = std::max(w[0], dd[0]), w[1] = std::max(w[1], dd[1]),
+      w[3] = std::max({w[3], dd[0], dd[1]});
       if (x(i, 0) > 21 && std::fabs(x(i, 1)) < 5 && std::fabs(x(i, 2)) < 5) w[2] += 1;
     }
     std::vector<double> mx = {w[0], w[1], w[3]};
@@ -291,15 +306,18 @@ TEST(ContactRobustness, NoLeakAtCornersEdgesJunctionsNorThroughAThinPlate) {
   });
   for (size_t k = 0; k < 4; ++k) along[k] = meanVelocity(model, id[k], false, dir3[k]);
   if (Comm::world().root())
-    std::printf("[ ContactRobustness ] deepest inside the cube %.3f mm, in the plate %.3f mm "
-                "(negative: outside); particles through the plate %.0f; deepest at the end %.3f mm; "
-                "velocity along the approach at the end: corner %.1f, edge %.1f, junction %.1f, fast "
-                "%.1f mm/ms\n", cubeDepth, plateDepth, through, endDepth, along[0], along[1], along[2], along[3]);
+    std::printf(
+        "[ ContactRobustness ] deepest inside the cube %.3f mm, in the plate %.3f mm "
+        "(negative: outside); particles through the plate %.0f; deepest at the end %.3f mm; "
+        "velocity along the approach at the end: corner %.1f, edge %.1f, junction %.1f, fast "
+        "%.1f mm/ms\n",
+        cubeDepth, plateDepth, through, endDepth, along[0], along[1], along[2], along[3]);
   EXPECT_LT(cubeDepth, 2.5);
   EXPECT_LT(plateDepth, 0.5);
   EXPECT_EQ(through, 0.0);
   EXPECT_LT(endDepth, 0.0);
-  for (size_t k = 0; k < 4; ++k) EXPECT_LT(along[k], 0.6 * speed[k]) << parts[k] << " was not turned";
+  for (size_t k = 0; k < 4; ++k)
+    EXPECT_LT(along[k], 0.6 * speed[k]) << parts[k] << " was not turned";
 }
 
 namespace {
@@ -331,21 +349,27 @@ BirdHistory birdHistory(const std::string& input, const std::string& scratch) {
 // D/4 equal the whole bird's at every step to round-off, with a quarter of the particles.
 TEST(WilbeckBird, QuarterModelIsTheWholeBird) {
   const ScratchDirectory dir("wilbeck-quarter");
-  const std::string probe = "<Parameter name=\"Probe Radius\" type=\"double\" value=\"27.8\"/>"
-                            "<Parameter name=\"Probe Center\" type=\"Array(double)\" value=\"{0, 0, 0}\"/>";
-  const std::string master = "<Parameter name=\"Master Parts\" type=\"Array(string)\" value=\"{plate}\"/>";
+  const std::string probe =
+      "<Parameter name=\"Probe Radius\" type=\"double\" value=\"27.8\"/>"
+      "<Parameter name=\"Probe Center\" type=\"Array(double)\" value=\"{0, 0, 0}\"/>";
+  const std::string master =
+      "<Parameter name=\"Master Parts\" type=\"Array(string)\" value=\"{plate}\"/>";
   const std::string end = "<Parameter name=\"End Time\" type=\"double\" value=\"0.1\"/>";
   const std::string src = std::string(SHRIKE_SOURCE_DIR) + "/input/";
-  const std::string whole = editedInput(
-      dir, "whole.xml", src + "bird_plate_coarse.xml",
-      {{master, master + probe}, {"<Parameter name=\"End Time\" type=\"double\" value=\"2.6\"/>", end}});
-  const std::string quarter = editedInput(
-      dir, "quarter.xml", src + "bird_plate_quarter.xml",
-      {{"<Parameter name=\"Spacing\" type=\"double\" value=\"2\"/>", "<Parameter name=\"Spacing\" type=\"double\" value=\"8\"/>"},
-       {"value=\"{-113.2, 0, 0}\"", "value=\"{-117, 0, 0}\""},
-       {"<Parameter name=\"Probe Radius\" type=\"double\" value=\"3.6\"/>", "<Parameter name=\"Probe Radius\" type=\"double\" value=\"27.8\"/>"},
-       {"<Parameter name=\"End Time\" type=\"double\" value=\"0.06\"/>", end}});
-  const BirdHistory a = birdHistory(whole, "wilbeck-whole-run"), b = birdHistory(quarter, "wilbeck-quarter-run");
+  const std::string whole =
+      editedInput(dir, "whole.xml", src + "bird_plate_coarse.xml",
+                  {{master, master + probe},
+                   {"<Parameter name=\"End Time\" type=\"double\" value=\"2.6\"/>", end}});
+  const std::string quarter =
+      editedInput(dir, "quarter.xml", src + "bird_plate_quarter.xml",
+                  {{"<Parameter name=\"Spacing\" type=\"double\" value=\"2\"/>",
+                    "<Parameter name=\"Spacing\" type=\"double\" value=\"8\"/>"},
+                   {"value=\"{-113.2, 0, 0}\"", "value=\"{-117, 0, 0}\""},
+                   {"<Parameter name=\"Probe Radius\" type=\"double\" value=\"3.6\"/>",
+                    "<Parameter name=\"Probe Radius\" type=\"double\" value=\"27.8\"/>"},
+                   {"<Parameter name=\"End Time\" type=\"double\" value=\"0.06\"/>", end}});
+  const BirdHistory a = birdHistory(whole, "wilbeck-whole-run"),
+                    b = birdHistory(quarter, "wilbeck-quarter-run");
   ASSERT_EQ(a.t.size(), b.t.size());
   ASSERT_GT(a.t.size(), 10u);
   double peakF = 0, peakP = 0, worstF = 0, worstP = 0, worstT = 0;
@@ -357,9 +381,10 @@ TEST(WilbeckBird, QuarterModelIsTheWholeBird) {
     worstT = std::max(worstT, std::fabs(b.t[k] - a.t[k]));
   }
   if (Comm::world().root())
-    std::printf("[ WilbeckBird ] quarter model: %lld of %lld particles; over %zu steps |4 F_q - F| "
-                "<= %.2e of the peak %.2f kN, |p_q - p| <= %.2e of the peak probe %.4f GPa\n",
-                b.particles, a.particles, a.t.size(), worstF / peakF, peakF, worstP / peakP, peakP);
+    std::printf(
+        "[ WilbeckBird ] quarter model: %lld of %lld particles; over %zu steps |4 F_q - F| "
+        "<= %.2e of the peak %.2f kN, |p_q - p| <= %.2e of the peak probe %.4f GPa\n",
+        b.particles, a.particles, a.t.size(), worstF / peakF, peakF, worstP / peakP, peakP);
   EXPECT_EQ(4 * b.particles, a.particles);
   EXPECT_GT(peakF, 10.0) << "the bird never struck the plate";
   EXPECT_LT(worstT, 1e-12);
@@ -493,9 +518,10 @@ TEST(ContactFriction, SlidingBlockDeceleratesAtMuG) {
   const double mu = 0.3, g = 0.01, v0 = 0.05, end = 20;
   const auto [slope, vEnd] = slide("friction_slide.xml", "friction", false);
   if (Comm::world().root())
-    std::printf("[ ContactFriction ] deceleration %.4e mm/ms^2 vs mu g = %.4e (%+.2f %%); velocity "
-                "at %.0f ms %.2e (stops at v0/(mu g) = %.1f ms)\n",
-                -slope, mu * g, 100 * (-slope / (mu * g) - 1), end, vEnd, v0 / (mu * g));
+    std::printf(
+        "[ ContactFriction ] deceleration %.4e mm/ms^2 vs mu g = %.4e (%+.2f %%); velocity "
+        "at %.0f ms %.2e (stops at v0/(mu g) = %.1f ms)\n",
+        -slope, mu * g, 100 * (-slope / (mu * g) - 1), end, vEnd, v0 / (mu * g));
   EXPECT_NEAR(-slope / (mu * g), 1.0, 0.05);
   EXPECT_LT(std::fabs(vEnd), 1e-3 * v0);
 }
@@ -505,9 +531,10 @@ TEST(ContactNodes, SlidingHex8BlockDeceleratesAtMuG) {
   const double mu = 0.3, g = 0.01, v0 = 0.05, end = 20;
   const auto [slope, vEnd] = slide("friction_slide_fe.xml", "friction-fe", true);
   if (Comm::world().root())
-    std::printf("[ ContactNodes ] hex8 block sliding: deceleration %.4e mm/ms^2 vs mu g = %.4e "
-                "(%+.2f %%); velocity at %.0f ms %.2e (stops at v0/(mu g) = %.1f ms)\n",
-                -slope, mu * g, 100 * (-slope / (mu * g) - 1), end, vEnd, v0 / (mu * g));
+    std::printf(
+        "[ ContactNodes ] hex8 block sliding: deceleration %.4e mm/ms^2 vs mu g = %.4e "
+        "(%+.2f %%); velocity at %.0f ms %.2e (stops at v0/(mu g) = %.1f ms)\n",
+        -slope, mu * g, 100 * (-slope / (mu * g) - 1), end, vEnd, v0 / (mu * g));
   EXPECT_NEAR(-slope / (mu * g), 1.0, 0.05);
   EXPECT_LT(std::fabs(vEnd), 1e-3 * v0);
 }
@@ -518,13 +545,15 @@ TEST(ContactNodes, SlidingHex8BlockDeceleratesAtMuG) {
 // its energy (with the contact energy) within 1 %, penetration under 5 % of the plate's 1 mm
 // element, and the plate's CONTACT_FORCE summing to the interface force.
 TEST(ContactNodes, BlockOnFreeElasticPlate) {
-  const Record r = runCase(inputFile("contact_fe_block.xml"), "contact-fe-block", "impact", "plate", "block");
+  const Record r =
+      runCase(inputFile("contact_fe_block.xml"), "contact-fe-block", "impact", "plate", "block");
   if (Comm::world().root())
-    std::printf("[ ContactNodes ] block on elastic plate: momentum drift %.2e, energy drift %.3f %%, "
-                "largest penetration %.2e mm (elements 1 and 2 mm), up to %.0f contacts, hourglass %.2f %% "
-                "of the energy, block vz at the end %.3f mm/ms (impact at -20)\n",
-                r.worstMomentum, 100 * r.worstEnergy, r.maxPenetration, r.maxActive,
-                100 * r.hourglassShare, r.finalVz);
+    std::printf(
+        "[ ContactNodes ] block on elastic plate: momentum drift %.2e, energy drift %.3f %%, "
+        "largest penetration %.2e mm (elements 1 and 2 mm), up to %.0f contacts, hourglass %.2f %% "
+        "of the energy, block vz at the end %.3f mm/ms (impact at -20)\n",
+        r.worstMomentum, 100 * r.worstEnergy, r.maxPenetration, r.maxActive, 100 * r.hourglassShare,
+        r.finalVz);
   EXPECT_GT(r.maxActive, 0) << "the block never touched the plate";
   EXPECT_LT(r.worstNodalSum, 1e-9 * r.peakForce) << "CONTACT_FORCE does not sum to the force";
   EXPECT_LT(r.worstMomentum, 1e-9);
@@ -535,11 +564,13 @@ TEST(ContactNodes, BlockOnFreeElasticPlate) {
 
 // The block onto a fixed rigid plate: it rebounds; energy within 1 %; penetration bounded.
 TEST(ContactNodes, BlockOnRigidPlateRebounds) {
-  const Record r = runCase(inputFile("contact_fe_rigid.xml"), "contact-fe-rigid", "impact", "plate", "block");
+  const Record r =
+      runCase(inputFile("contact_fe_rigid.xml"), "contact-fe-rigid", "impact", "plate", "block");
   if (Comm::world().root())
-    std::printf("[ ContactNodes ] block on rigid plate: energy drift %.3f %%, largest penetration "
-                "%.2e mm, up to %.0f contacts, block vz at the end %.3f mm/ms (impact at -20)\n",
-                100 * r.worstEnergy, r.maxPenetration, r.maxActive, r.finalVz);
+    std::printf(
+        "[ ContactNodes ] block on rigid plate: energy drift %.3f %%, largest penetration "
+        "%.2e mm, up to %.0f contacts, block vz at the end %.3f mm/ms (impact at -20)\n",
+        100 * r.worstEnergy, r.maxPenetration, r.maxActive, r.finalVz);
   EXPECT_GT(r.maxActive, 0);
   EXPECT_LT(r.worstNodalSum, 1e-9 * r.peakForce) << "CONTACT_FORCE does not sum to the force";
   EXPECT_LT(r.worstEnergy, 0.01);
@@ -648,10 +679,11 @@ TEST(ContactNodes, SelfContactOfAFoldedShellStrip) {
     lowest = std::min(lowest, -low[0]);
   }
   if (Comm::world().root())
-    std::printf("[ ContactNodes ] self-contact of a folded shell strip (t = %.1f mm): up to %.0f "
-                "contacts, largest penetration %.2e mm, lowest upper-leg node at z = %.3f mm "
-                "(touching at %.1f)\n",
-                t, maxActive, maxPen, lowest, t);
+    std::printf(
+        "[ ContactNodes ] self-contact of a folded shell strip (t = %.1f mm): up to %.0f "
+        "contacts, largest penetration %.2e mm, lowest upper-leg node at z = %.3f mm "
+        "(touching at %.1f)\n",
+        t, maxActive, maxPen, lowest, t);
   EXPECT_GT(maxActive, 0) << "the strip never closed";
   EXPECT_LT(lowest, 1.5 * t) << "the upper leg did not reach the lower one";
   EXPECT_GT(lowest, 0.8 * t) << "a node went into (or through) the strip's own faces";
