@@ -63,7 +63,7 @@ enum class HourglassType { Viscous = 0, Stiffness = 1 };
 // Element status, as for particles: active elements contribute; eroded ones stay in the output.
 struct ElementBlockData {
   std::string name;    // output block name (the part's block)
-  int meshBlock = -1;  // index into MeshData::blocks
+  int meshBlock = -1;  // index into Model::mesh.blocks (the input's block); -1: generated
   ElementType type = ElementType::Hex8;
   int material = -1;
   int part = -1;

@@ -22,6 +22,29 @@ void Model::claimBlock(const std::string& block, const Params& part) {
   blockParts.emplace_back(block, part.name());
 }
 
+int Model::meshBlock(const std::string& name, ElementType type, const Params& part) const {
+  std::vector<std::string> names;
+  for (size_t b = 0; b < mesh.blocks.size(); ++b) {
+    const MeshBlock& blk = mesh.blocks[b];
+    if (blk.name == name) {
+      // An empty block has no element type to speak of (the file's may be "NULL").
+      if (blk.numElements() == 0)
+        part.fail("block '" + name + "' (id " + std::to_string(blk.id) +
+                  ") is empty: it has no elements");
+      if (blk.type != type)
+        part.fail("block '" + name + "' has elements of type " + exodusName(blk.type) +
+                  ", this part needs " + exodusName(type));
+      return int(b);
+    }
+    names.push_back(blk.name);
+  }
+  std::string msg = "parameter 'Block' = '" + name + "' is not a block of the mesh";
+  if (mesh.numNodes() == 0) msg += " (no mesh was given: set Mesh/File)";
+  const std::string close = closestMatch(name, names);
+  if (!close.empty()) msg += ". Did you mean '" + close + "'?";
+  part.fail(msg + (names.empty() ? "" : ". Blocks: " + joinQuoted(names)));
+}
+
 int Model::particleSetBit(const std::string& name) const {
   for (size_t i = 0; i < particleSets.size(); ++i)
     if (particleSets[i] == name) return int(i);

@@ -102,6 +102,14 @@ struct Model {
   NodeData nodes;                          // FE nodes (filled by FE parts)
   std::vector<ElementBlockData> elements;  // FE element blocks
   std::vector<std::string> partNames;      // part id -> part name
+  // SPH parts read from a SPHERE block of `mesh`: the block (index into mesh.blocks) and the
+  // global id of its first element's particle (the others follow in the block's order). The
+  // results keep the input's block, element and node ids through it.
+  struct ParticleSource {
+    int part = -1, meshBlock = -1;
+    long long firstGid = 0;
+  };
+  std::vector<ParticleSource> particleSources;
   std::vector<std::string> particleSets;   // particle set bit -> name (from node sets)
   std::vector<std::string> nodeSets;       // FE node set bit -> name (mesh node sets, parts)
   TimeState t;
@@ -138,6 +146,10 @@ struct Model {
   // Marks mesh block `block` as the items of the part `part` (its list name); an InputError
   // naming both parts when another part has it already.
   void claimBlock(const std::string& block, const Params& part);
+  // The index in `mesh.blocks` of the block `name` that the part `part` reads, which must hold
+  // elements of `type`; an InputError naming the block, its id and the mesh's blocks otherwise
+  // (unknown, empty, or of another element type).
+  int meshBlock(const std::string& name, ElementType type, const Params& part) const;
   std::vector<std::pair<std::string, std::string>> blockParts;  // mesh block -> part
   // Global reductions for components that need a value over all ranks inside a phase (a rigid
   // body's resultant): core does the communication.

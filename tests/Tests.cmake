@@ -1,6 +1,9 @@
 # The registry of ctest tests: every suite at 1 and 2 ranks unless said otherwise.
 shrike_gtest(Errors LABELS unit RANKS 1)
 shrike_gtest(Exodus LABELS unit)
+# Exodus meshes as Cubit and SEACAS write them (issue 19 §2): unnamed attributes, the input's
+# numbering kept in the results.
+shrike_gtest(ForeignMesh LABELS unit)
 shrike_gtest(MeshGen LABELS unit RANKS 1)
 # SPH verification cases 1-6 of VERIFICATION.md.
 shrike_gtest(SphKernel LABELS verification)

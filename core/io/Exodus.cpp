@@ -414,6 +414,9 @@ MeshData readMesh(const std::string& file) {
   p.title[MAX_LINE_LENGTH] = '\0';
   mesh.title = trimmed(p.title);
   if (p.num_dim < 1 || p.num_dim > 3) r.fail("implausible dimension " + std::to_string(p.num_dim));
+  if (p.num_dim < 3)
+    r.fail("is a " + std::to_string(p.num_dim) + "-D mesh (num_dim = " + std::to_string(p.num_dim) +
+           "): Shrike reads 3-D meshes only; write the mesh with x, y and z coordinates");
   const int dim = int(p.num_dim);
   const int numNodes = r.count(p.num_nodes, "node count");
   const int numElems = r.count(p.num_elem, "element count");

@@ -166,6 +166,17 @@ void Results::open(const Model& model, const std::vector<std::string>& globals,
 
   MeshData out;
   out.title = "shrike results";
+  // The input's numbering is kept (issue 19): blocks read from the mesh keep their ids and
+  // names, nodes and elements their ids; generated blocks, nodes and elements are numbered after
+  // every id of the input mesh and of the FE parts.
+  const MeshData& mesh = model.mesh;
+  int nextBlockId = 0;
+  long long nextNodeId = 0, nextElementId = 0;
+  for (const auto& b : mesh.blocks) {
+    nextBlockId = std::max(nextBlockId, b.id);
+    for (long long g : b.elementIds) nextElementId = std::max(nextElementId, g);
+  }
+  for (long long g : mesh.nodeIds) nextNodeId = std::max(nextNodeId, g);
   // FE nodes first (ordered by mesh node id), then the FE blocks.
   {
     for (size_t k = 0; k + kNodeStride <= feNodesAll.size(); k += kNodeStride)
@@ -180,10 +191,11 @@ void Results::open(const Model& model, const std::vector<std::string>& globals,
       out.x[i] = feNodesAll[k + 1], out.y[i] = feNodesAll[k + 2], out.z[i] = feNodesAll[k + 3];
     }
     for (size_t i = 0; i < feNodeOrder_.size(); ++i) out.nodeIds.push_back(feNodeOrder_[i]);
+    if (!feNodeOrder_.empty()) nextNodeId = std::max(nextNodeId, feNodeOrder_.back());
     for (size_t b = 0; b < feElementsAll.size(); ++b) {
       const ElementBlockData& E = model.elements[b];
       MeshBlock blk;
-      blk.id = int(out.blocks.size()) + 1;
+      blk.id = E.meshBlock >= 0 ? mesh.blocks[size_t(E.meshBlock)].id : 0;  // 0: numbered below
       blk.name = E.name;
       blk.type = E.type;
       const int npe = nodesPerElement(E.type);
@@ -195,6 +207,7 @@ void Results::open(const Model& model, const std::vector<std::string>& globals,
       std::vector<long long> ids;
       for (const auto& [g, k] : order) {
         blk.elementIds.push_back(g);
+        nextElementId = std::max(nextElementId, g);
         for (int a = 0; a < npe; ++a)
           blk.connectivity.push_back(int(feIndex((long long)all[k + 1 + size_t(a)])));
         ids.push_back(g);
@@ -204,21 +217,23 @@ void Results::open(const Model& model, const std::vector<std::string>& globals,
     }
   }
   const long long nodeShift = (long long)feNodeOrder_.size();  // index of the first particle
-  const long long nodeIdShift = feNodeOrder_.empty() ? 0 : feNodeOrder_.back();  // its id - 1
-  long long elementShift = 0;
-  for (const auto& b : out.blocks)
-    for (long long g : b.elementIds) elementShift = std::max(elementShift, g);
   feBlocks_ = int(out.blocks.size());
 
-  // One SPHERE block per part, in gid order (parts number their particles contiguously).
+  // One SPHERE block per part, in gid order (parts number their particles contiguously); a part
+  // read from a SPHERE block takes that block's id, name, element and node ids.
+  std::vector<const Model::ParticleSource*> sourceOf(model.partNames.size(), nullptr);
+  for (const auto& src : model.particleSources) sourceOf[size_t(src.part)] = &src;
+  std::vector<long long> gidOfNode(size_t(mesh.numNodes()), 0);  // input node -> particle gid
   blockOfPart_.assign(model.partNames.size(), -1);
   for (long long g = 0; g < numParticles_; ++g) {
     const int part = partOf[size_t(g)];
+    const Model::ParticleSource* src = sourceOf[size_t(part)];
+    const MeshBlock* in = src ? &mesh.blocks[size_t(src->meshBlock)] : nullptr;
     if (blockOfPart_[size_t(part)] < 0) {
       blockOfPart_[size_t(part)] = int(out.blocks.size()) - feBlocks_;
       MeshBlock b;
-      b.id = int(out.blocks.size()) + 1;
-      b.name = model.partNames[size_t(part)];
+      b.id = in ? in->id : 0;
+      b.name = in ? in->name : model.partNames[size_t(part)];
       b.type = ElementType::Sphere;
       out.blocks.push_back(b);
       blockFirstGid_.push_back(g + 1);
@@ -229,13 +244,72 @@ void Results::open(const Model& model, const std::vector<std::string>& globals,
     if (blockFirstGid_[size_t(bi)] + blockSize_[size_t(bi)] != g + 1)
       throw std::logic_error("particles of part '" + model.partNames[size_t(part)] +
                              "' do not have contiguous global ids");
+    const long long e = g + 1 - (src ? src->firstGid : 0);  // the element in its input block
+    const bool kept = in && e >= 0 && e < in->numElements();
     block.connectivity.push_back(int(nodeShift + g));
-    block.elementIds.push_back(elementShift + g + 1);
+    block.elementIds.push_back(kept ? in->elementIds[size_t(e)] : 0);
     blockSize_[size_t(bi)]++;
     out.x.push_back(x0_[size_t(g) * 3]);
     out.y.push_back(x0_[size_t(g) * 3 + 1]);
     out.z.push_back(x0_[size_t(g) * 3 + 2]);
-    out.nodeIds.push_back(nodeIdShift + g + 1);
+    const int node = kept ? in->connectivity[size_t(e)] : -1;
+    if (node >= 0) gidOfNode[size_t(node)] = g + 1;
+    out.nodeIds.push_back(node >= 0 ? mesh.nodeIds[size_t(node)] : 0);
+  }
+  // The generated ones numbered after the input's.
+  for (auto& b : out.blocks) {
+    if (b.id == 0) b.id = ++nextBlockId;
+    for (auto& g : b.elementIds)
+      if (g == 0) g = ++nextElementId;
+  }
+  for (auto& g : out.nodeIds)
+    if (g == 0) g = ++nextNodeId;
+
+  // The input's node sets and side sets, on the nodes and elements written (a set none of whose
+  // members is written, e.g. on a block no part reads, is left out).
+  for (const auto& ns : mesh.nodeSets) {
+    NodeSetData o;
+    o.id = ns.id, o.name = ns.name;
+    for (int nd : ns.nodes) {
+      const long long id = mesh.nodeIds[size_t(nd)];
+      if (gidOfNode[size_t(nd)] > 0)
+        o.nodes.push_back(int(nodeShift + gidOfNode[size_t(nd)] - 1));
+      else if (std::binary_search(feNodeOrder_.begin(), feNodeOrder_.end(), id))
+        o.nodes.push_back(int(feIndex(id)));
+    }
+    if (!o.nodes.empty()) out.nodeSets.push_back(std::move(o));
+  }
+  if (!mesh.sideSets.empty()) {
+    std::vector<int> firstOfBlock;  // input: the first element of each block (concatenated)
+    int count = 0;
+    for (const auto& b : mesh.blocks) firstOfBlock.push_back(count), count += b.numElements();
+    std::vector<int> outBlockOf(mesh.blocks.size(), -1), outFirst;
+    int written = 0;
+    for (int b = 0; b < int(out.blocks.size()); ++b) {
+      if (b < feBlocks_ && model.elements[size_t(b)].meshBlock >= 0)
+        outBlockOf[size_t(model.elements[size_t(b)].meshBlock)] = b;
+      outFirst.push_back(written), written += out.blocks[size_t(b)].numElements();
+    }
+    for (const auto& ss : mesh.sideSets) {
+      SideSetData o;
+      o.id = ss.id, o.name = ss.name;
+      for (size_t k = 0; k < ss.elements.size(); ++k) {
+        const int el = ss.elements[k];
+        const int b = int(std::upper_bound(firstOfBlock.begin(), firstOfBlock.end(), el) -
+                          firstOfBlock.begin()) -
+                      1;
+        const int ob = b >= 0 ? outBlockOf[size_t(b)] : -1;
+        if (ob < 0) continue;
+        const long long id =
+            mesh.blocks[size_t(b)].elementIds[size_t(el - firstOfBlock[size_t(b)])];
+        const auto& ids = feElementIds_[size_t(ob)];
+        const auto it = std::lower_bound(ids.begin(), ids.end(), id);
+        if (it == ids.end() || *it != id) continue;
+        o.elements.push_back(outFirst[size_t(ob)] + int(it - ids.begin()));
+        o.sides.push_back(ss.sides[k]);
+      }
+      if (!o.elements.empty()) out.sideSets.push_back(std::move(o));
+    }
   }
   ExodusLayout layout;
   layout.nodal = {"DISPLX", "DISPLY",         "DISPLZ",         "VELX",          "VELY",

@@ -26,26 +26,6 @@ FeNodeMap& feNodeMap(Model& model) {
   return model.service<FeNodeMap>([] { return std::make_shared<FeNodeMap>(); });
 }
 
-int findMeshBlock(const Model& model, const std::string& name, ElementType type, const Params& p) {
-  std::vector<std::string> names;
-  for (size_t b = 0; b < model.mesh.blocks.size(); ++b) {
-    const auto& blk = model.mesh.blocks[b];
-    if (blk.name == name) {
-      if (blk.type != type)
-        p.fail("block '" + name + "' has elements of type " + exodusName(blk.type) +
-               ", this part needs " + exodusName(type));
-      if (blk.numElements() == 0) p.fail("block '" + name + "' is empty");
-      return int(b);
-    }
-    names.push_back(blk.name);
-  }
-  std::string msg = "parameter 'Block' = '" + name + "' is not a block of the mesh";
-  if (model.mesh.numNodes() == 0) msg += " (no mesh was given: set Mesh/File)";
-  const std::string close = closestMatch(name, names);
-  if (!close.empty()) msg += ". Did you mean '" + close + "'?";
-  p.fail(msg + (names.empty() ? "" : ". Blocks: " + joinQuoted(names)));
-}
-
 int addFeBlock(Model& model, const MeshData& mesh, int blockIndex, const std::string& name,
                const FeBlockOptions& o, const Params& where) {
   const MeshBlock& mb = mesh.blocks[size_t(blockIndex)];
@@ -137,7 +117,7 @@ int addFeBlock(Model& model, const MeshData& mesh, int blockIndex, const std::st
   // Elements, their volume and mass lumped equally to the nodes (theory.md eq. (30)).
   ElementBlockData E;
   E.name = name;
-  E.meshBlock = blockIndex;
+  E.meshBlock = &mesh == &model.mesh ? blockIndex : -1;  // -1: a generated block
   E.type = mb.type;
   E.material = o.material;
   E.part = o.part;

@@ -65,8 +65,4 @@ void finishRigidPart(Model& model, FeBlockOptions& o);
 void addTieSpec(Spec& s);
 void tieNodeSet(Model& model, const Params& p, bool rigid);
 
-// The index of block `name` of the model's mesh, checked for type; InputError naming the
-// parameter otherwise.
-int findMeshBlock(const Model& model, const std::string& name, ElementType type, const Params& p);
-
 }  // namespace shrike

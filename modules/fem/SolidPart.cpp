@@ -91,7 +91,7 @@ class SolidPart : public Part {
     } else {
       const std::string name = p.string("Block");
       if (name.empty()) p.fail("give either 'Block' (an Exodus HEX8 block) or Generate = 'Box'");
-      const int b = findMeshBlock(model, name, ElementType::Hex8, p);
+      const int b = model.meshBlock(name, ElementType::Hex8, p);
       model.claimBlock(name, p);
       index = addFeBlock(model, model.mesh, b, name, o, p);
     }

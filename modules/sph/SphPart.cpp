@@ -1,6 +1,7 @@
 // Part type "SPH": particles from an Exodus SPHERE block, or generated on a lattice.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/Component.hpp"
@@ -83,7 +84,7 @@ class SphPart : public Part {
       const std::string name = p.string("Block");
       if (name.empty())
         p.fail("give either 'Block' (an Exodus SPHERE block) or 'Generate' (a lattice shape)");
-      block = findBlock(model, name, ElementType::Sphere);
+      block = &model.mesh.blocks[size_t(model.meshBlock(name, ElementType::Sphere, p))];
       model.claimBlock(name, p);
     } else {
       if (gen != "Fill Block" && !p.string("Block").empty())
@@ -144,7 +145,7 @@ class SphPart : public Part {
                                p.real("Length"), dx);
       } else if (gen == "Fill Block") {
         const std::string name = p.string("Block");
-        findBlock(model, name, ElementType::Hex8);
+        model.meshBlock(name, ElementType::Hex8, p);
         lattice = particleFillHex(model.mesh, name, dx, p.name());
       }
     }
@@ -160,25 +161,6 @@ class SphPart : public Part {
     return {a[0] / n, a[1] / n, a[2] / n};
   }
 
-  const MeshBlock* findBlock(const Model& model, const std::string& name, ElementType type) const {
-    std::vector<std::string> names;
-    for (const auto& b : model.mesh.blocks) {
-      if (b.name == name) {
-        if (b.type != type)
-          p_.fail("block '" + name + "' has elements of type " + exodusName(b.type) +
-                  ", this part needs " + exodusName(type));
-        if (b.numElements() == 0) p_.fail("block '" + name + "' is empty");
-        return &b;
-      }
-      names.push_back(b.name);
-    }
-    std::string msg = "parameter 'Block' = '" + name + "' is not a block of the mesh";
-    if (model.mesh.numNodes() == 0) msg += " (no mesh was given: set Mesh/File)";
-    const std::string close = closestMatch(name, names);
-    if (!close.empty()) msg += ". Did you mean '" + close + "'?";
-    p_.fail(msg + (names.empty() ? "" : ". Blocks: " + joinQuoted(names)));
-  }
-
   void addParticles(Model& model, const MeshData& mesh, const MeshBlock& b,
                     const std::string& what) {
     const Params& p = p_;
@@ -192,17 +174,38 @@ class SphPart : public Part {
     sphSolver(model).setPartLimits(part, p.real("HMIN"), p.real("HMAX"), p.real("Max Velocity"));
     const int n = b.numElements();
 
-    // Volume of each particle: from the "volume" attribute, or the spacing cubed.
+    // Volume of each particle: from the "volume" attribute, or the spacing cubed. A file
+    // whose attributes have no names (other writers than ours) gives them in the usual order,
+    // radius then volume (the SEACAS SPHERE convention); the reader names them attribute_<k>.
     int volAttr = -1;
+    bool unnamed = !b.attributeNames.empty();
     for (size_t k = 0; k < b.attributeNames.size(); ++k) {
       std::string a = b.attributeNames[k];
       for (auto& ch : a) ch = char(std::tolower((unsigned char)ch));
       if (a == "volume") volAttr = int(k);
+      unnamed = unnamed && a == "attribute_" + std::to_string(k + 1);
     }
     const double spacing = p.real("Spacing");
-    if (volAttr < 0 && spacing <= 0)
-      p.fail("SPHERE block '" + what + "' has no 'volume' attribute: give 'Spacing'");
-
+    const size_t na = b.attributeNames.size();
+    if (volAttr < 0 && unnamed && na >= 2 && spacing <= 0) {
+      volAttr = 1;
+      if (model.rootRank())
+        std::printf(
+            "part '%s': the %zu attributes of SPHERE block '%s' have no names; "
+            "attribute 1 is taken as the radius and attribute 2 as the volume%s\n",
+            p.name().c_str(), na, what.c_str(), na > 2 ? " (the others are not used)" : "");
+    }
+    if (volAttr < 0 && spacing <= 0) {
+      std::string why = "has no 'volume' attribute";
+      if (na == 0)
+        why = "has no attributes (no particle volumes)";
+      else if (unnamed && na == 1)
+        why = "has one unnamed attribute, which by position is the radius, not the volume";
+      else
+        why += " (its attributes: " + joinQuoted(b.attributeNames) + ")";
+      p.fail("SPHERE block '" + what + "' " + why +
+             ": give 'Spacing' (mm; the volume is its cube)");
+    }
     // Particle sets: the part itself, and every node set holding its particles.
     std::vector<std::pair<int, std::vector<char>>> sets;
     auto setBit = [&](const std::string& name) {
@@ -232,6 +235,8 @@ class SphPart : public Part {
       auto g = Kokkos::create_mirror_view_and_copy(HostSpace(), P.gid);
       for (int i = 0; i < P.numOwned; ++i) firstGid = std::max(firstGid, (long long)g(i) + 1);
     }
+    if (&mesh == &model.mesh)
+      model.particleSources.push_back({part, int(&b - mesh.blocks.data()), firstGid});
     const int first = P.appendOwned(n);
     auto hx = Kokkos::create_mirror_view(P.x);
     auto hv = Kokkos::create_mirror_view(P.v);
@@ -261,7 +266,9 @@ class SphPart : public Part {
       if (!(vol > 0) || !std::isfinite(vol) || !std::isfinite(material.density() * vol)) {
         std::ostringstream m;
         m << "particle " << e + 1 << " of block '" << what << "' has the volume " << vol << " ("
-          << (volAttr >= 0 && spacing <= 0 ? "its Exodus attribute 'volume'" : "'Spacing' cubed")
+          << (volAttr >= 0 && spacing <= 0 ? "its Exodus attribute " + std::to_string(volAttr + 1) +
+                                                 " '" + b.attributeNames[size_t(volAttr)] + "'"
+                                           : std::string("'Spacing' cubed"))
           << "): a particle's volume and mass (density x volume) must be positive and finite";
         p.fail(m.str());
       }

@@ -402,7 +402,7 @@ for name, what, *expect in [
     ("sphere_negative_volume", "a SPHERE block with negative volumes", r"(volume)"),
     ("sphere_nan_volume", "a SPHERE block with NaN volumes", r"(volume|finite|nan)"),
     ("nodeset_out_of_range", "a node set entry beyond the node count", r"meshes/nodeset_out_of_range.e': .*node set"),
-    ("empty_block", "a part on an empty block", r"Shrike/Parts/plate: block 'plate' is empty"),
+    ("empty_block", "a part on an empty block", r"Shrike/Parts/plate: block 'plate' \(id 2\) is empty: it has no elements"),
 ]:
     parts = MESH_FE if name in ("inverted", "zero_volume", "tetra", "wedge", "bad_type_name", "npe_mismatch",
                                 "dup_block_names", "empty_block") else MESH_SPH
@@ -475,7 +475,7 @@ case("cslh_huge", "CSLH = 1e6 (a million spacings of support)", doc(parts=[sph_b
      r"Shrike/Parts/block: parameter 'CSLH' = 1000000( \S+)? is out of range: allowed \[0\.5, 3\]")
 case("mesh_sphere_inf_volume", "a SPHERE block with infinite volumes",
      doc(mesh="meshes/sphere_inf_volume.e", **MESH_SPH),
-     r"Shrike/Parts/.*particle 1 of block '[a-z]+' has the volume inf \(its Exodus attribute 'volume'\)",
+     r"Shrike/Parts/.*particle 1 of block '[a-z]+' has the volume inf \(its Exodus attribute 2 'volume'\)",
      r"positive and finite")
 case("part_beyond_memory", "a lattice of 4.2e8 particles (spacing far too fine): refused before allocating",
      doc(parts=[sph_box(spacing="0.004")]),
@@ -494,6 +494,13 @@ case("nodes_eroding_side_sets", "an eroding Nodes to Surface contact with a mast
          contacts=[L("impact", s("Type", "Nodes to Surface"), sa("Slave Parts", "{block}"),
                      sa("Master Side Sets", "{plate_zmax}"), b("Eroding", "true"))]),
      r"Shrike/Contacts/impact: 'Eroding' needs the surfaces as parts: the faces of 'Master Side Sets' cannot follow the erosion")
+
+# --- Exodus files as other writers make them (issue 19 §2) -------------------------------------
+case("mesh_two_d", "a 2-D Exodus file (num_dim 2)", doc(mesh="meshes/two_d.e", **MESH_SPH),
+     r"meshes/two_d.e': is a 2-D mesh \(num_dim = 2\): Shrike reads 3-D meshes only")
+case("mesh_sphere_one_unnamed_attribute", "a SPHERE block with one unnamed attribute (the radius) and no Spacing",
+     doc(mesh="meshes/sphere_one_unnamed_attribute.e", **MESH_SPH),
+     r"Shrike/Parts/block: SPHERE block 'ball' has one unnamed attribute, which by position is the radius, not the volume: give 'Spacing'")
 
 
 def main():

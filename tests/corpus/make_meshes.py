@@ -128,6 +128,11 @@ rewrite("no_coordinates", drop=("coordx", "coordy", "coordz"))
 rewrite("empty_block", fmt="NETCDF4", dims={"num_el_in_blk2": 0, "num_elem": 27},
         values={"connect2": np.zeros((0, 8), dtype="i4")},
         edit={"elem_num_map": lambda a: a[:27]}, dropdims=("num_side_sets",) + tuple(f"num_side_ss{k}" for k in range(1, 8)))
+# Files as other writers make them (issue 19 §2): a 2-D file; a SPHERE block with one attribute
+# and no attribute names (by position the radius: no volumes).
+rewrite("two_d", dims={"num_dim": 2}, drop=("coordz",), edit={"coor_names": lambda a: a[:2]})
+rewrite("sphere_one_unnamed_attribute", dims={"num_att_in_blk1": 1},
+        edit={"attrib1": lambda a: a[:, :1], "attrib_name1": lambda a: np.zeros_like(a[:1])})
 # A valid netCDF-4 (HDF5) mesh cut in half: the reader opens HDF5 files in a child process.
 rewrite("hdf5_whole", fmt="NETCDF4")
 h = open(os.path.join(out, "hdf5_whole.e"), "rb").read()

@@ -476,15 +476,13 @@ TEST(Exodus, ElementTypeNamesAreCaseInsensitive) {
   EXPECT_EQ(m.blocks[5].connectivity, (std::vector<int>{7}));
 }
 
-TEST(Exodus, TwoDimensionalFileHasZeroZ) {
+// A 2-D file (num_dim 2) is refused as 2-D (issue 19 §2), not read with z = 0.
+TEST(Exodus, TwoDimensionalFileIsRefused) {
   TempFile f("twod.e");
   ASSERT_NO_FATAL_FAILURE(writeWithTypes(f.path, 2, {{"QUAD4", 4, {1, 2, 3, 4}}}, 4));
-  const MeshData m = readExodus(f.path);
-  ASSERT_EQ(m.numNodes(), 4);
-  EXPECT_EQ(m.x, (std::vector<double>{0, 1, 2, 3}));
-  EXPECT_EQ(m.y, (std::vector<double>{0, 2, 4, 6}));
-  EXPECT_EQ(m.z, (std::vector<double>(4, 0.0)));
-  EXPECT_EQ(m.blocks[0].type, ElementType::Shell4);
+  expectThrowWith<InputError>(
+      [&] { readExodus(f.path); },
+      {"twod.e", "is a 2-D mesh (num_dim = 2): Shrike reads 3-D meshes only"});
 }
 
 TEST(Exodus, MissingFile) {

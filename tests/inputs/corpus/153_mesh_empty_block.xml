@@ -1,5 +1,5 @@
 <!-- Bad input (mesh_empty_block): a part on an empty block. -->
-<!-- expect: Shrike/Parts/plate: block 'plate' is empty -->
+<!-- expect: Shrike/Parts/plate: block 'plate' \(id 2\) is empty: it has no elements -->
 <ParameterList name="Shrike">
   <ParameterList name="Mesh">
     <Parameter name="File" type="string" value="meshes/empty_block.e"/>

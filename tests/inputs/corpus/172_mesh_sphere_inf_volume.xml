@@ -1,5 +1,5 @@
 <!-- Bad input (mesh_sphere_inf_volume): a SPHERE block with infinite volumes. -->
-<!-- expect: Shrike/Parts/.*particle 1 of block '[a-z]+' has the volume inf \(its Exodus attribute 'volume'\) -->
+<!-- expect: Shrike/Parts/.*particle 1 of block '[a-z]+' has the volume inf \(its Exodus attribute 2 'volume'\) -->
 <!-- expect: positive and finite -->
 <ParameterList name="Shrike">
   <ParameterList name="Mesh">
