@@ -2,6 +2,7 @@ shrike_library(shrike_core
   Error.cpp
   MeshData.cpp
   Particles.cpp
+  InitialVelocity.cpp
   Model.cpp
   CellGrid.cpp
   MirrorGhosts.cpp

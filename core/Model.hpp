@@ -98,6 +98,7 @@ struct Model {
   Params input;  // the validated input
   std::string inputFile;
   MeshData mesh;  // as read (on every rank; the decomposition picks what each rank owns)
+  std::string meshFile;  // the path `mesh` was read from ("" without a mesh)
   ParticleSet particles;
   NodeData nodes;                          // FE nodes (filled by FE parts)
   std::vector<ElementBlockData> elements;  // FE element blocks

@@ -283,6 +283,7 @@ void Simulation::setup() {
     std::string error;
     try {
       model_.mesh = readExodus(p.string());
+      model_.meshFile = p.string();
     } catch (const InputError& e) {
       error = std::string(e.what()) + " (from " + in.file() + ": Shrike/Mesh/File)";
     }

@@ -4,6 +4,8 @@ shrike_gtest(Exodus LABELS unit)
 # Exodus meshes as Cubit and SEACAS write them (issue 19 §2): unnamed attributes, the input's
 # numbering kept in the results.
 shrike_gtest(ForeignMesh LABELS unit)
+# Initial velocity fields (issue 19 §3): radial, linear, rotation, nodal variables of the mesh.
+shrike_gtest(InitialVelocity LABELS unit)
 shrike_gtest(MeshGen LABELS unit RANKS 1)
 # SPH verification cases 1-6 of VERIFICATION.md.
 shrike_gtest(SphKernel LABELS verification)

@@ -936,6 +936,58 @@ MeshData readExodus(const std::string& file) {
   return readMeshOrInputError(file);
 }
 
+std::vector<std::vector<double>> readExodusNodalVariables(const std::string& file,
+                                                          const std::vector<std::string>& names,
+                                                          int step) {
+  quietLibrary();
+  int cpuWordSize = sizeof(double), ioWordSize = 0;
+  float version = 0;
+  const int id =
+      ex_open(file.c_str(), EX_READ | EX_ALL_INT64_API, &cpuWordSize, &ioWordSize, &version);
+  if (id < 0)
+    throw InputError("Exodus file '" + file +
+                     "': not a readable Exodus II file: " + libraryMessage());
+  FileCloser closer(id);
+  Reader r(file, id);
+  const int numNodes = r.count(ex_inquire_int(id, EX_INQ_NODES), "node count");
+  const int steps = r.count(ex_inquire_int(id, EX_INQ_TIME), "time step count");
+  int numVars = 0;
+  r.check(ex_get_variable_param(id, EX_NODAL, &numVars), "the nodal variable count");
+  if (numVars < 0 || numVars > 100000) r.fail("implausible nodal variable count");
+  std::vector<std::vector<char>> buffers(size_t(numVars), std::vector<char>(kNameBuffer, '\0'));
+  std::vector<char*> ptrs;
+  for (auto& b : buffers) ptrs.push_back(b.data());
+  if (numVars > 0)
+    r.check(ex_get_variable_names(id, EX_NODAL, numVars, ptrs.data()), "the nodal variable names");
+  std::vector<std::string> have;
+  for (auto* p : ptrs) have.push_back(trimmed(p));
+  std::vector<std::vector<double>> out;
+  for (const auto& name : names) {
+    const auto it = std::find(have.begin(), have.end(), name);
+    if (it == have.end()) {
+      std::string msg = "has no nodal variable '" + name + "'";
+      const std::string close = closestMatch(name, have);
+      if (!close.empty()) msg += ". Did you mean '" + close + "'?";
+      r.fail(msg + (have.empty() ? ". The file has no nodal variables"
+                                 : ". Nodal variables: " + joinQuoted(have)));
+    }
+    if (step < 1 || step > steps)
+      r.fail("time step " + std::to_string(step) + " of nodal variable '" + name +
+             "' does not exist: the file has " + std::to_string(steps) + " time step(s)" +
+             (steps > 0 ? " (1.." + std::to_string(steps) + ")" : ""));
+    std::vector<double> v(size_t(numNodes), 0.0);
+    if (numNodes > 0)
+      r.check(ex_get_var(id, step, EX_NODAL, int(it - have.begin()) + 1, 1, numNodes, v.data()),
+              "nodal variable '" + name + "' at time step " + std::to_string(step));
+    for (int n = 0; n < numNodes; ++n)
+      if (!std::isfinite(v[size_t(n)]))
+        r.fail("nodal variable '" + name + "' is not finite at node " + std::to_string(n + 1) +
+               " (time step " + std::to_string(step) + ")");
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
 void writeExodusMesh(const std::string& file, const MeshData& mesh) {
   const int id = createFile(file, mesh, nullptr, nullptr);
   if (ex_close(id) < 0) writeFail(file, "closing failed: " + libraryMessage());

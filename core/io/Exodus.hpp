@@ -20,6 +20,13 @@ namespace shrike {
 // throws InputError naming the file and the offending item; a bad file never crashes the reader.
 MeshData readExodus(const std::string& file);
 
+// The nodal variables `names` of an Exodus file (one the run has read with readExodus) at time
+// step `step` (1-based), in the file's node order. InputError naming the file and the variable
+// when a name is not a nodal variable (listing those there are), the step does not exist or a
+// value is not finite.
+std::vector<std::vector<double>> readExodusNodalVariables(const std::string& file,
+                                                          const std::vector<std::string>& names,
+                                                          int step);
 // Writes a mesh without results (the mesh generator's output). Throws RunError on any failure.
 void writeExodusMesh(const std::string& file, const MeshData& mesh);
 

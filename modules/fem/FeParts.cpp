@@ -87,9 +87,16 @@ int addFeBlock(Model& model, const MeshData& mesh, int blockIndex, const std::st
     hv(i, 0) = o.velocity[0] + w[1] * r[2] - w[2] * r[1];
     hv(i, 1) = o.velocity[1] + w[2] * r[0] - w[0] * r[2];
     hv(i, 2) = o.velocity[2] + w[0] * r[1] - w[1] * r[0];
+    if (o.field && o.field->active()) {
+      const auto vf = o.field->at({X[0], X[1], X[2]}, &mesh == &model.mesh ? nd : -1);
+      for (int d = 0; d < 3; ++d) hv(i, d) += vf[size_t(d)];
+    }
     hm(i) = 0;
     hI(i) = 0;
-    for (int d = 0; d < 3; ++d) hw(i, d) = o.omega[size_t(d)];  // shells: nodes turn with the body
+    // Shells: the nodes turn with the body, and with the field's spin (its rotation, or the
+    // antisymmetric part of its gradient).
+    const auto spin = o.field ? o.field->spin() : std::array<double, 3>{0, 0, 0};
+    for (int d = 0; d < 3; ++d) hw(i, d) = o.omega[size_t(d)] + spin[size_t(d)];
     hg(i) = mesh.nodeIds[size_t(nd)] + nodeShift;
     map.maxNodeId = std::max(map.maxNodeId, (long long)hg(i));
     hc(i) = 1;
@@ -363,6 +370,7 @@ void tieNodeSet(Model& model, const Params& p, bool rigid) {
 }
 
 void addInitialMotionSpec(Spec& s) {
+  addInitialVelocityFieldSpec(s);
   s.vec3("Initial Velocity", {0, 0, 0}, "mm/ms", "initial velocity of every node");
   s.vec3("Initial Angular Velocity", {0, 0, 0}, "rad/ms",
          "initial rotation: v = v0 + omega x (x - Rotation Center)");
@@ -401,6 +409,7 @@ FeBlockOptions feBlockOptions(Model& model, const Params& p) {
   o.velocity = p.vec3("Initial Velocity");
   o.omega = p.vec3("Initial Angular Velocity");
   o.center = p.vec3("Rotation Center");
+  o.field = std::make_shared<const InitialVelocityField>(p, model, p.string("Generate") == "None");
   return o;
 }
 
@@ -414,6 +423,11 @@ void beginRigidPart(Model& model, const Params& p, const Material& mat, FeBlockO
                "' is not Rigid: only rigid parts have a rigid-body motion");
   }
   RigidBodyState body;
+  if (rigid && o.field && o.field->active())
+    p.sublist("Initial Velocity Field")
+        .fail(
+            "a rigid part moves as one body: give its motion by 'Initial Velocity' and "
+            "'Initial Angular Velocity' (or its 'Rigid Body' list), not by a field");
   if (rigid) {
     const Params r = p.sublist("Rigid Body");
     body.name = p.name();

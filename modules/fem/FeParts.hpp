@@ -3,9 +3,11 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <unordered_map>
 
+#include "core/InitialVelocity.hpp"
 #include "core/Model.hpp"
 #include "core/Parameters.hpp"
 
@@ -29,6 +31,8 @@ struct FeBlockOptions {
   std::array<double, 3> omega{0, 0, 0};     // initial angular velocity (rad/ms)
   std::array<double, 3> center{0, 0, 0};    // of the initial rotation
   bool shiftIds = false;  // generated mesh: number its nodes and elements after the existing ones
+  // 'Initial Velocity Field' (core/InitialVelocity.hpp), added to the nodes' initial velocity.
+  std::shared_ptr<const InitialVelocityField> field;
 };
 
 // Adds block `blockIndex` of `mesh` to the model (nodes merged by id, mass lumped to the nodes,

@@ -6,6 +6,7 @@
 
 #include "core/Component.hpp"
 #include "core/Error.hpp"
+#include "core/InitialVelocity.hpp"
 #include "core/Registry.hpp"
 #include "core/meshgen/Generators.hpp"
 #include "modules/materials/Material.hpp"
@@ -58,6 +59,7 @@ class SphPart : public Part {
            "§3.3); 0: never")
         .nonNegative();
     s.vec3("Initial Velocity", {0, 0, 0}, "mm/ms", "initial velocity of every particle");
+    addInitialVelocityFieldSpec(s);
     s.real("Initial Specific Energy", -1, "J/kg",
            "initial specific internal energy e (J/kg = mm^2/ms^2); -1: the EOS's E0")
         .min(-1);
@@ -253,6 +255,7 @@ class SphPart : public Part {
     Kokkos::deep_copy(hgid, P.gid), Kokkos::deep_copy(hmat, P.material);
     Kokkos::deep_copy(hpart, P.part), Kokkos::deep_copy(hsets, P.sets);
     const auto v0 = p.vec3("Initial Velocity");
+    const InitialVelocityField field(p, model, &mesh == &model.mesh);
     const double cslh = p.real("CSLH");
     const double eIn = p.real("Initial Specific Energy");
     if (eIn < 0 && eIn != -1) p.fail("'Initial Specific Energy' must be >= 0, or -1 for the EOS's E0");
@@ -274,7 +277,8 @@ class SphPart : public Part {
       }
       hx(i, 0) = mesh.x[size_t(node)], hx(i, 1) = mesh.y[size_t(node)];
       hx(i, 2) = mesh.z[size_t(node)];
-      for (int d = 0; d < 3; ++d) hv(i, d) = v0[size_t(d)];
+      const auto vf = field.at({hx(i, 0), hx(i, 1), hx(i, 2)}, node);
+      for (int d = 0; d < 3; ++d) hv(i, d) = v0[size_t(d)] + vf[size_t(d)];
       hrho(i) = material.density();
       hm(i) = material.density() * vol;
       he(i) = e0;
