@@ -20,6 +20,10 @@ foreach(spec ${SHRIKE_MESH_SPECS})
 endforeach()
 add_custom_target(shrike_meshes ALL DEPENDS ${SHRIKE_MESHES})
 
+add_executable(shrike-import shrike_import.cpp)
+target_link_libraries(shrike-import PRIVATE shrike_all)
+target_compile_options(shrike-import PRIVATE ${SHRIKE_WARNINGS})
+
 add_executable(shrike-bench shrike_bench.cpp)
 target_link_libraries(shrike-bench PRIVATE shrike_all)
 target_compile_options(shrike-bench PRIVATE ${SHRIKE_WARNINGS})

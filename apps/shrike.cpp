@@ -6,6 +6,7 @@
 // with --restart).
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -14,18 +15,24 @@
 #include "core/ParameterDoc.hpp"
 #include "core/Simulation.hpp"
 #include "core/Version.hpp"
+#include "core/io/LsDynaImport.hpp"
 
 namespace {
 void usage(std::FILE* f) {
-  std::fprintf(f,
-               "usage: shrike INPUT.xml [--check] [--output DIR] [--quiet] [--restart FILE]\n"
-               "       shrike --parameters [--markdown]\n"
-               "       shrike --version\n"
-               "  --check       validate the input and the mesh, build the model, do not run\n"
-               "  --output DIR  write the outputs to DIR (overrides Output/Directory)\n"
-               "  --quiet       no progress lines\n"
-               "  --restart FILE  continue the run from checkpoint FILE (appends to the outputs)\n"
-               "  --parameters  print every component and parameter (--markdown: as Markdown)\n");
+  std::fprintf(
+      f,
+      "usage: shrike INPUT.xml|DECK.k [--check] [--output DIR] [--quiet] [--restart FILE]\n"
+      "              [--ignore-unknown]\n"
+      "       shrike --parameters [--markdown]\n"
+      "       shrike --version\n"
+      "  --check       validate the input and the mesh, build the model, do not run\n"
+      "  --output DIR  write the outputs to DIR (overrides Output/Directory)\n"
+      "  --quiet       no progress lines\n"
+      "  --restart FILE  continue the run from checkpoint FILE (appends to the outputs)\n"
+      "  --parameters  print every component and parameter (--markdown: as Markdown)\n"
+      "  DECK.k        an LS-DYNA keyword deck (.k, .key, .dyn, .kw): imported to\n"
+      "                DIR/<name>.xml and .e (DIR: --output, or out), then run\n"
+      "  --ignore-unknown  keywords the importer does not know are warnings, not errors\n");
 }
 }  // namespace
 
@@ -34,25 +41,35 @@ int main(int argc, char** argv) {
   const shrike::Comm& comm = shrike::Comm::world();
   std::string input;
   shrike::RunOptions opt;
-  bool parameters = false, markdown = false;
+  bool parameters = false, markdown = false, ignoreUnknown = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--check") opt.checkOnly = true;
-    else if (a == "--quiet" || a == "-q") opt.quiet = true;
-    else if (a == "--parameters") parameters = true;
-    else if (a == "--markdown") markdown = true;
+    if (a == "--check")
+      opt.checkOnly = true;
+    else if (a == "--quiet" || a == "-q")
+      opt.quiet = true;
+    else if (a == "--parameters")
+      parameters = true;
+    else if (a == "--markdown")
+      markdown = true;
+    else if (a == "--ignore-unknown")
+      ignoreUnknown = true;
     else if (a == "--version") {
       if (comm.root()) std::printf("shrike %s\n", shrike::kVersion);
       return 0;
     } else if (a == "--help" || a == "-h") {
       if (comm.root()) usage(stdout);
       return 0;
-    } else if (a == "--output" && i + 1 < argc) opt.outputDirectory = argv[++i];
-    else if (a == "--restart" && i + 1 < argc) opt.restartFile = argv[++i];
+    } else if (a == "--output" && i + 1 < argc)
+      opt.outputDirectory = argv[++i];
+    else if (a == "--restart" && i + 1 < argc)
+      opt.restartFile = argv[++i];
     else if (!a.empty() && a[0] == '-') {
-      if (comm.root()) std::fprintf(stderr, "shrike: unknown option '%s'\n", a.c_str()), usage(stderr);
+      if (comm.root())
+        std::fprintf(stderr, "shrike: unknown option '%s'\n", a.c_str()), usage(stderr);
       return 64;
-    } else if (input.empty()) input = a;
+    } else if (input.empty())
+      input = a;
     else {
       if (comm.root()) std::fprintf(stderr, "shrike: more than one input file given\n");
       return 64;
@@ -65,6 +82,26 @@ int main(int argc, char** argv) {
   if (input.empty()) {
     if (comm.root()) usage(stderr);
     return 64;
+  }
+  if (shrike::isKeywordDeck(input)) {
+    // The deck becomes a Shrike input and mesh on rank 0; every rank then reads those.
+    std::string xml, error;
+    if (comm.root()) {
+      try {
+        const std::string dir = opt.outputDirectory.empty() ? "out" : opt.outputDirectory;
+        xml = shrike::writeImportedDeck(
+            input, dir + "/imported/" + std::filesystem::path(input).stem().string(),
+            ignoreUnknown);
+        std::printf("%s: imported to %s\n", input.c_str(), xml.c_str());
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    if (comm.anyAll(!error.empty())) {
+      if (comm.root()) std::fprintf(stderr, "shrike: input error: %s\n", error.c_str());
+      return 1;
+    }
+    input = comm.broadcast(xml);
   }
   try {
     shrike::Simulation sim(input, opt);

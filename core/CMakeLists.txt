@@ -14,6 +14,8 @@ shrike_library(shrike_core
   comm/NodeExchange.cpp
   FeData.cpp
   io/Exodus.cpp
+  io/KeywordDeck.cpp
+  io/LsDynaImport.cpp
   io/TimeHistory.cpp
   io/Results.cpp
   io/Checkpoint.cpp

@@ -1,5 +1,7 @@
 #include "core/ParameterDoc.hpp"
 
+#include "core/io/LsDynaImport.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -91,6 +93,20 @@ std::string parameterReference(bool md) {
         o << "\n" << kind << " \"" << name << "\": " << c->doc << "\n";
       table(o, c->spec(), md, "  ");
     }
+  }
+  // The LS-DYNA keywords the importer reads, from its own table (core/io/LsDynaImport).
+  o << (md ? "## LS-DYNA keywords (`shrike DECK.k`, `shrike-import`)\n\n"
+           : "\n== LS-DYNA keywords ==\n");
+  if (md)
+    o << "Read by core/io/LsDynaImport; any other keyword, and any field given a value with no "
+         "Shrike counterpart, is an error naming its file, line, keyword and field "
+         "(`--ignore-unknown`: unknown keywords are warnings). `_TITLE` variants are read too. "
+         "Units are the deck's own.\n\n| Keyword | Fields read | Becomes |\n|---|---|---|\n";
+  for (const auto& k : importedKeywords()) {
+    if (md)
+      o << "| `*" << k.keyword << "` | " << k.fields << " | " << k.becomes << " |\n";
+    else
+      o << "  *" << k.keyword << ": " << k.fields << " -> " << k.becomes << "\n";
   }
   return o.str();
 }

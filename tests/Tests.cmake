@@ -6,6 +6,8 @@ shrike_gtest(Exodus LABELS unit)
 shrike_gtest(ForeignMesh LABELS unit)
 # Initial velocity fields (issue 19 §3): radial, linear, rotation, nodal variables of the mesh.
 shrike_gtest(InitialVelocity LABELS unit)
+# LS-DYNA keyword decks, the format layer (issue 19 §1): formats, parameters, includes, errors.
+shrike_gtest(KeywordDeck LABELS unit RANKS 1)
 shrike_gtest(MeshGen LABELS unit RANKS 1)
 # SPH verification cases 1-6 of VERIFICATION.md.
 shrike_gtest(SphKernel LABELS verification)
@@ -437,6 +439,49 @@ foreach(np 1 2)
             --output ${CMAKE_CURRENT_BINARY_DIR}/faults/full.np${np}
     MATCH "shrike: run stopped: Exodus file '.*full[.]np${np}/full_disk[.]e': step [0-9]+: .* failed: .*"
           "the last output could not be written")
+endforeach()
+
+# --- LS-DYNA keyword decks (issue 19 part 1): input/lsdyna/<case>.k run directly must give the
+# time history of input/<case>.xml (the ranks.<case>.run.np1 run) to 1e-10, at 1 and 2 ranks.
+foreach(case sph_collision)
+  foreach(np 1 2)
+    add_test(NAME lsdyna.${case}.run.np${np}
+      COMMAND ${SHRIKE_MPIEXEC} -np ${np} $<TARGET_FILE:shrike> ${PROJECT_SOURCE_DIR}/input/lsdyna/${case}.k
+              --output ${CMAKE_CURRENT_BINARY_DIR}/lsdyna/${case}.np${np} --quiet)
+    set_tests_properties(lsdyna.${case}.run.np${np} PROPERTIES FIXTURES_SETUP lsdyna.${case}.np${np}
+      PROCESSORS ${np} LABELS "verification" TIMEOUT 600)
+    add_test(NAME lsdyna.${case}.compare.np${np}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_histories.py
+              ${CMAKE_CURRENT_BINARY_DIR}/ranks/${case}.np1/${case}.csv
+              ${CMAKE_CURRENT_BINARY_DIR}/lsdyna/${case}.np${np}/${case}.csv --rtol 1e-10)
+    set_tests_properties(lsdyna.${case}.compare.np${np} PROPERTIES
+      FIXTURES_REQUIRED "ranks.${case}.np1;lsdyna.${case}.np${np}" LABELS "verification")
+  endforeach()
+  set_tests_properties(lsdyna.${case}.run.np2 lsdyna.${case}.compare.np2 PROPERTIES LABELS "verification;np2")
+endforeach()
+# A bad deck run directly: exit 1 with the importer's list, at 1 and 2 ranks.
+foreach(np 1 2)
+  shrike_expect_error(cli.deck_bad.np${np} EXIT 1 NP ${np} LABELS unit
+    COMMAND ${shrike_exe} ${shrike_bad}/bad_deck.k --output ${CMAKE_CURRENT_BINARY_DIR}/cli/deck_bad.np${np}
+    MATCH "shrike: input error: keyword deck '.*bad_deck.k': 2 problem[(]s[)]:"
+          "bad_deck.k:4: [*]MAT_ELASTIC, card 1, field 'E' [(]columns 21-30[)]: 'seventy' is not a number"
+          "bad_deck.k:7: [*]DEFINE_CURVE: not understood")
+endforeach()
+
+# The malformed-deck corpus (tests/inputs/decks/NNN_name.k, written by tests/corpus/make_decks.py):
+# each deck states the messages it must give; run_case.py checks them, the exit code and that
+# nothing crashed or hung, at 1 and 2 ranks. 000_good must pass.
+file(GLOB shrike_decks CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/inputs/decks/*.k)
+string(REPLACE ";" " " decks_np2 "${SHRIKE_MPIEXEC};-np;2")
+foreach(deck ${shrike_decks})
+  get_filename_component(name ${deck} NAME_WE)
+  add_test(NAME deck.${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_case.py
+           --shrike $<TARGET_FILE:shrike> --work ${CMAKE_CURRENT_BINARY_DIR}/decks ${deck})
+  add_test(NAME deck.${name}.np2 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_case.py
+           --shrike $<TARGET_FILE:shrike> --work ${CMAKE_CURRENT_BINARY_DIR}/decks --suffix .np2
+           --launcher "${decks_np2}" ${deck})
+  set_tests_properties(deck.${name} PROPERTIES LABELS unit TIMEOUT 120)
+  set_tests_properties(deck.${name}.np2 PROPERTIES LABELS "unit;np2" TIMEOUT 120 PROCESSORS 2)
 endforeach()
 
 # --- The bad-input corpus (issue 8): tests/inputs/corpus/NNN_name.xml, each stating the message

@@ -19,7 +19,11 @@ CRASH = re.compile(r"terminate called|[Ss]tack trace|[Bb]acktrace|Segmentation f
                    r"Traceback \(most recent call last\)|internal error")
 
 
-def directives(text):
+def directives(text, deck=False):
+    if deck:  # an LS-DYNA keyword deck: "$ expect: REGEX" comment lines
+        expect = re.findall(r"^\$ expect: (.*)$", text, re.M)
+        m = re.search(r"^\$ exit: (\d+)$", text, re.M)
+        return expect, int(m.group(1)) if m else 1, "check"
     expect = re.findall(r"<!-- expect: (.*?) -->", text)
     m = re.search(r"<!-- exit: (\d+) -->", text)
     mode = re.search(r"<!-- mode: (\w+) -->", text)
@@ -29,14 +33,20 @@ def directives(text):
 def run(case, args):
     name = os.path.basename(case)
     text = open(case, "rb").read().decode("utf-8", "replace")
-    expect, want, mode = directives(text)
+    deck = case.endswith(".k")
+    expect, want, mode = directives(text, deck)
     problems = []
     if not expect:
-        problems.append("the case states no expected message (<!-- expect: ... -->)")
+        problems.append("the case states no expected message (<!-- expect: ... --> or $ expect:)")
     os.makedirs(args.work, exist_ok=True)
-    local = os.path.join(args.work, name[:-4] + args.suffix + ".xml")
-    shutil.copyfile(case, local)
-    cmd = shlex.split(args.launcher) + [args.shrike, local] + (["--check"] if mode == "check" else ["--quiet"])
+    if deck:
+        # Run in place (its *INCLUDEs are relative to it), the import written under the work dir.
+        out = os.path.join(args.work, name[:-2] + args.suffix)
+        cmd = shlex.split(args.launcher) + [args.shrike, os.path.abspath(case), "--check", "--output", out]
+    else:
+        local = os.path.join(args.work, name[:-4] + args.suffix + ".xml")
+        shutil.copyfile(case, local)
+        cmd = shlex.split(args.launcher) + [args.shrike, local] + (["--check"] if mode == "check" else ["--quiet"])
     try:
         r = subprocess.run(cmd, cwd=args.work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                            timeout=args.timeout)

@@ -54,7 +54,9 @@ Frame firstFrame(const std::string& file) {
                                      std::vector<char>(MAX_NAME_LENGTH + 1, '\0'));
   std::vector<char*> p;
   for (auto& b : buf) p.push_back(b.data());
-  if (nv > 0) EXPECT_EQ(ex_get_variable_names(id, EX_NODAL, nv, p.data()), 0);
+  if (nv > 0) {
+    EXPECT_EQ(ex_get_variable_names(id, EX_NODAL, nv, p.data()), 0);
+  }
   std::vector<std::vector<double>> vel(3, std::vector<double>(static_cast<size_t>(n)));
   const char* want[3] = {"VELX", "VELY", "VELZ"};
   for (int d = 0; d < 3; ++d) {
@@ -62,7 +64,9 @@ Frame firstFrame(const std::string& file) {
     for (int j = 0; j < nv; ++j)
       if (std::string(p[size_t(j)]) == want[d]) k = j;
     EXPECT_GE(k, 0) << want[d];
-    if (k >= 0) EXPECT_EQ(ex_get_var(id, 1, EX_NODAL, k + 1, 1, n, vel[size_t(d)].data()), 0);
+    if (k >= 0) {
+      EXPECT_EQ(ex_get_var(id, 1, EX_NODAL, k + 1, 1, n, vel[size_t(d)].data()), 0);
+    }
   }
   ex_close(id);
   for (int i = 0; i < n; ++i) {

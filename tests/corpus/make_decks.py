@@ -1,0 +1,232 @@
+#!/usr/bin/env python3
+"""Writes the malformed-deck corpus tests/inputs/decks/NNN_name.k (issue 19 part 1): a valid
+LS-DYNA keyword deck (BASE, case 000_good, which must pass) and copies of it with one thing
+wrong. Each case states in its comments what it tests and the messages (extended regular
+expressions) the output must match, as comments at the end (the line numbers stay BASE's):
+    $ expect: REGEX     (one or more)
+    $ exit: N           (optional, default 1)
+tests/corpus/run_case.py runs a case (`shrike CASE.k --check`) at 1 and 2 ranks. Re-run this
+script after editing a case here.
+"""
+import os
+
+OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "inputs", "decks")
+
+BASE = """*KEYWORD
+*TITLE
+corpus base: an SPH pair above a hex8 plate
+*MAT_ELASTIC
+         1    2.7e-6      70.0       0.3
+*SECTION_SPH
+         1       1.2
+*SECTION_SOLID
+         2         1
+*PART
+ball
+         1         1         1
+*PART
+plate
+         2         2         1
+*NODE
+       1             0.0             0.0             0.0
+       2             4.0             0.0             0.0
+       3             4.0             4.0             0.0
+       4             0.0             4.0             0.0
+       5             0.0             0.0             1.0
+       6             4.0             0.0             1.0
+       7             4.0             4.0             1.0
+       8             0.0             4.0             1.0
+      21             1.5             2.0             3.0
+      22             2.5             2.0             3.0
+*ELEMENT_SOLID
+      10       2       1       2       3       4       5       6       7       8
+*ELEMENT_SPH
+      21       1          2.7e-6
+      22       1          2.7e-6
+*INITIAL_VELOCITY_GENERATION
+         1         2       0.0       0.0       0.0     -10.0
+       0.0       0.0       0.0       0.0       0.0       0.0
+*CONTROL_TERMINATION
+      0.01
+*DATABASE_BINARY_D3PLOT
+     0.001
+*END
+"""
+
+CASES = []
+
+
+def case(name, what, text, *expect, exit=1):
+    CASES.append((name, what, text, list(expect), exit))
+
+
+def tweak(old, new, text=BASE):
+    assert old in text, old
+    return text.replace(old, new, 1)
+
+
+def insert(before, lines, text=BASE):
+    return tweak(before, lines + before, text)
+
+
+F = r"[0-9]+_[a-z0-9_]+\.k"  # the case's file name
+MAT = "         1    2.7e-6      70.0       0.3\n"
+PART1 = "         1         1         1\n"
+NODE1 = "       1             0.0             0.0             0.0\n"
+SOLID = "      10       2       1       2       3       4       5       6       7       8\n"
+SPH1 = "      21       1          2.7e-6\n"
+VG1 = "         1         2       0.0       0.0       0.0     -10.0\n"
+VG2 = "       0.0       0.0       0.0       0.0       0.0       0.0\n"
+
+case("good", "the valid base deck", BASE, r"input and mesh are valid: 2 part\(s\), 2 particle\(s\)", exit=0)
+# --- keywords
+case("unknown_keyword", "a keyword the importer does not know", insert("*CONTROL_TERMINATION", "*DEFINE_CURVE\n         1\n"),
+     F + r":[0-9]+: \*DEFINE_CURVE: not understood")
+case("misspelled_keyword", "a misspelled keyword", tweak("*MAT_ELASTIC\n", "*MAT_ELASTC\n"),
+     F + r":4: \*MAT_ELASTC: not understood", r"material 1 is not defined")
+case("percent_format", "the I10 (%) format", tweak("*NODE\n", "*NODE %\n"), F + r":16: \*NODE %: the I10 \(%\) format is not supported")
+case("text_after_keyword", "text after a keyword name", tweak("*NODE\n", "*NODE extra\n"),
+     F + r":16: \*NODE: unexpected text 'extra' after the keyword")
+case("lone_star", "a '*' without a name", tweak("*END\n", "*\n"), F + r":[0-9]+: a '\*' without a keyword name")
+case("keyword_option", "an unknown *KEYWORD option", tweak("*KEYWORD\n", "*KEYWORD long=maybe\n"),
+     F + r":1: \*KEYWORD: option 'long=maybe' is not supported: valid are long=y, long=s")
+case("data_before_keyword", "a data line before the first keyword", "       1       2\n" + BASE,
+     F + r":1: a data line before the first keyword")
+case("binary", "a NUL byte in the deck", tweak("*END\n", "*NODE\n\0\0\0\n"), F + r":[0-9]+: a NUL byte: this is not a text keyword deck")
+case("empty_deck", "a deck with no keywords", "$ nothing\n", r"no \*CONTROL_TERMINATION: its ENDTIM is the end time")
+case("title_missing", "a _TITLE variant without its title card", tweak("*MAT_ELASTIC\n" + MAT, "*MAT_ELASTIC_TITLE\n*SECTION_SPH\n"),
+     r"\*MAT_ELASTIC_TITLE: the _TITLE variant needs its title card")
+# --- materials
+case("mat_ro_text", "a density that is not a number", tweak(MAT, "         1       abc      70.0       0.3\n"),
+     F + r":5: \*MAT_ELASTIC, card 1, field 'RO' \(columns 11-20\): 'abc' is not a number")
+case("mat_e_text", "a Young's modulus that is not a number", tweak(MAT, "         1    2.7e-6   seventy       0.3\n"),
+     F + r":5: \*MAT_ELASTIC, card 1, field 'E' \(columns 21-30\): 'seventy' is not a number")
+case("mat_mid_real", "a material id 1.5", tweak(MAT, "       1.5    2.7e-6      70.0       0.3\n"),
+     F + r":5: \*MAT_ELASTIC, card 1, field 'MID' \(columns 1-10\): '1.5' is not an integer")
+case("mat_mid_negative", "a negative material id", tweak(MAT, "        -1    2.7e-6      70.0       0.3\n"),
+     r"field 'MID' \(columns 1-10\): a material id must be a positive integer")
+case("mat_ro_zero", "a zero density", tweak(MAT, "         1       0.0      70.0       0.3\n"), r"field 'RO' \(columns 11-20\): the density RO must be positive")
+case("mat_twice", "a material id defined twice", insert("*SECTION_SPH", "*MAT_ELASTIC\n" + MAT), r"material 1 is defined twice")
+case("mat_da", "the beam damping DA", tweak(MAT, "         1    2.7e-6      70.0       0.3       0.1\n"),
+     r"field 'DA' \(columns 41-50\): given, but Shrike has no counterpart")
+case("mat_k", "the bulk modulus K", tweak(MAT, "         1    2.7e-6      70.0       0.3                          50.0\n"),
+     r"field 'K' \(columns 61-70\): given, but Shrike has no counterpart \(the bulk modulus follows from E and PR\)")
+case("mat_e_overflow", "a Young's modulus of 1e999", tweak(MAT, "         1    2.7e-6    1e+999       0.3\n"),
+     r"field 'E' \(columns 21-30\): '1e\+999' is not a number")
+case("mat_beta", "kinematic hardening (BETA 0)", tweak("*MAT_ELASTIC\n" + MAT, "*MAT_PLASTIC_KINEMATIC\n         1    2.7e-6      70.0       0.3       0.3       0.5       0.0\n"),
+     r"field 'BETA' \(columns 61-70\): BETA = 0.000000: Shrike's J2 plasticity hardens isotropically")
+case("mat_src", "Cowper-Symonds rate scaling", tweak("*MAT_ELASTIC\n" + MAT, "*MAT_PLASTIC_KINEMATIC\n         1    2.7e-6      70.0       0.3       0.3       0.5       1.0\n      40.0       5.0\n"),
+     r"field 'SRC' \(columns 1-10\): given, but Shrike has no counterpart \(Cowper-Symonds")
+# --- sections and parts
+case("section_elform", "a fully integrated solid (ELFORM 2)", tweak("         2         1\n", "         2         2\n"),
+     r"\*SECTION_SOLID, card 1, field 'ELFORM' \(columns 11-20\): ELFORM = 2 is not supported")
+case("section_sphini", "an SPH section with SPHINI", tweak("         1       1.2\n", "         1       1.2       0.2       2.0       0.5\n"),
+     r"field 'SPHINI' \(columns 41-50\): given, but Shrike has no counterpart")
+case("section_sphkern", "an SPH section with another kernel", tweak("         1       1.2\n", "         1       1.2" + " " * 50 + "         1\n"),
+     r"field 'SPHKERN' \(columns 71-80\): given, but Shrike has no counterpart")
+case("part_one_card", "a *PART with its heading only", tweak("*PART\nplate\n         2         2         1\n", "*PART\nplate\n"),
+     r"\*PART: 1 card\(s\): each part has two")
+case("part_no_section", "a part naming a section that does not exist", tweak(PART1, "         1         7         1\n"),
+     r"\*PART, card 2, field 'PID' \(columns 1-10\): section 7 is not defined")
+case("part_no_material", "a part naming a material that does not exist", tweak(PART1, "         1         1         9\n"),
+     r"field 'PID' \(columns 1-10\): material 9 is not defined")
+case("part_twice", "a part id defined twice", tweak("         2         2         1\n", "         1         2         1\n"), r"part 1 is defined twice")
+case("part_eos", "an EOS id on an elastic part", tweak(PART1, "         1         1         1         4\n"),
+     r"field 'EOSID' \(columns 31-40\): given, but Shrike has no counterpart \(equations of state")
+case("part_hgid", "an hourglass id", tweak(PART1, "         1         1         1         0         2\n"), r"field 'HGID' \(columns 41-50\)")
+case("part_grav", "gravity initialisation", tweak(PART1, "         1         1         1         0         0         1\n"), r"field 'GRAV' \(columns 51-60\)")
+case("part_tmid", "a thermal material", tweak(PART1, "         1         1         1         0         0         0         0         3\n"),
+     r"field 'TMID' \(columns 71-80\)")
+case("part_pid_text", "a part id that is not a number", tweak(PART1, "       one         1         1\n"),
+     r"field 'PID' \(columns 1-10\): 'one' is not an integer")
+case("part_section_kind", "hex8 elements in a part with an SPH section", tweak("         2         2         1\n", "         2         1         1\n"),
+     r"part 2 has HEX8 elements but section 1 is a \*SECTION_SPH")
+# --- nodes
+case("node_x_text", "a coordinate that is not a number", tweak(NODE1, "       1             abc             0.0             0.0\n"),
+     F + r":17: \*NODE, card 1, field 'X' \(columns 9-24\): 'abc' is not a number")
+case("node_twice", "a node id defined twice", tweak("      21             1.5", "       1             1.5"), r"node 1 is defined twice")
+case("node_zero", "node id 0", tweak(NODE1, "       0             0.0             0.0             0.0\n"), r"field 'NID' \(columns 1-8\): a node id must be a positive integer")
+case("node_tc", "a node with translational constraints", tweak(NODE1, "       1             0.0             0.0             0.0       7\n"),
+     r"field 'TC' \(columns 57-64\): given, but Shrike has no counterpart \(translational constraints: use a Velocity condition\)")
+case("node_wide", "text beyond the node card's columns", tweak(NODE1, "       1             0.0             0.0             0.0       0       0       junk\n"),
+     r"\*NODE, card 1: text 'junk' beyond column 72")
+case("node_tab", "a tab in a node card", tweak(NODE1, "1\t0.0\t0.0\t0.0\n"), r"\*NODE, card 1: a tab character")
+case("node_commas", "a free-format node card with too many fields", tweak(NODE1, "1,0,0,0,0,0,0\n"),
+     r"\*NODE, card 1: 7 comma-separated fields, the card has 6")
+case("node_free_format_bad", "a free-format coordinate that is not a number", tweak(NODE1, "1,0.0,zero,0.0\n"),
+     r"\*NODE, card 1, field 'Y' \(item 3\): 'zero' is not a number")
+# --- elements
+case("solid_unknown_node", "a hex8 on a node that does not exist", tweak(SOLID, "      10       2       1       2       3       4       5       6       7      99\n"),
+     r"\*ELEMENT_SOLID, card 1, field 'PID' \(columns 9-16\): node 99 is not defined \(\*NODE\)")
+case("solid_unknown_part", "a hex8 of a part that does not exist", tweak(SOLID, "      10       5       1       2       3       4       5       6       7       8\n"),
+     r"field 'PID' \(columns 9-16\): part 5 is not defined \(\*PART\)")
+case("solid_short", "a hex8 with 7 nodes", tweak(SOLID, "      10       2       1       2       3       4       5       6       7\n"),
+     r"field 'N8' \(columns 73-80\): a node id must be a positive integer \(the element needs 8 nodes\)")
+case("solid_eid_zero", "element id 0", tweak(SOLID, "       0       2       1       2       3       4       5       6       7       8\n"),
+     r"field 'EID' \(columns 1-8\): an element id must be a positive integer")
+case("solid_inverted", "a hex8 with its faces swapped (negative volume)", tweak(SOLID, "      10       2       5       6       7       8       1       2       3       4\n"),
+     r"Shrike/Parts/plate: ", r"(inverted|negative|volume)")
+case("sph_mass_zero", "a particle of mass 0", tweak(SPH1, "      21       1             0.0\n"), r"\*ELEMENT_SPH, card 1, field 'MASS' \(columns 17-32\): a particle's mass must be positive")
+case("sph_mass_negative", "a particle of negative mass", tweak(SPH1, "      21       1         -2.7e-6\n"), r"field 'MASS' \(columns 17-32\): a particle's mass must be positive")
+case("sph_unknown_part", "a particle of a part that does not exist", tweak(SPH1, "      21       8          2.7e-6\n"), r"field 'PID' \(columns 9-16\): part 8 is not defined")
+case("sph_unknown_node", "a particle on a node that does not exist", tweak(SPH1, "      31       1          2.7e-6\n"), r"node 31 is not defined \(\*NODE\)")
+case("mixed_part", "a particle in the hex8 part", tweak("      22       1          2.7e-6\n", "      22       2          2.7e-6\n"),
+     r"part 2 mixes element types: a Shrike part holds one kind")
+case("shell_triangle", "a triangular shell (N3 = N4)", insert("*ELEMENT_SPH", "*ELEMENT_SHELL\n      30       2       1       2       3       3\n"),
+     r"\*ELEMENT_SHELL, card 1, field 'N4' \(columns 41-48\): a triangle \(N3 = N4\) is not supported")
+# --- initial velocity, controls, output
+case("velocity_styp", "an initial velocity by part set (STYP 1)", tweak(VG1, "         1         1       0.0       0.0       0.0     -10.0\n"),
+     r"field 'STYP' \(columns 11-20\): STYP = 1 is not supported yet: only STYP = 2")
+case("velocity_unknown_part", "an initial velocity of a part that does not exist", tweak(VG1, "         9         2       0.0       0.0       0.0     -10.0\n"),
+     r"\*INITIAL_VELOCITY_GENERATION, card 1, field 'ID' \(columns 1-10\): part 9 is not defined")
+case("velocity_axis", "a rotation without an axis", tweak(VG1, "         1         2       5.0       0.0       0.0     -10.0\n"),
+     r"field 'NX' \(columns 31-40\): OMEGA is given but the axis NX, NY, NZ is zero")
+case("velocity_one_card", "an initial velocity without its second card", tweak(VG2, ""),
+     r"\*INITIAL_VELOCITY_GENERATION: card 2 is missing")
+case("velocity_irigid", "IRIGID given", tweak(VG2, "       0.0       0.0       0.0       0.0       0.0       0.0                   1\n"),
+     r"field 'IRIGID' \(columns 71-80\): given")
+case("termination_missing", "no *CONTROL_TERMINATION", tweak("*CONTROL_TERMINATION\n      0.01\n", ""), r"no \*CONTROL_TERMINATION")
+case("termination_zero", "an end time of 0", tweak("      0.01\n", "       0.0\n"), r"field 'ENDTIM' \(columns 1-10\): the end time must be positive")
+case("termination_text", "an end time that is not a number", tweak("      0.01\n", "      soon\n"), r"field 'ENDTIM' \(columns 1-10\): 'soon' is not a number")
+case("termination_endcyc", "a cycle limit", tweak("      0.01\n", "      0.01      1000\n"), r"field 'ENDCYC' \(columns 11-20\): given, but Shrike has no counterpart \(a step limit\)")
+case("d3plot_negative", "a negative plot interval", tweak("     0.001\n", "    -0.001\n"), r"field 'DT' \(columns 1-10\): the output interval must not be negative")
+case("d3plot_lcdt", "a plot interval curve", tweak("     0.001\n", "     0.001         5\n"), r"field 'LCDT' \(columns 11-20\): given")
+# --- *PARAMETER and *INCLUDE
+case("param_undefined", "a reference to an undefined parameter", tweak(MAT, "         1      &rho      70.0       0.3\n"),
+     r"field 'RO' \(columns 11-20\): '&rho' names no \*PARAMETER")
+case("param_suggest", "a misspelled parameter reference", insert("*MAT_ELASTIC", "*PARAMETER\nR rho     2.7e-6\n", tweak(MAT, "         1      &rh0      70.0       0.3\n")),
+     r"'&rh0' names no \*PARAMETER\. Did you mean '&RHO'\?")
+case("param_type", "a parameter of type X", insert("*MAT_ELASTIC", "*PARAMETER\nX rho     2.7e-6\n"), r"\*PARAMETER: 'X rho' is not a parameter")
+case("param_twice", "a parameter defined twice", insert("*MAT_ELASTIC", "*PARAMETER\nR a       1.0       R a       2.0\n"), r"\*PARAMETER: parameter 'A' is defined twice")
+case("param_integer", "an integer parameter 1.5", insert("*MAT_ELASTIC", "*PARAMETER\nI n       1.5\n"), r"\*PARAMETER: parameter 'N' = '1.5' is not an integer")
+case("param_expression", "*PARAMETER_EXPRESSION", insert("*MAT_ELASTIC", "*PARAMETER_EXPRESSION\nR a       2*3\n"),
+     r"\*PARAMETER_EXPRESSION is not supported")
+case("include_missing", "an *INCLUDE of a file that does not exist", insert("*END", "*INCLUDE\nno_such_file.k\n"),
+     F + r":[0-9]+: \*INCLUDE: cannot open '.*no_such_file.k': No such file or directory")
+case("include_self", "a deck that includes itself", None, r"\*INCLUDE: circular inclusion: ")
+case("include_directory", "an *INCLUDE of a directory", insert("*END", "*INCLUDE\n.\n"), r"\*INCLUDE: '.*' is a directory")
+case("include_path", "*INCLUDE_PATH", insert("*END", "*INCLUDE_PATH\n/tmp\n"), r"\*INCLUDE_PATH is not supported: use \*INCLUDE")
+
+
+def main():
+    os.makedirs(OUT, exist_ok=True)
+    for f in os.listdir(OUT):
+        if f.endswith(".k"):
+            os.remove(os.path.join(OUT, f))
+    for n, (name, what, text, expect, exit_) in enumerate(CASES):
+        fn = f"{n:03d}_{name}.k"
+        if text is None:  # include_self: the deck includes its own file
+            text = insert("*END", f"*INCLUDE\n{fn}\n")
+        # The directives go last, as comments, so that the deck's line numbers are BASE's.
+        tail = f"$ Malformed deck ({name}): {what}.\n"
+        for e in expect:
+            tail += f"$ expect: {e}\n"
+        if exit_ != 1:
+            tail += f"$ exit: {exit_}\n"
+        with open(os.path.join(OUT, fn), "wb") as f:
+            f.write((text + tail).encode("latin-1"))
+    print(f"{len(CASES)} decks in {os.path.normpath(OUT)}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,341 @@
+// LS-DYNA keyword decks, the format layer (issue 19 §1, core/io/KeywordDeck): fixed columns,
+// free format, long format, comments, *TITLE, *PARAMETER and &references, *INCLUDE; and every
+// malformed card an error naming the file, the line, the keyword and the field.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+
+#include "core/Error.hpp"
+#include "core/io/KeywordDeck.hpp"
+#include "core/io/LsDynaImport.hpp"
+#include "core/io/Exodus.hpp"
+#include "core/Simulation.hpp"
+#include "core/Parameters.hpp"
+#include "tests/unit/SphVerificationUtil.hpp"
+
+using namespace shrike;
+
+namespace {
+
+// Writes `text` as dir/name (this suite runs at 1 rank: no other rank writes).
+std::string write(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+// The message of the InputError `f` throws ("" none).
+std::string error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::vector<int> kNode = {8, 16, 16, 16, 8, 8};
+const std::vector<std::string> kNodeNames = {"NID", "X", "Y", "Z", "TC", "RC"};
+
+}  // namespace
+
+// Fixed columns (the 8/16 of *NODE), blanks as defaults, free format with commas, the long
+// format by '+' and by *KEYWORD long=y, comments ($ and $#), CRLF line ends and *TITLE.
+TEST(KeywordDeck, FixedFreeAndLongFormats) {
+  const verification::ScratchDirectory dir("deck-formats");
+  const std::string deck = write(dir, "deck.k",
+                                 "$ a comment before the first keyword\r\n"
+                                 "*KEYWORD\r\n"
+                                 "*TITLE\r\n"
+                                 "bird on plate\r\n"
+                                 "*NODE\r\n"
+                                 "$#   nid               x               y               z\r\n"
+                                 "       1             1.5         -2.25e1                \r\n"
+                                 "      22,3.0,4.0d-3,5,,\r\n"
+                                 "*NODE +\n"
+                                 "                   7                 0.5                   "
+                                 "1                   2\n");
+  const Deck d = readKeywordDeck(deck);
+  EXPECT_EQ(d.title, "bird on plate");
+  ASSERT_EQ(d.keywords.size(), 3u);
+  EXPECT_EQ(d.keywords[0].name, "KEYWORD");
+  const DeckKeyword& n = d.keywords[1];
+  EXPECT_EQ(n.name, "NODE");
+  EXPECT_EQ(n.line, 5);
+  EXPECT_FALSE(n.longFormat);
+  ASSERT_EQ(n.cards.size(), 2u);
+  EXPECT_EQ(n.cards[0].line, 7);
+  const DeckCard a(d, n, 0, kNode, kNodeNames);
+  EXPECT_EQ(a.integer(0, -1), 1);
+  EXPECT_EQ(a.real(1, 0), 1.5);
+  EXPECT_EQ(a.real(2, 0), -22.5);
+  EXPECT_TRUE(a.blank(3));
+  EXPECT_EQ(a.real(3, 9.0), 9.0);
+  EXPECT_EQ(a.where(2), deck + ":7: *NODE, card 1, field 'Y' (columns 25-40)");
+  const DeckCard b(d, n, 1, kNode, kNodeNames);
+  EXPECT_EQ(b.integer(0, -1), 22);
+  EXPECT_EQ(b.real(1, 0), 3.0);
+  EXPECT_EQ(b.real(2, 0), 4.0e-3);
+  EXPECT_EQ(b.real(3, 0), 5.0);
+  EXPECT_TRUE(b.blank(4));
+  EXPECT_EQ(b.where(1), deck + ":8: *NODE, card 2, field 'X' (item 2)");
+  const DeckKeyword& l = d.keywords[2];
+  EXPECT_TRUE(l.longFormat);
+  const DeckCard c(d, l, 0, kNode, kNodeNames);
+  EXPECT_EQ(c.integer(0, -1), 7);
+  EXPECT_EQ(c.real(1, 0), 0.5);
+  EXPECT_EQ(c.real(2, 0), 1.0);
+  EXPECT_EQ(c.real(3, 0), 2.0);
+  EXPECT_EQ(c.where(3), deck + ":10: *NODE, card 1, field 'Z' (columns 61-80)");
+
+  const std::string longDeck = write(dir, "long.k",
+                                     "*KEYWORD long=y\n*NODE\n"
+                                     "                   3                 1.0\n"
+                                     "*NODE -\n       4     2.0\n");
+  const Deck e = readKeywordDeck(longDeck);
+  ASSERT_EQ(e.keywords.size(), 3u);
+  EXPECT_TRUE(e.keywords[1].longFormat);
+  EXPECT_EQ(DeckCard(e, e.keywords[1], 0, kNode, kNodeNames).real(1, 0), 1.0);
+  EXPECT_FALSE(e.keywords[2].longFormat);
+  EXPECT_EQ(DeckCard(e, e.keywords[2], 0, kNode, kNodeNames).real(1, 0), 2.0);
+}
+
+// *PARAMETER (R, I, C; fixed and free) and &name references (and -&name) in fields, in the
+// main deck and in files it includes (relative paths, nested); *END ends a file.
+TEST(KeywordDeck, ParametersAndIncludes) {
+  const verification::ScratchDirectory dir("deck-include");
+  write(dir, "parts/inner.k", "*NODE\n       5    &X0\n*END\n*NODE\nnot read after *END\n");
+  write(dir, "parts/outer.k", "*INCLUDE\ninner.k\n*NODE\n       6   -&x0\n");
+  const std::string deck = write(dir, "main.k",
+                                 "*PARAMETER\n"
+                                 "R x0      2.5       I n       12        C name    plate\n"
+                                 "R rho, 7.85e-6\n"
+                                 "*INCLUDE\nparts/outer.k\n"
+                                 "*NODE\n      &n    &rho\n");
+  const Deck d = readKeywordDeck(deck);
+  EXPECT_EQ(d.numbers.at("X0"), 2.5);
+  EXPECT_EQ(d.numbers.at("N"), 12.0);
+  EXPECT_EQ(d.numbers.at("RHO"), 7.85e-6);
+  EXPECT_EQ(d.texts.at("NAME"), "plate");
+  ASSERT_EQ(d.keywords.size(), 3u);
+  EXPECT_EQ(d.keywords[0].file, std::string(dir) + "/parts/inner.k");
+  EXPECT_EQ(DeckCard(d, d.keywords[0], 0, kNode, kNodeNames).real(1, 0), 2.5);
+  EXPECT_EQ(DeckCard(d, d.keywords[1], 0, kNode, kNodeNames).real(1, 0), -2.5);
+  const DeckCard m(d, d.keywords[2], 0, kNode, kNodeNames);
+  EXPECT_EQ(m.integer(0, 0), 12);
+  EXPECT_EQ(m.real(1, 0), 7.85e-6);
+  EXPECT_EQ(d.files.size(), 3u);
+}
+
+// Malformed decks: each message names the file and line, the keyword and, for a field, the
+// card, the field's name and its columns.
+TEST(KeywordDeck, MalformedDecksNameFileLineKeywordAndField) {
+  const verification::ScratchDirectory dir("deck-errors");
+  auto readError = [&](const std::string& name, const std::string& text) {
+    const std::string path = write(dir, name, text);
+    return error([&] { readKeywordDeck(path); });
+  };
+  auto fieldError = [&](const std::string& name, const std::string& text, int field,
+                        bool integer = false) {
+    const std::string path = write(dir, name, text);
+    return error([&] {
+      const Deck d = readKeywordDeck(path);
+      const DeckCard c(d, d.keywords.back(), 0, kNode, kNodeNames);
+      if (integer)
+        c.integer(field, 0);
+      else
+        c.real(field, 0);
+    });
+  };
+  const std::string D = std::string(dir) + "/";
+  EXPECT_EQ(fieldError("nan.k", "*NODE\n       1     abc\n", 1),
+            D + "nan.k:2: *NODE, card 1, field 'X' (columns 9-24): 'abc' is not a number");
+  EXPECT_EQ(fieldError("int.k", "*NODE\n     1.5\n", 0, true),
+            D + "int.k:2: *NODE, card 1, field 'NID' (columns 1-8): '1.5' is not an integer");
+  EXPECT_EQ(fieldError("ref.k", "*PARAMETER\nR rho     1.0\n*NODE\n       1    &rh0\n", 1),
+            D + "ref.k:4: *NODE, card 1, field 'X' (columns 9-24): '&rh0' names no *PARAMETER. "
+                "Did you mean '&RHO'?");
+  EXPECT_EQ(fieldError("wide.k",
+                       "*NODE\n       1             1.0             2.0             3.0       0"
+                       "       0  extra\n",
+                       1),
+            D + "wide.k:2: *NODE, card 1: text 'extra' beyond column 72, where the card's 6 "
+                "field(s) end (a field in the wrong columns?)");
+  EXPECT_EQ(fieldError("commas.k", "*NODE\n1,2,3,4,5,6,7\n", 1),
+            D + "commas.k:2: *NODE, card 1: 7 comma-separated fields, the card has 6");
+  EXPECT_EQ(fieldError("tab.k", "*NODE\n1\t2.0\n", 1),
+            D + "tab.k:2: *NODE, card 1: a tab character; write fields with spaces (fixed "
+                "columns) or commas (free format)");
+  EXPECT_EQ(fieldError("missing.k", "*NODE\n", 1),
+            D + "missing.k:1: *NODE: card 1 is missing (the keyword has 0 card(s))");
+  EXPECT_EQ(readError("before.k", "       1     2.0\n*NODE\n"),
+            D + "before.k:1: a data line before the first keyword (keyword lines start with '*')");
+  EXPECT_EQ(readError("i10.k", "*NODE %\n"),
+            D + "i10.k:1: *NODE %: the I10 (%) format is not supported; use the standard or the "
+                "long (+) format");
+  EXPECT_EQ(readError("after.k", "*NODE long\n"),
+            D + "after.k:1: *NODE: unexpected text 'long' after the keyword (only '+' or '-' may "
+                "follow it)");
+  EXPECT_EQ(readError("star.k", "*\n"), D + "star.k:1: a '*' without a keyword name");
+  EXPECT_EQ(readError("binary.k", std::string("*NODE\n\0\x01\x02", 9)),
+            D + "binary.k:2: a NUL byte: this is not a text keyword deck");
+  EXPECT_EQ(readError("expr.k", "*PARAMETER_EXPRESSION\nR a  2*b\n"),
+            D + "expr.k:1: *PARAMETER_EXPRESSION is not supported: only *PARAMETER (R, I and C "
+                "values) is");
+  EXPECT_EQ(readError("twice.k", "*PARAMETER\nR a       1.0\nR a       2.0\n"),
+            D + "twice.k:3: *PARAMETER: parameter 'A' is defined twice");
+  EXPECT_EQ(readError("ptype.k", "*PARAMETER\nX a       1.0\n"),
+            D + "ptype.k:2: *PARAMETER: 'X a' is not a parameter: write its type (R, I or C) "
+                "then its name, e.g. 'R rho'");
+  EXPECT_EQ(readError("pvalue.k", "*PARAMETER\nI n       1.5\n"),
+            D + "pvalue.k:2: *PARAMETER: parameter 'N' = '1.5' is not an integer");
+  EXPECT_EQ(readError("kwopt.k", "*KEYWORD long=q\n"),
+            D + "kwopt.k:1: *KEYWORD: option 'long=q' is not supported: valid are long=y, long=s");
+  EXPECT_EQ(
+      readError("inc_missing.k", "*INCLUDE\nnowhere.k\n"),
+      D + "inc_missing.k:2: *INCLUDE: cannot open '" + D + "nowhere.k': No such file or directory");
+  EXPECT_EQ(readError("inc_path.k", "*INCLUDE_PATH\nsomewhere\n"),
+            D + "inc_path.k:1: *INCLUDE_PATH is not supported: use *INCLUDE with the file's path");
+  EXPECT_EQ(error([&] { readKeywordDeck(D + "absent.k"); }),
+            "keyword deck '" + D + "absent.k': cannot open it: No such file or directory");
+  EXPECT_EQ(error([&] { readKeywordDeck(std::string(dir)); }),
+            "keyword deck '" + std::string(dir) + "': is a directory");
+  // Circular inclusion: a includes b includes a.
+  write(dir, "a.k", "*INCLUDE\nb.k\n");
+  write(dir, "b.k", "*NODE\n*INCLUDE\na.k\n");
+  const std::string circ = error([&] { readKeywordDeck(D + "a.k"); });
+  EXPECT_NE(circ.find(D + "b.k:3: *INCLUDE: circular inclusion: "), std::string::npos) << circ;
+  EXPECT_NE(circ.find("a.k -> " + std::filesystem::weakly_canonical(D + "b.k").string() + " -> "),
+            std::string::npos)
+      << circ;
+}
+
+// The importer (core/io/LsDynaImport): unknown keywords, fields without a Shrike counterpart,
+// undefined ids and a missing end time are all listed in one error, each with its file, line,
+// keyword and field; --ignore-unknown turns only the unknown keywords into warnings.
+TEST(KeywordDeck, ImportListsEveryProblem) {
+  const verification::ScratchDirectory dir("deck-import-errors");
+  const std::string D = std::string(dir) + "/";
+  const std::string deck = write(dir, "bad.k",
+                                 "*KEYWORD\n"
+                                 "*MAT_ELASTIC\n"
+                                 "         1    2.7e-6      70.0       0.3       0.5\n"
+                                 "*SECTION_SPH\n"
+                                 "         1       1.2\n"
+                                 "*PART\n"
+                                 "ball\n"
+                                 "         1         1         1         0         3\n"
+                                 "*NODE\n"
+                                 "       1             0.0             0.0             0.0\n"
+                                 "*ELEMENT_SPH\n"
+                                 "       1       1          2.7e-6\n"
+                                 "       2       7          2.7e-6\n"
+                                 "*DEFINE_CURVE\n"
+                                 "         1\n"
+                                 "*BOUNDARY_SPC_SET\n"
+                                 "         1\n");
+  const std::string e = error([&] { importKeywordDeck(deck, {}); });
+  for (const std::string& part :
+       {std::string("keyword deck '") + D + "bad.k': 6 problem(s):",
+        D + "bad.k:3: *MAT_ELASTIC, card 1, field 'DA' (columns 41-50): given, but Shrike has no "
+            "counterpart (axial damping (beams))",
+        D + "bad.k:8: *PART, card 2, field 'HGID' (columns 41-50): given, but Shrike has no "
+            "counterpart (*HOURGLASS is not imported yet",
+        D + "bad.k:14: *DEFINE_CURVE: not understood",
+        D + "bad.k:16: *BOUNDARY_SPC_SET: not understood",
+        D + "bad.k:13: *ELEMENT_SPH, card 2, field 'PID' (columns 9-16): part 7 is not defined "
+            "(*PART)",
+        D + "bad.k: no *CONTROL_TERMINATION: its ENDTIM is the end time"})
+    EXPECT_NE(e.find(part), std::string::npos) << e << "\n  lacks: " << part;
+  ImportOptions o;
+  o.ignoreUnknown = true;
+  const std::string f = error([&] { importKeywordDeck(deck, o); });
+  EXPECT_EQ(f.find("not understood"), std::string::npos) << f;
+  EXPECT_NE(f.find("4 problem(s)"), std::string::npos) << f;
+
+  // A good deck with an unknown keyword: with ignoreUnknown it imports, the keyword a warning.
+  const std::string ok =
+      write(dir, "ok.k",
+            "*MAT_ELASTIC\n         1    2.7e-6      70.0       0.3\n"
+            "*SECTION_SPH\n         1\n*PART\nball\n         1         1         1\n"
+            "*NODE\n       1             0.0             0.0             0.0\n"
+            "*ELEMENT_SPH\n       1       1          2.7e-6\n"
+            "*CONTROL_TERMINATION\n      0.01\n*DATABASE_GLSTAT\n  1.0e-4\n");
+  EXPECT_NE(error([&] { importKeywordDeck(ok, {}); }).find("*DATABASE_GLSTAT: not understood"),
+            std::string::npos);
+  const ImportedDeck d = importKeywordDeck(ok, o);
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_EQ(d.warnings[0], D + "ok.k:14: *DATABASE_GLSTAT: not understood (ignored)");
+  ASSERT_EQ(d.mesh.blocks.size(), 1u);
+  EXPECT_EQ(d.mesh.blocks[0].id, 1);
+  EXPECT_EQ(d.mesh.blocks[0].name, "ball");
+  EXPECT_EQ(d.mesh.blocks[0].type, ElementType::Sphere);
+  EXPECT_DOUBLE_EQ(d.mesh.blocks[0].attributes[1], 1.0);  // volume = MASS / RO
+  EXPECT_NE(d.xml.find("name=\"End Time\" type=\"double\""), std::string::npos);
+}
+
+// Solid and shell parts: a hex8 block of *MAT_PLASTIC_KINEMATIC spinning about z (OMEGA on its
+// axis) and a shell of *MAT_ELASTIC with its section's thickness and NIP; the written model
+// builds (Simulation setup) with those values.
+TEST(KeywordDeck, SolidAndShellPartsBuild) {
+  const verification::ScratchDirectory dir("deck-fe");
+  const std::string deck =
+      write(dir, "fe.k",
+            "*MAT_PLASTIC_KINEMATIC_TITLE\nsteel\n"
+            "         1   7.85e-6     210.0       0.3      0.25       1.0       1.0\n"
+            "                          0.35\n"
+            "*MAT_001\n         2    2.7e-6      70.0      0.33\n"
+            "*SECTION_SOLID\n         1         1\n"
+            "*SECTION_SHELL\n         2         2                   3\n"
+            "       0.5       0.5       0.5       0.5\n"
+            "*PART\nblock\n         1         1         1\nskin\n         2         2         2\n"
+            "*NODE\n"
+            "       1             0.0             0.0             0.0\n"
+            "       2             1.0             0.0             0.0\n"
+            "       3             1.0             1.0             0.0\n"
+            "       4             0.0             1.0             0.0\n"
+            "       5             0.0             0.0             1.0\n"
+            "       6             1.0             0.0             1.0\n"
+            "       7             1.0             1.0             1.0\n"
+            "       8             0.0             1.0             1.0\n"
+            "      11             0.0             0.0             3.0\n"
+            "      12             1.0             0.0             3.0\n"
+            "      13             1.0             1.0             3.0\n"
+            "      14             0.0             1.0             3.0\n"
+            "*ELEMENT_SOLID\n      10       1       1       2       3       4       5       6      "
+            " 7       8\n"
+            "*ELEMENT_SHELL\n      20       2      11      12      13      14\n"
+            "*INITIAL_VELOCITY_GENERATION\n"
+            "         1         2       2.0       1.0\n"
+            "       0.5       0.5       0.0       0.0       0.0       1.0\n"
+            "*CONTROL_TERMINATION\n     0.001\n");
+  const std::string xml = writeImportedDeck(deck, std::string(dir) + "/out/fe", false);
+  const MeshData m = readExodus(std::string(dir) + "/out/fe.e");
+  ASSERT_EQ(m.blocks.size(), 2u);
+  EXPECT_EQ(m.blocks[0].id, 1);
+  EXPECT_EQ(m.blocks[0].type, ElementType::Hex8);
+  EXPECT_EQ(m.blocks[0].elementIds, (std::vector<long long>{10}));
+  EXPECT_EQ(m.blocks[1].id, 2);
+  EXPECT_EQ(m.blocks[1].type, ElementType::Shell4);
+  EXPECT_EQ(m.nodeIds[8], 11);
+  Simulation sim(xml, verification::quietRun(std::string(dir) + "/run"));
+  sim.setup();
+  const Params steel = sim.model().input.sublist("Materials").sublist("steel");
+  EXPECT_EQ(steel.string("Type"), "Elastic-Plastic");
+  EXPECT_EQ(steel.real("Yield Stress"), 0.25);
+  EXPECT_EQ(steel.real("Erosion Plastic Strain"), 0.35);
+  const Params block = sim.model().input.sublist("Parts").sublist("block");
+  EXPECT_EQ(block.vec3("Initial Velocity"), (std::array<double, 3>{1, 0, 0}));
+  EXPECT_EQ(block.vec3("Initial Angular Velocity"), (std::array<double, 3>{0, 0, 2}));
+  EXPECT_EQ(block.vec3("Rotation Center"), (std::array<double, 3>{0.5, 0.5, 0}));
+  const Params skin = sim.model().input.sublist("Parts").sublist("skin");
+  EXPECT_EQ(skin.string("Material"), "mat_2");
+  EXPECT_EQ(skin.real("Thickness"), 0.5);
+  EXPECT_EQ(skin.integer("Integration Points"), 3);
+  ASSERT_EQ(sim.model().elements.size(), 2u);
+  EXPECT_EQ(sim.model().elements[1].thickness, 0.5);
+}
