@@ -166,27 +166,38 @@ void parts(State& s, const DeckKeyword& k, size_t first) {
   }
 }
 
+// A section's ELFORM, which must be Shrike's element (0: the default); then the section
+// stored under its SECID (positive, once).
+void checkElform(const DeckCard& c, long long want, const std::string& element) {
+  const long long elform = c.integer(1, want);
+  if (elform != want && elform != 0)
+    c.fail(1, "ELFORM = " + std::to_string(elform) + " is not supported: Shrike's " + element +
+                  ", ELFORM = " + std::to_string(want));
+}
+
+void addSection(State& s, const DeckCard& c, Section sec) {
+  const long long id = c.integer(0, 0);
+  if (id <= 0) c.fail(0, "a section id must be a positive integer");
+  if (s.sections.count(id)) c.fail(0, "section " + std::to_string(id) + " is defined twice");
+  sec.where = c.where(0);
+  s.sections[id] = sec;
+}
+
 void sectionSolid(State& s, const DeckKeyword& k, size_t first) {
   const DeckCard c(*s.deck, k, first, {10, 10, 10}, {"SECID", "ELFORM", "AET"});
   Section sec;
-  sec.kind = "SOLID", sec.where = c.where(0);
-  const long long elform = c.integer(1, 1);
-  if (elform != 1 && elform != 0)
-    c.fail(1, "ELFORM = " + std::to_string(elform) +
-                  " is not supported: Shrike's hex8 is the one-point element, ELFORM = 1");
+  sec.kind = "SOLID";
+  checkElform(c, 1, "hex8 is the one-point element");
   unsupported(s, c, 2, 0, "ambient element types");
-  s.sections[c.integer(0, 0)] = sec;
+  addSection(s, c, sec);
 }
 
 void sectionShell(State& s, const DeckKeyword& k, size_t first) {
   const DeckCard c(*s.deck, k, first, {10, 10, 10, 10, 10, 10, 10, 10},
                    {"SECID", "ELFORM", "SHRF", "NIP", "PROPT", "QR/IRID", "ICOMP", "SETYP"});
   Section sec;
-  sec.kind = "SHELL", sec.where = c.where(0);
-  const long long elform = c.integer(1, 2);
-  if (elform != 2 && elform != 0)
-    c.fail(1, "ELFORM = " + std::to_string(elform) +
-                  " is not supported: Shrike's shell is Belytschko-Lin-Tsay, ELFORM = 2");
+  sec.kind = "SHELL";
+  checkElform(c, 2, "shell is Belytschko-Lin-Tsay");
   unsupported(s, c, 2, 1.0, "the shear factor is fixed at 5/6");
   sec.nip = int(c.integer(3, 2));
   if (sec.nip < 1 || sec.nip > 10) c.fail(3, "NIP must be 1 to 10");
@@ -202,20 +213,20 @@ void sectionShell(State& s, const DeckKeyword& k, size_t first) {
     if (!t.blank(a) && t.real(a, sec.thickness) != sec.thickness)
       t.fail(a, "thicknesses that vary over the element are not supported (T1 = T2 = T3 = T4)");
   for (int a = 4; a < 8; ++a) unsupported(s, t, a, 0, "shell offsets and extra mass");
-  s.sections[c.integer(0, 0)] = sec;
+  addSection(s, c, sec);
 }
 
 void sectionSph(State& s, const DeckKeyword& k, size_t first) {
   const DeckCard c(*s.deck, k, first, {10, 10, 10, 10, 10, 10, 10, 10},
                    {"SECID", "CSLH", "HMIN", "HMAX", "SPHINI", "DEATH", "START", "SPHKERN"});
   Section sec;
-  sec.kind = "SPH", sec.where = c.where(0);
+  sec.kind = "SPH";
   sec.cslh = c.real(1, 1.2), sec.hmin = c.real(2, 0.2), sec.hmax = c.real(3, 2.0);
   unsupported(s, c, 4, 0, "h0 is CSLH x the particle's spacing");
   unsupported(s, c, 5, 1e20, "particles live to the end");
   unsupported(s, c, 6, 0, "particles live from the start");
   unsupported(s, c, 7, 0, "Shrike's kernel is the cubic spline");
-  s.sections[c.integer(0, 0)] = sec;
+  addSection(s, c, sec);
 }
 
 MaterialRec& material(State& s, const DeckCard& c, const std::string& type) {

@@ -120,6 +120,8 @@ case("mat_src", "Cowper-Symonds rate scaling", tweak("*MAT_ELASTIC\n" + MAT, "*M
 # --- sections and parts
 case("section_elform", "a fully integrated solid (ELFORM 2)", tweak("         2         1\n", "         2         2\n"),
      r"\*SECTION_SOLID, card 1, field 'ELFORM' \(columns 11-20\): ELFORM = 2 is not supported")
+case("section_twice", "a section id defined twice", insert("*SECTION_SOLID", "*SECTION_SPH\n         1       1.3\n"),
+     r"\*SECTION_SPH, card 1, field 'SECID' \(columns 1-10\): section 1 is defined twice")
 case("section_sphini", "an SPH section with SPHINI", tweak("         1       1.2\n", "         1       1.2       0.2       2.0       0.5\n"),
      r"field 'SPHINI' \(columns 41-50\): given, but Shrike has no counterpart")
 case("section_sphkern", "an SPH section with another kernel", tweak("         1       1.2\n", "         1       1.2" + " " * 50 + "         1\n"),

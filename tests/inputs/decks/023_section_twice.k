@@ -5,6 +5,8 @@ corpus base: an SPH pair above a hex8 plate
          1    2.7e-6      70.0       0.3
 *SECTION_SPH
          1       1.2
+*SECTION_SPH
+         1       1.3
 *SECTION_SOLID
          2         1
 *PART
@@ -36,8 +38,6 @@ plate
       0.01
 *DATABASE_BINARY_D3PLOT
      0.001
-*INCLUDE
-072_include_self.k
 *END
-$ Malformed deck (include_self): a deck that includes itself.
-$ expect: \*INCLUDE: circular inclusion: 
+$ Malformed deck (section_twice): a section id defined twice.
+$ expect: \*SECTION_SPH, card 1, field 'SECID' \(columns 1-10\): section 1 is defined twice
