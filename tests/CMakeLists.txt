@@ -12,6 +12,7 @@ target_compile_definitions(shrike_tests PRIVATE
 # `*/<suite>.*`) at each rank count.
 function(shrike_gtest suite)
   cmake_parse_arguments(T "" "" "LABELS;RANKS" ${ARGN})
+  set_property(GLOBAL APPEND PROPERTY SHRIKE_GTEST_SUITES ${suite})
   if(NOT T_RANKS)
     set(T_RANKS 1 2)
   endif()
@@ -76,3 +77,18 @@ find_program(SHRIKE_PVPYTHON pvpython)
 find_program(SHRIKE_XVFB_RUN xvfb-run)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/Tests.cmake)
+
+# Every suite of tests/unit/*.cpp must be registered above (Tests.cmake): the glob compiles a new
+# test file, but ctest would never run a suite it does not name (issue 21 §5).
+get_property(shrike_registered GLOBAL PROPERTY SHRIKE_GTEST_SUITES)
+foreach(source ${SHRIKE_TEST_SOURCES})
+  file(STRINGS ${source} lines REGEX "^(TEST|TEST_F|TEST_P|TYPED_TEST)\\(")
+  foreach(line ${lines})
+    string(REGEX REPLACE "^[A-Z_]+\\(([A-Za-z0-9_]+),.*" "\\1" suite "${line}")
+    if(NOT suite IN_LIST shrike_registered)
+      get_filename_component(file ${source} NAME)
+      message(FATAL_ERROR "tests/unit/${file}: suite '${suite}' is not registered: add "
+                          "shrike_gtest(${suite} LABELS ...) to tests/Tests.cmake, or ctest never runs it")
+    endif()
+  endforeach()
+endforeach()
