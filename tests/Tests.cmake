@@ -443,7 +443,7 @@ endforeach()
 
 # --- LS-DYNA keyword decks (issue 19 part 1): input/lsdyna/<case>.k run directly must give the
 # time history of input/<case>.xml (the ranks.<case>.run.np1 run) to 1e-10, at 1 and 2 ranks.
-foreach(case sph_collision)
+foreach(case sph_collision fe_cantilever)
   foreach(np 1 2)
     add_test(NAME lsdyna.${case}.run.np${np}
       COMMAND ${SHRIKE_MPIEXEC} -np ${np} $<TARGET_FILE:shrike> ${PROJECT_SOURCE_DIR}/input/lsdyna/${case}.k

@@ -48,6 +48,7 @@ struct MaterialRec {
   std::string title, where;
   std::vector<std::pair<std::string, double>> values;  // Shrike parameter -> value
   double density = 0;
+  std::string rigidMotion;  // Rigid: "Prescribed" (fixed) or "Free"
 };
 
 struct VelocityGeneration {
@@ -68,7 +69,18 @@ struct State {
   std::map<long long, Section> sections;
   std::map<long long, MaterialRec> materials;
   std::vector<VelocityGeneration> velocities;
-  double endTime = -1, plotInterval = 0;
+  struct Set {
+    std::string name, where;
+    std::vector<long long> ids;
+  };
+  std::map<long long, Set> nodeSets, partSets;
+  struct Spc {
+    long long set = 0;  // node set id
+    bool dof[6] = {false, false, false, false, false, false};
+    std::string where;
+  };
+  std::vector<Spc> spcs;
+  double endTime = -1, plotInterval = 0, historyInterval = 0;
   std::string endWhere;
   std::string title;  // the _TITLE card of the keyword being read (sanitized)
 };
@@ -303,9 +315,9 @@ void velocityGeneration(State& s, const DeckKeyword& k, size_t first) {
     g.id = c.integer(0, 0), g.styp = int(c.integer(1, 0)), g.omega = c.real(2, 0);
     g.where = c.where(0);
     for (int d = 0; d < 3; ++d) g.v[d] = c.real(3 + d, 0);
-    if (g.styp != 2)
+    if (g.styp != 1 && g.styp != 2)
       c.fail(1, "STYP = " + std::to_string(g.styp) +
-                    " is not supported yet: only STYP = 2 (ID is a part id)");
+                    " is not supported yet: STYP = 1 (ID is a *SET_PART) or 2 (ID is a part id)");
     unsupported(s, c, 6, 0, "slave-part velocities");
     unsupported(s, c, 7, 0, "local coordinate systems");
     const DeckCard d(*s.deck, k, i + 1, {10, 10, 10, 10, 10, 10, 10, 10},
@@ -318,6 +330,96 @@ void velocityGeneration(State& s, const DeckKeyword& k, size_t first) {
     unsupported(s, d, 7, 0, "rigid-body overrides");
     s.velocities.push_back(g);
   }
+}
+
+// *SET_NODE_LIST / *SET_PART_LIST: SID (DA1-DA4: 0) then ids, 8 a card (0 or blank: none).
+void setList(State& s, const DeckKeyword& k, size_t first, std::map<long long, State::Set>& sets,
+             const std::string& what) {
+  const DeckCard c(*s.deck, k, first, {10, 10, 10, 10, 10, 10},
+                   {"SID", "DA1", "DA2", "DA3", "DA4", "SOLVER"});
+  const long long sid = c.integer(0, 0);
+  if (sid <= 0) c.fail(0, "a set id must be a positive integer");
+  if (sets.count(sid)) c.fail(0, what + " set " + std::to_string(sid) + " is defined twice");
+  for (int a = 1; a < 5; ++a) unsupported(s, c, a, 0, "set attributes");
+  State::Set set;
+  set.name = s.title.empty() ? what + "_set_" + std::to_string(sid) : s.title;
+  set.where = c.where(0);
+  for (size_t i = first + 1; i < k.cards.size(); ++i) {
+    const DeckCard d(*s.deck, k, i, std::vector<int>(8, 10),
+                     {"ID1", "ID2", "ID3", "ID4", "ID5", "ID6", "ID7", "ID8"});
+    for (int a = 0; a < 8; ++a) {
+      const long long id = d.integer(a, 0);
+      if (id < 0) d.fail(a, "an id must be positive");
+      if (id > 0) set.ids.push_back(id);
+    }
+  }
+  sets[sid] = set;
+}
+
+// *BOUNDARY_SPC_SET (NSID) / *BOUNDARY_SPC_NODE (NID): CID (0), DOFX ... DOFRZ (0 or 1).
+void spc(State& s, const DeckKeyword& k, size_t first, bool node) {
+  for (size_t i = first; i < k.cards.size(); ++i) {
+    const DeckCard c(
+        *s.deck, k, i, std::vector<int>(8, 10),
+        {node ? "NID" : "NSID", "CID", "DOFX", "DOFY", "DOFZ", "DOFRX", "DOFRY", "DOFRZ"});
+    State::Spc b;
+    b.where = c.where(0);
+    const long long id = c.integer(0, 0);
+    if (id <= 0)
+      c.fail(0, std::string("a ") + (node ? "node" : "node set") + " id must be positive");
+    unsupported(s, c, 1, 0, "local coordinate systems");
+    for (int d = 0; d < 6; ++d) {
+      const long long f = c.integer(2 + d, 0);
+      if (f != 0 && f != 1) c.fail(2 + d, "a constraint flag is 0 (free) or 1 (fixed)");
+      b.dof[d] = f == 1;
+    }
+    if (node) {
+      // One node: a set of its own.
+      State::Set set;
+      set.name = "spc_node_" + std::to_string(id);
+      set.where = b.where;
+      set.ids = {id};
+      long long sid = -id;  // negative keys: the generated sets, apart from the deck's
+      s.nodeSets[sid] = set;
+      b.set = sid;
+    } else {
+      b.set = id;
+    }
+    s.spcs.push_back(b);
+  }
+}
+
+void glstat(State& s, const DeckKeyword& k, size_t first) {
+  const DeckCard c(*s.deck, k, first, {10, 10, 10, 10}, {"DT", "BINARY", "LCUR", "IOOPT"});
+  s.historyInterval = c.real(0, 0);
+  if (s.historyInterval < 0) c.fail(0, "the history interval must not be negative");
+  unsupported(s, c, 2, 0, "output curves");
+  unsupported(s, c, 3, 0, "output curve options");
+}
+
+// *MAT_RIGID: MID RO E PR (N COUPLE M ALIAS: 0); CMO CON1 CON2: none (free) or all fixed.
+void matRigid(State& s, const DeckKeyword& k, size_t first) {
+  const DeckCard c(*s.deck, k, first, std::vector<int>(8, 10),
+                   {"MID", "RO", "E", "PR", "N", "COUPLE", "M", "ALIAS"});
+  MaterialRec& m = material(s, c, "Rigid");
+  if (!c.blank(2)) m.values.emplace_back("Young's Modulus", c.real(2, 0));
+  if (!c.blank(3)) m.values.emplace_back("Poisson's Ratio", c.real(3, 0));
+  for (int a = 4; a < 7; ++a) unsupported(s, c, a, 0, "coupling with other codes");
+  m.rigidMotion = "Free";
+  if (first + 1 < k.cards.size()) {
+    const DeckCard d(*s.deck, k, first + 1, {10, 10, 10}, {"CMO", "CON1", "CON2"});
+    const double cmo = d.real(0, 0);
+    const long long con1 = d.integer(1, 0), con2 = d.integer(2, 0);
+    if (cmo == 1 && con1 == 7 && con2 == 7)
+      m.rigidMotion = "Prescribed";  // fixed in space
+    else if (cmo != 0 || con1 != 0 || con2 != 0)
+      d.fail(0, "CMO = " + std::to_string(cmo) + ", CON1 = " + std::to_string(con1) +
+                    ", CON2 = " + std::to_string(con2) +
+                    ": only a free rigid body (CMO = 0) or one fixed in space (CMO = 1, CON1 = 7, "
+                    "CON2 = 7) is supported");
+  }
+  if (first + 2 < k.cards.size())
+    throw InputError(k.where() + ": card 3 (local constraints or alias) is not supported");
 }
 
 const std::vector<std::pair<ImportedKeyword, Handler>>& handlers() {
@@ -342,7 +444,21 @@ const std::vector<std::pair<ImportedKeyword, Handler>>& handlers() {
       {{"MAT_PLASTIC_KINEMATIC", "MID RO E PR SIGY ETAN BETA (1); FS",
         "Type Elastic-Plastic, FS as 'Erosion Plastic Strain' (also *MAT_003)"},
        matPlasticKinematic},
+      {{"MAT_RIGID", "MID RO E PR; CMO CON1 CON2 (0 0 0: free; 1 7 7: fixed)",
+        "Type Rigid, its part's 'Rigid Body' Motion Free or Prescribed at rest (also *MAT_020)"},
+       matRigid},
+      {{"SET_NODE_LIST", "SID; NID1-NID8 ...", "a node set of the mesh (id SID)"},
+       [](State& s, const DeckKeyword& k, size_t f) { setList(s, k, f, s.nodeSets, "node"); }},
+      {{"SET_PART_LIST", "SID; PID1-PID8 ...", "a part set (for STYP = 1)"},
+       [](State& s, const DeckKeyword& k, size_t f) { setList(s, k, f, s.partSets, "part"); }},
+      {{"BOUNDARY_SPC_SET", "NSID CID (0) DOFX DOFY DOFZ DOFRX DOFRY DOFRZ",
+        "a 'Velocity' condition fixing those components of the set"},
+       [](State& s, const DeckKeyword& k, size_t f) { spc(s, k, f, false); }},
+      {{"BOUNDARY_SPC_NODE", "NID CID (0) DOFX DOFY DOFZ DOFRX DOFRY DOFRZ",
+        "a 'Velocity' condition on a node set of that node"},
+       [](State& s, const DeckKeyword& k, size_t f) { spc(s, k, f, true); }},
       {{"CONTROL_TERMINATION", "ENDTIM", "Time/End Time"}, termination},
+      {{"DATABASE_GLSTAT", "DT", "Output/History Interval"}, glstat},
       {{"DATABASE_BINARY_D3PLOT", "DT", "Output/Interval"}, d3plot},
       {{"INITIAL_VELOCITY_GENERATION", "ID STYP (2) OMEGA VX VY VZ; XC YC ZC NX NY NZ",
         "the part's 'Initial Velocity' and rotation"},
@@ -352,8 +468,8 @@ const std::vector<std::pair<ImportedKeyword, Handler>>& handlers() {
 }
 
 const Handler* handlerFor(const std::string& name) {
-  static const std::map<std::string, std::string> aliases = {{"MAT_001", "MAT_ELASTIC"},
-                                                             {"MAT_003", "MAT_PLASTIC_KINEMATIC"}};
+  static const std::map<std::string, std::string> aliases = {
+      {"MAT_001", "MAT_ELASTIC"}, {"MAT_003", "MAT_PLASTIC_KINEMATIC"}, {"MAT_020", "MAT_RIGID"}};
   const auto a = aliases.find(name);
   const std::string key = a == aliases.end() ? name : a->second;
   for (const auto& [k, h] : handlers())
@@ -474,6 +590,13 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
     const MaterialRec& m = s.materials.at(mid);
     return m.title.empty() ? "mat_" + std::to_string(mid) : m.title;
   };
+  // Whether a velocity generation applies to part pid (STYP 2: its id; STYP 1: its part set).
+  auto inGeneration = [&](const VelocityGeneration& g, long long pid) {
+    if (g.styp == 2) return g.id == pid;
+    const auto set = s.partSets.find(g.id);
+    return set != s.partSets.end() &&
+           std::find(set->second.ids.begin(), set->second.ids.end(), pid) != set->second.ids.end();
+  };
   for (const auto& p : s.parts) {
     const auto b = blocks.find(p.pid);
     if (b == blocks.end()) {
@@ -531,8 +654,16 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
       pl.set("HMIN", sec->second.hmin);
       pl.set("HMAX", sec->second.hmax);
     }
+    const MaterialRec& mr = mat->second;
+    if (mr.type == "Rigid") pl.sublist("Rigid Body").set("Motion", mr.rigidMotion);
     for (const auto& g : s.velocities) {
-      if (g.id != p.pid) continue;
+      if (!inGeneration(g, p.pid)) continue;
+      if (mr.type == "Rigid" && mr.rigidMotion == "Prescribed") {
+        s.errors.push_back(g.where + ": part " + std::to_string(p.pid) +
+                           " is a rigid body fixed in space (its *MAT_RIGID's CMO, CON1, CON2): "
+                           "it cannot have an initial velocity");
+        continue;
+      }
       pl.set("Initial Velocity", vec(g.v));
       if (g.omega != 0) {
         const double w[3] = {g.omega * g.n[0], g.omega * g.n[1], g.omega * g.n[2]};
@@ -548,9 +679,61 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
       }
     }
   }
-  for (const auto& g : s.velocities)
-    if (!partName.count(g.id))
+  for (const auto& g : s.velocities) {
+    if (g.styp == 2 && !partName.count(g.id))
       s.errors.push_back(g.where + ": part " + std::to_string(g.id) + " is not defined (*PART)");
+    if (g.styp == 1 && !s.partSets.count(g.id))
+      s.errors.push_back(g.where + ": part set " + std::to_string(g.id) +
+                         " is not defined (*SET_PART_LIST)");
+  }
+  for (const auto& [sid, set] : s.partSets)
+    for (long long pid : set.ids)
+      if (!partName.count(pid))
+        s.errors.push_back(set.where + ": part " + std::to_string(pid) + " of part set " +
+                           std::to_string(sid) + " is not defined (*PART)");
+  // Node sets into the mesh (the deck's ids; a *BOUNDARY_SPC_NODE's own set after them).
+  std::map<long long, std::string> nodeSetName;
+  {
+    int nextId = 0;
+    for (const auto& [sid, set] : s.nodeSets)
+      nextId = std::max(nextId, int(std::min(sid, 1LL << 30)));
+    std::set<std::string> names;
+    for (const auto& [sid, set] : s.nodeSets) {
+      NodeSetData ns;
+      ns.id = sid > 0 ? int(sid) : ++nextId;
+      ns.name = set.name;
+      if (names.count(ns.name)) ns.name += "_" + std::to_string(ns.id);
+      names.insert(ns.name);
+      for (long long id : set.ids) {
+        const auto it = s.nodeIndex.find(id);
+        if (it == s.nodeIndex.end()) {
+          s.errors.push_back(set.where + ": node " + std::to_string(id) +
+                             " of the set is not "
+                             "defined (*NODE)");
+          continue;
+        }
+        ns.nodes.push_back(it->second);
+      }
+      nodeSetName[sid] = ns.name;
+      mesh.nodeSets.push_back(std::move(ns));
+    }
+  }
+  // Constraints: a 'Velocity' condition fixing the flagged components.
+  for (size_t k = 0; k < s.spcs.size(); ++k) {
+    const State::Spc& b = s.spcs[k];
+    const auto n = nodeSetName.find(b.set);
+    if (n == nodeSetName.end()) {
+      s.errors.push_back(b.where + ": node set " + std::to_string(b.set) +
+                         " is not defined (*SET_NODE_LIST)");
+      continue;
+    }
+    Teuchos::ParameterList& bc =
+        root.sublist("Boundary Conditions").sublist("spc_" + std::to_string(k + 1));
+    bc.set("Type", std::string("Velocity"));
+    bc.set("Set", n->second);
+    const char* dof[6] = {"X", "Y", "Z", "RX", "RY", "RZ"};
+    for (int d = 0; d < 6; ++d) bc.set(dof[d], b.dof[d]);
+  }
   for (long long mid : materialsUsed) {
     const MaterialRec& m = s.materials.at(mid);
     Teuchos::ParameterList& ml = mats.sublist(materialName(mid));
@@ -559,6 +742,7 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
   }
   root.sublist("Time").set("End Time", s.endTime);
   if (s.plotInterval > 0) root.sublist("Output").set("Interval", s.plotInterval);
+  if (s.historyInterval > 0) root.sublist("Output").set("History Interval", s.historyInterval);
 
   if (!s.errors.empty()) {
     std::string msg =

@@ -2,7 +2,7 @@ $ The keyword twin of input/sph_collision.xml (VERIFICATION.md case 3): two elas
 $ SPH blocks, 10 x 10 x 10 particles at 1 mm, meeting at 100 m/s each. Units mm, ms, kg (the
 $ deck's own: Shrike converts nothing). `shrike sph_collision.k` gives the XML run's time
 $ history to 1e-10 (tests/Tests.cmake, lsdyna.sph_collision). The particles are in
-$ sph_collision_particles.k (scripts/lsdyna_particles.py, from the lattices Shrike generates).
+$ sph_collision_particles.k (scripts/lsdyna_mesh.py, from the lattices Shrike generates).
 *KEYWORD
 *TITLE
 Two elastic SPH blocks colliding (VERIFICATION.md case 3)

@@ -177,8 +177,8 @@ case("mixed_part", "a particle in the hex8 part", tweak("      22       1       
 case("shell_triangle", "a triangular shell (N3 = N4)", insert("*ELEMENT_SPH", "*ELEMENT_SHELL\n      30       2       1       2       3       3\n"),
      r"\*ELEMENT_SHELL, card 1, field 'N4' \(columns 41-48\): a triangle \(N3 = N4\) is not supported")
 # --- initial velocity, controls, output
-case("velocity_styp", "an initial velocity by part set (STYP 1)", tweak(VG1, "         1         1       0.0       0.0       0.0     -10.0\n"),
-     r"field 'STYP' \(columns 11-20\): STYP = 1 is not supported yet: only STYP = 2")
+case("velocity_styp", "an initial velocity by node set (STYP 3)", tweak(VG1, "         1         3       0.0       0.0       0.0     -10.0\n"),
+     r"field 'STYP' \(columns 11-20\): STYP = 3 is not supported yet: STYP = 1 \(ID is a \*SET_PART\) or 2")
 case("velocity_unknown_part", "an initial velocity of a part that does not exist", tweak(VG1, "         9         2       0.0       0.0       0.0     -10.0\n"),
      r"\*INITIAL_VELOCITY_GENERATION, card 1, field 'ID' \(columns 1-10\): part 9 is not defined")
 case("velocity_axis", "a rotation without an axis", tweak(VG1, "         1         2       5.0       0.0       0.0     -10.0\n"),
@@ -208,6 +208,32 @@ case("include_missing", "an *INCLUDE of a file that does not exist", insert("*EN
 case("include_self", "a deck that includes itself", None, r"\*INCLUDE: circular inclusion: ")
 case("include_directory", "an *INCLUDE of a directory", insert("*END", "*INCLUDE\n.\n"), r"\*INCLUDE: '.*' is a directory")
 case("include_path", "*INCLUDE_PATH", insert("*END", "*INCLUDE_PATH\n/tmp\n"), r"\*INCLUDE_PATH is not supported: use \*INCLUDE")
+
+# --- sets, constraints, rigid bodies, history (added with them)
+NSET = "*SET_NODE_LIST\n         3\n         1         2\n"
+case("spc_unknown_set", "a constraint on a node set that does not exist", insert("*CONTROL_TERMINATION", "*BOUNDARY_SPC_SET\n         3         0         1         1         1\n"),
+     r"\*BOUNDARY_SPC_SET, card 1, field 'NSID' \(columns 1-10\): node set 3 is not defined \(\*SET_NODE_LIST\)")
+case("spc_flag", "a constraint flag 2", insert("*CONTROL_TERMINATION", NSET + "*BOUNDARY_SPC_SET\n         3         0         2\n"),
+     r"field 'DOFX' \(columns 21-30\): a constraint flag is 0 \(free\) or 1 \(fixed\)")
+case("spc_cid", "a constraint in a local system", insert("*CONTROL_TERMINATION", NSET + "*BOUNDARY_SPC_SET\n         3         4         1\n"),
+     r"field 'CID' \(columns 11-20\): given, but Shrike has no counterpart \(local coordinate systems\)")
+case("set_unknown_node", "a node set with a node that does not exist", insert("*CONTROL_TERMINATION", "*SET_NODE_LIST\n         3\n         1        77\n"),
+     r"\*SET_NODE_LIST, card 1, field 'SID' \(columns 1-10\): node 77 of the set is not defined \(\*NODE\)")
+case("set_twice", "a node set id defined twice", insert("*CONTROL_TERMINATION", NSET + NSET), r"node set 3 is defined twice")
+case("set_attribute", "a node set with attributes", insert("*CONTROL_TERMINATION", "*SET_NODE_LIST\n         3       1.0\n         1\n"),
+     r"field 'DA1' \(columns 11-20\): given, but Shrike has no counterpart \(set attributes\)")
+case("part_set_unknown_part", "a part set with a part that does not exist", insert("*CONTROL_TERMINATION", "*SET_PART_LIST\n         4\n         1         9\n"),
+     r"\*SET_PART_LIST, card 1, field 'SID' \(columns 1-10\): part 9 of part set 4 is not defined \(\*PART\)")
+case("velocity_part_set_missing", "an initial velocity by a part set that does not exist", tweak(VG1, "         6         1       0.0       0.0       0.0     -10.0\n"),
+     r"field 'ID' \(columns 1-10\): part set 6 is not defined \(\*SET_PART_LIST\)")
+case("rigid_partial", "a rigid body constrained in x only", tweak("*MAT_ELASTIC\n" + MAT, "*MAT_ELASTIC\n" + MAT + "*MAT_RIGID\n         5   7.85e-6\n       1.0         1         0\n"),
+     r"\*MAT_RIGID, card 2, field 'CMO' \(columns 1-10\): CMO = 1.000000, CON1 = 1, CON2 = 0: only a free rigid body")
+case("rigid_card3", "a rigid body with local constraints (card 3)", tweak("*MAT_ELASTIC\n" + MAT, "*MAT_ELASTIC\n" + MAT + "*MAT_RIGID\n         5   7.85e-6\n         0\n         1\n"),
+     r"\*MAT_RIGID: card 3 \(local constraints or alias\) is not supported")
+case("rigid_coupling", "a rigid body coupled to another code", tweak("*MAT_ELASTIC\n" + MAT, "*MAT_ELASTIC\n" + MAT + "*MAT_RIGID\n         5   7.85e-6                          1.0\n"),
+     r"field 'N' \(columns 41-50\): given, but Shrike has no counterpart \(coupling with other codes\)")
+case("glstat_negative", "a negative history interval", insert("*END", "*DATABASE_GLSTAT\n   -1.0e-4\n"),
+     r"\*DATABASE_GLSTAT, card 1, field 'DT' \(columns 1-10\): the history interval must not be negative")
 
 
 def main():

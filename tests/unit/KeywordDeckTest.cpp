@@ -3,6 +3,7 @@
 // malformed card an error naming the file, the line, the keyword and the field.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -236,7 +237,7 @@ TEST(KeywordDeck, ImportListsEveryProblem) {
                                  "       2       7          2.7e-6\n"
                                  "*DEFINE_CURVE\n"
                                  "         1\n"
-                                 "*BOUNDARY_SPC_SET\n"
+                                 "*BOUNDARY_PRESCRIBED_MOTION_SET\n"
                                  "         1\n");
   const std::string e = error([&] { importKeywordDeck(deck, {}); });
   for (const std::string& part :
@@ -246,7 +247,7 @@ TEST(KeywordDeck, ImportListsEveryProblem) {
         D + "bad.k:8: *PART, card 2, field 'HGID' (columns 41-50): given, but Shrike has no "
             "counterpart (*HOURGLASS is not imported yet",
         D + "bad.k:14: *DEFINE_CURVE: not understood",
-        D + "bad.k:16: *BOUNDARY_SPC_SET: not understood",
+        D + "bad.k:16: *BOUNDARY_PRESCRIBED_MOTION_SET: not understood",
         D + "bad.k:13: *ELEMENT_SPH, card 2, field 'PID' (columns 9-16): part 7 is not defined "
             "(*PART)",
         D + "bad.k: no *CONTROL_TERMINATION: its ENDTIM is the end time"})
@@ -264,12 +265,12 @@ TEST(KeywordDeck, ImportListsEveryProblem) {
             "*SECTION_SPH\n         1\n*PART\nball\n         1         1         1\n"
             "*NODE\n       1             0.0             0.0             0.0\n"
             "*ELEMENT_SPH\n       1       1          2.7e-6\n"
-            "*CONTROL_TERMINATION\n      0.01\n*DATABASE_GLSTAT\n  1.0e-4\n");
-  EXPECT_NE(error([&] { importKeywordDeck(ok, {}); }).find("*DATABASE_GLSTAT: not understood"),
+            "*CONTROL_TERMINATION\n      0.01\n*DATABASE_RCFORC\n  1.0e-4\n");
+  EXPECT_NE(error([&] { importKeywordDeck(ok, {}); }).find("*DATABASE_RCFORC: not understood"),
             std::string::npos);
   const ImportedDeck d = importKeywordDeck(ok, o);
   ASSERT_EQ(d.warnings.size(), 1u);
-  EXPECT_EQ(d.warnings[0], D + "ok.k:14: *DATABASE_GLSTAT: not understood (ignored)");
+  EXPECT_EQ(d.warnings[0], D + "ok.k:14: *DATABASE_RCFORC: not understood (ignored)");
   ASSERT_EQ(d.mesh.blocks.size(), 1u);
   EXPECT_EQ(d.mesh.blocks[0].id, 1);
   EXPECT_EQ(d.mesh.blocks[0].name, "ball");
@@ -338,4 +339,88 @@ TEST(KeywordDeck, SolidAndShellPartsBuild) {
   EXPECT_EQ(skin.integer("Integration Points"), 3);
   ASSERT_EQ(sim.model().elements.size(), 2u);
   EXPECT_EQ(sim.model().elements[1].thickness, 0.5);
+}
+
+// Rigid parts (*MAT_RIGID fixed in space, and free), a part set for the initial velocity
+// (STYP 1), a node set and a single-node constraint, and the history interval.
+TEST(KeywordDeck, RigidPartsSetsAndConstraints) {
+  const verification::ScratchDirectory dir("deck-rigid");
+  std::string nodes, solids;
+  for (int b = 0; b < 3; ++b) {  // three unit cubes, 2 mm apart along x
+    const double x0 = 3.0 * b;
+    const double c[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                            {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+    std::string conn;
+    for (int a = 0; a < 8; ++a) {
+      char line[80];
+      std::snprintf(line, sizeof line, "%8d%16.6f%16.6f%16.6f\n", 10 * b + a + 1, x0 + c[a][0],
+                    c[a][1], c[a][2]);
+      nodes += line;
+      std::snprintf(line, sizeof line, "%8d", 10 * b + a + 1);
+      conn += line;
+    }
+    char head[32];
+    std::snprintf(head, sizeof head, "%8d%8d", 100 + b, b + 1);
+    solids += head + conn + "\n";
+  }
+  const std::string deck =
+      write(dir, "rigid.k",
+            "*MAT_RIGID_TITLE\nwall\n         1   7.85e-6     210.0       0.3\n       1.0         "
+            "7         7\n"
+            "*MAT_020\n         2   7.85e-6\n"
+            "*MAT_ELASTIC\n         3    2.7e-6      70.0       0.3\n"
+            "*SECTION_SOLID\n         1\n"
+            "*PART\nwall\n         1         1         1\nshot\n         2         1         2\n"
+            "block\n         3         1         3\n"
+            "*NODE\n" +
+                nodes + "*ELEMENT_SOLID\n" + solids +
+                "*SET_PART_LIST\n         5\n         2         3\n"
+                "*SET_NODE_LIST_TITLE\nbase\n         7\n        21        22\n"
+                "*BOUNDARY_SPC_SET\n         7         0         0         0         1\n"
+                "*BOUNDARY_SPC_NODE\n        25         0         1         0         0\n"
+                "*INITIAL_VELOCITY_GENERATION\n         5         1       0.0      -2.0\n"
+                "       0.0       0.0       0.0       0.0       0.0       0.0\n"
+                "*CONTROL_TERMINATION\n     0.001\n*DATABASE_GLSTAT\n    1.0e-4\n");
+  const std::string xml = writeImportedDeck(deck, std::string(dir) + "/out/rigid", false);
+  Simulation sim(xml, verification::quietRun(std::string(dir) + "/run"));
+  sim.setup();
+  const Params in = sim.model().input;
+  EXPECT_EQ(in.sublist("Materials").sublist("wall").string("Type"), "Rigid");
+  EXPECT_EQ(in.sublist("Materials").sublist("mat_2").string("Type"), "Rigid");
+  const Params parts = in.sublist("Parts");
+  EXPECT_EQ(parts.sublist("wall").sublist("Rigid Body").string("Motion"), "Prescribed");
+  EXPECT_EQ(parts.sublist("wall").vec3("Initial Velocity"), (std::array<double, 3>{0, 0, 0}));
+  EXPECT_EQ(parts.sublist("shot").sublist("Rigid Body").string("Motion"), "Free");
+  EXPECT_EQ(parts.sublist("shot").vec3("Initial Velocity"), (std::array<double, 3>{-2, 0, 0}));
+  EXPECT_EQ(parts.sublist("block").vec3("Initial Velocity"), (std::array<double, 3>{-2, 0, 0}));
+  EXPECT_EQ(in.sublist("Output").real("History Interval"), 1e-4);
+  const Params bcs = in.sublist("Boundary Conditions");
+  EXPECT_EQ(bcs.sublist("spc_1").string("Set"), "base");
+  EXPECT_FALSE(bcs.sublist("spc_1").boolean("X"));
+  EXPECT_TRUE(bcs.sublist("spc_1").boolean("Z"));
+  EXPECT_EQ(bcs.sublist("spc_2").string("Set"), "spc_node_25");
+  EXPECT_TRUE(bcs.sublist("spc_2").boolean("X"));
+  EXPECT_FALSE(bcs.sublist("spc_2").boolean("Y"));
+  const MeshData m = readExodus(std::string(dir) + "/out/rigid.e");
+  ASSERT_EQ(m.nodeSets.size(), 2u);
+  EXPECT_EQ(m.nodeSets[1].id, 7);
+  EXPECT_EQ(m.nodeSets[1].name, "base");
+  EXPECT_EQ(m.nodeSets[1].nodes.size(), 2u);
+  EXPECT_EQ(m.nodeSets[0].name, "spc_node_25");
+  EXPECT_EQ(m.nodeSets[0].id, 8);
+  // A fixed rigid part cannot take an initial velocity.
+  const std::string bad =
+      write(dir, "moving_wall.k",
+            "*MAT_RIGID\n         1   7.85e-6\n       1.0         7         7\n"
+            "*SECTION_SOLID\n         1\n*PART\nwall\n         1         1         1\n"
+            "*NODE\n" +
+                nodes + "*ELEMENT_SOLID\n" + solids.substr(0, 81) +
+                "*INITIAL_VELOCITY_GENERATION\n         1         2       0.0       1.0\n"
+                "       0.0       0.0       0.0       0.0       0.0       0.0\n"
+                "*CONTROL_TERMINATION\n     0.001\n");
+  const std::string e = error([&] { importKeywordDeck(bad, {}); });
+  EXPECT_NE(e.find("part 1 is a rigid body fixed in space (its *MAT_RIGID's CMO, CON1, CON2): it "
+                   "cannot have an initial velocity"),
+            std::string::npos)
+      << e;
 }

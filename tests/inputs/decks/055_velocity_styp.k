@@ -30,12 +30,12 @@ plate
       21       1          2.7e-6
       22       1          2.7e-6
 *INITIAL_VELOCITY_GENERATION
-         1         1       0.0       0.0       0.0     -10.0
+         1         3       0.0       0.0       0.0     -10.0
        0.0       0.0       0.0       0.0       0.0       0.0
 *CONTROL_TERMINATION
       0.01
 *DATABASE_BINARY_D3PLOT
      0.001
 *END
-$ Malformed deck (velocity_styp): an initial velocity by part set (STYP 1).
-$ expect: field 'STYP' \(columns 11-20\): STYP = 1 is not supported yet: only STYP = 2
+$ Malformed deck (velocity_styp): an initial velocity by node set (STYP 3).
+$ expect: field 'STYP' \(columns 11-20\): STYP = 3 is not supported yet: STYP = 1 \(ID is a \*SET_PART\) or 2
