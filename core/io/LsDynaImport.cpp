@@ -12,6 +12,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -752,7 +753,11 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
   }
   std::ostringstream xml;
   Teuchos::writeParameterListToXmlOStream(root, xml);
-  out.xml = xml.str();
+  // Teuchos' bookkeeping attributes (ids, used flags, empty doc strings, the validator list)
+  // mean nothing to a reader of the input: left out, as in the inputs written by hand.
+  out.xml = std::regex_replace(
+      xml.str(), std::regex(R"( (docString=""|id="[0-9]+"|isDefault="false"|isUsed="true"))"), "");
+  out.xml = std::regex_replace(out.xml, std::regex(R"(\n *<Validators/>)"), "");
   out.warnings = s.warnings;
   return out;
 }
