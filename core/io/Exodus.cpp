@@ -366,6 +366,20 @@ void checkUniqueIds(const Reader& r, const std::vector<T>& ids, const std::strin
     if (!seen.insert(id).second) r.fail(what + " id " + std::to_string(id) + " appears twice");
 }
 
+// Opens `file` for reading with 64-bit API integers (ids and counts of any file fit, whatever
+// the file stores); InputError when it is not a readable Exodus file.
+int openForReading(const std::string& file) {
+  quietLibrary();
+  int cpuWordSize = sizeof(double), ioWordSize = 0;
+  float version = 0;
+  const int id =
+      ex_open(file.c_str(), EX_READ | EX_ALL_INT64_API, &cpuWordSize, &ioWordSize, &version);
+  if (id < 0)
+    throw InputError("Exodus file '" + file +
+                     "': not a readable Exodus II file: " + libraryMessage());
+  return id;
+}
+
 MeshData readMesh(const std::string& file) {
   if (std::FILE* probe = std::fopen(file.c_str(), "rb")) {
     std::fclose(probe);
@@ -388,15 +402,7 @@ MeshData readMesh(const std::string& file) {
                                                       : std::to_string(header.required)));
   }
   vetAttributes(file);
-  quietLibrary();
-  int cpuWordSize = sizeof(double), ioWordSize = 0;
-  float version = 0;
-  // 64-bit API integers: ids and counts of any file fit, whatever the file stores.
-  const int id =
-      ex_open(file.c_str(), EX_READ | EX_ALL_INT64_API, &cpuWordSize, &ioWordSize, &version);
-  if (id < 0)
-    throw InputError("Exodus file '" + file +
-                     "': not a readable Exodus II file: " + libraryMessage());
+  const int id = openForReading(file);
   FileCloser closer(id);
   Reader r(file, id);
 
@@ -939,14 +945,7 @@ MeshData readExodus(const std::string& file) {
 std::vector<std::vector<double>> readExodusNodalVariables(const std::string& file,
                                                           const std::vector<std::string>& names,
                                                           int step) {
-  quietLibrary();
-  int cpuWordSize = sizeof(double), ioWordSize = 0;
-  float version = 0;
-  const int id =
-      ex_open(file.c_str(), EX_READ | EX_ALL_INT64_API, &cpuWordSize, &ioWordSize, &version);
-  if (id < 0)
-    throw InputError("Exodus file '" + file +
-                     "': not a readable Exodus II file: " + libraryMessage());
+  const int id = openForReading(file);
   FileCloser closer(id);
   Reader r(file, id);
   const int numNodes = r.count(ex_inquire_int(id, EX_INQ_NODES), "node count");

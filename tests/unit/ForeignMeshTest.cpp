@@ -89,13 +89,7 @@ std::string setupError(const std::string& tag, const MeshData& mesh,
   writeScratchMesh(dir, "model.e", mesh);
   const std::string file =
       writeScratchFile(dir, "in.xml", input(std::string(dir) + "/model.e", shellExtra, sphExtra));
-  try {
-    Simulation sim(file, quietRun(dir));
-    sim.setup();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return verification::setupError(file, dir);
 }
 
 const MeshBlock* blockWithId(const MeshData& m, int id) {

@@ -115,15 +115,8 @@ Frame run(const std::string& dir, const std::string& text,
   return firstFrame(results);
 }
 
-std::string setupError(const std::string& dir, const std::string& text) {
-  const std::string file = writeScratchFile(dir, "in.xml", text);
-  try {
-    Simulation sim(file, quietRun(dir));
-    sim.setup();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+std::string errorOf(const std::string& dir, const std::string& text) {
+  return verification::setupError(writeScratchFile(dir, "in.xml", text), dir);
 }
 
 double worst(const Frame& f, const std::function<V3(const V3&, long long)>& expected) {
@@ -260,7 +253,7 @@ TEST(InitialVelocity, FromNodalVariablesOfTheMesh) {
   // Bad input: a variable the file does not have (the error lists those it has), a step it
   // does not have, two names, a generated part.
   auto error = [&](const std::string& tag, const std::string& body) {
-    return setupError(
+    return errorOf(
         std::string(dir) + "/" + tag,
         input(list("base", p("Type", "string", "Solid") + p("Material", "string", "aluminium") +
                                p("Block", "string", "brick") + field(body)),
@@ -297,21 +290,20 @@ TEST(InitialVelocity, BadFieldsAreRefused) {
                            p("Upper Corner", "Array(double)", "{1, 1, 1}") +
                            p("Cells", "Array(double)", "{1, 1, 1}") + field(body));
   };
-  std::string e =
-      setupError(std::string(dir) + "/other",
-                 input(box("aluminium", p("Type", "string", "Linear") +
-                                            p("Gradient X", "Array(double)", "{1, 0, 0}") +
-                                            p("Speed", "double", "2"))));
+  std::string e = errorOf(std::string(dir) + "/other",
+                          input(box("aluminium", p("Type", "string", "Linear") +
+                                                     p("Gradient X", "Array(double)", "{1, 0, 0}") +
+                                                     p("Speed", "double", "2"))));
   EXPECT_NE(e.find("Shrike/Parts/box/Initial Velocity Field: parameter 'Speed' does not apply to "
                    "Type = 'Linear' (it is used by 'Radial')"),
             std::string::npos)
       << e;
-  e = setupError(std::string(dir) + "/missing",
-                 input(box("aluminium", p("Type", "string", "Radial"))));
+  e = errorOf(std::string(dir) + "/missing",
+              input(box("aluminium", p("Type", "string", "Radial"))));
   EXPECT_NE(e.find("Type = 'Radial' needs 'Speed' (mm/ms)"), std::string::npos) << e;
-  e = setupError(std::string(dir) + "/generated",
-                 input(box("aluminium", p("Type", "string", "Variables") +
-                                            p("Variables", "Array(string)", "{A, B, C}"))));
+  e = errorOf(std::string(dir) + "/generated",
+              input(box("aluminium", p("Type", "string", "Variables") +
+                                         p("Variables", "Array(string)", "{A, B, C}"))));
   EXPECT_NE(e.find("the part must be read from a block of the mesh ('Block'), not generated"),
             std::string::npos)
       << e;
@@ -324,7 +316,7 @@ TEST(InitialVelocity, BadFieldsAreRefused) {
           list("Parts", box("steel", p("Type", "string", "Rotation") +
                                          p("Angular Velocity", "Array(double)", "{0, 0, 1}"))) +
           list("Time", p("End Time", "double", "1e-5")));
-  e = setupError(std::string(dir) + "/rigid", rigid);
+  e = errorOf(std::string(dir) + "/rigid", rigid);
   EXPECT_NE(e.find("Shrike/Parts/box/Initial Velocity Field: a rigid part moves as one body"),
             std::string::npos)
       << e;

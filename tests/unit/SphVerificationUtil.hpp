@@ -14,6 +14,7 @@
 #include <string>
 
 #include "core/Comm.hpp"
+#include "core/Error.hpp"
 #include "core/Particles.hpp"
 #include "core/Simulation.hpp"
 #include "core/io/Exodus.hpp"
@@ -91,7 +92,8 @@ inline std::string writeScratchFile(const std::string& dir, const std::string& n
 
 // The input file `source` with each (from, to) replacement made once (each `from` must be in
 // it), written to dir/name on rank 0; returns the path.
-inline std::string editedInput(const std::string& dir, const std::string& name, const std::string& source,
+inline std::string editedInput(const std::string& dir, const std::string& name,
+                               const std::string& source,
                                const std::vector<std::pair<std::string, std::string>>& edits) {
   std::string text;
   {
@@ -122,7 +124,8 @@ void stepToEnd(Simulation& sim, F&& afterStep) {
 }
 
 // Writes `mesh` as the Exodus file dir/name on rank 0 (every rank waits).
-inline void writeScratchMesh(const std::string& dir, const std::string& name, const MeshData& mesh) {
+inline void writeScratchMesh(const std::string& dir, const std::string& name,
+                             const MeshData& mesh) {
   if (Comm::world().root()) {
     std::filesystem::create_directories(dir);
     writeExodusMesh(dir + "/" + name, mesh);
@@ -135,6 +138,18 @@ inline RunOptions quietRun(const std::string& dir) {
   o.outputDirectory = dir;
   o.quiet = true;
   return o;
+}
+
+// The message of the InputError that setting up the input `file` (outputs in dir) gives; ""
+// when it sets up.
+inline std::string setupError(const std::string& file, const std::string& dir) {
+  try {
+    Simulation sim(file, quietRun(dir));
+    sim.setup();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 // Rotation matrix about the unit axis n by angle t (Rodrigues).
@@ -154,7 +169,8 @@ inline std::array<double, 6> rotateVoigt(const std::array<std::array<double, 3>,
     for (int j = 0; j < 3; ++j) {
       U[i][j] = 0;
       for (int k = 0; k < 3; ++k)
-        for (int l = 0; l < 3; ++l) U[i][j] += Q[size_t(i)][size_t(k)] * S[k][l] * Q[size_t(j)][size_t(l)];
+        for (int l = 0; l < 3; ++l)
+          U[i][j] += Q[size_t(i)][size_t(k)] * S[k][l] * Q[size_t(j)][size_t(l)];
     }
   return {U[0][0], U[1][1], U[2][2], U[0][1], U[1][2], U[2][0]};
 }
