@@ -29,13 +29,13 @@ void contact(Model& s, const DeckKeyword& k, size_t first, bool surfaceToSurface
   r.sstyp = int(c.integer(2, 0)), r.mstyp = int(c.integer(3, 0));
   if (r.ssid <= 0) c.fail(0, "the slave SSID must be a positive id");
   if (r.msid <= 0) c.fail(1, "the master MSID must be a positive id");
-  if (r.sstyp != 0 && r.sstyp != 2 && r.sstyp != 3 && !(r.sstyp == 4 && !surfaceToSurface))
+  if (!(r.sstyp >= 0 && r.sstyp <= 3) && !(r.sstyp == 4 && !surfaceToSurface))
     c.fail(2, "SSTYP = " + std::to_string(r.sstyp) +
-                  " is not supported: 0 (segment set), 2 (part set), 3 (part)" +
+                  " is not supported: 0 (segment set), 1 (shell set), 2 (part set), 3 (part)" +
                   (surfaceToSurface ? "" : " or 4 (node set)"));
-  if (r.mstyp != 0 && r.mstyp != 2 && r.mstyp != 3)
+  if (!(r.mstyp >= 0 && r.mstyp <= 3))
     c.fail(3, "MSTYP = " + std::to_string(r.mstyp) +
-                  " is not supported: 0 (segment set), 2 (part set) or 3 (part)");
+                  " is not supported: 0 (segment set), 1 (shell set), 2 (part set) or 3 (part)");
   unsupported(s, c, 4, 0, "contact boxes");
   unsupported(s, c, 5, 0, "contact boxes");
   // SPR, MPR: the interface forces in the output (Shrike's time history always has them).
@@ -94,14 +94,14 @@ void contact(Model& s, const DeckKeyword& k, size_t first, bool surfaceToSurface
 std::vector<KeywordHandler> contactKeywords() {
   return {
       {{"CONTACT_AUTOMATIC_NODES_TO_SURFACE",
-        "SSID MSID SSTYP (0, 2, 3, 4) MSTYP (0, 2, 3); FS FD DC VDC; SFS; SOFT (0, 1) SOFSCL",
+        "SSID MSID SSTYP (0-4) MSTYP (0-3); FS FD DC VDC; SFS; SOFT (0, 1) SOFSCL",
         "'Particles to Surface' (SPH slaves) or 'Nodes to Surface' (FE slaves): Static and "
         "Dynamic Friction, Decay Coefficient, Damping = VDC / 100, Penalty Scale = 0.1 SFS (SLSFAC "
         "0.1), "
         "Soft Scale = SOFSCL"},
        [](Model& s, const DeckKeyword& k, size_t f) { contact(s, k, f, false); },
        {}},
-      {{"CONTACT_AUTOMATIC_SURFACE_TO_SURFACE", "as NODES_TO_SURFACE (SSTYP 0, 2, 3)",
+      {{"CONTACT_AUTOMATIC_SURFACE_TO_SURFACE", "as NODES_TO_SURFACE (SSTYP 0-3)",
         "as NODES_TO_SURFACE, 'Nodes to Surface' with 'Symmetric' for FE slaves"},
        [](Model& s, const DeckKeyword& k, size_t f) { contact(s, k, f, true); },
        {}},

@@ -72,6 +72,15 @@ std::string sanitized(const std::string& title) {
   return s;
 }
 
+// The nodes of a hex8's side k + 1 (Exodus numbering), sorted: the face's key.
+std::array<int, 4> hexFace(const int* c, int k) {
+  static const int sides[6][4] = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6},
+                                  {0, 4, 7, 3}, {0, 3, 2, 1}, {4, 5, 6, 7}};
+  std::array<int, 4> f{c[sides[k][0]], c[sides[k][1]], c[sides[k][2]], c[sides[k][3]]};
+  std::sort(f.begin(), f.end());
+  return f;
+}
+
 Teuchos::Array<double> vec(const double v[3]) {
   Teuchos::Array<double> a;
   for (int d = 0; d < 3; ++d) a.push_back(v[d]);
@@ -647,8 +656,6 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
   std::map<long long, std::string> sideSetName;
   if (!s.segmentSets.empty()) {
     std::map<std::array<int, 4>, std::pair<int, int>> faces;  // sorted nodes -> (element, side)
-    static const int hexSides[6][4] = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6},
-                                       {0, 4, 7, 3}, {0, 3, 2, 1}, {4, 5, 6, 7}};
     int base = 0;
     for (const MeshBlock& blk : mesh.blocks) {
       const int per = nodesPerElement(blk.type);
@@ -659,9 +666,7 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
           faces.emplace(f, std::make_pair(base + e, side));
         };
         if (blk.type == ElementType::Hex8)
-          for (int k = 0; k < 6; ++k)
-            put({c[hexSides[k][0]], c[hexSides[k][1]], c[hexSides[k][2]], c[hexSides[k][3]]},
-                k + 1);
+          for (int k = 0; k < 6; ++k) put(hexFace(c, k), k + 1);
         else if (blk.type == ElementType::Shell4)
           put({c[0], c[1], c[2], c[3]}, 1);
       }
@@ -692,6 +697,80 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
         ss.sides.push_back(face->second.second);
       }
       sideSetName[sid] = ss.name;
+      mesh.sideSets.push_back(std::move(ss));
+    }
+  }
+  // Element sets that contacts use (STYP 1) into side sets: a *SET_SHELL_LIST's shells by
+  // their side 1, a *SET_SOLID's solids by their faces on the exterior of their part (LS-DYNA
+  // reads STYP 1 as a shell set only; a solid set when no shell set has the id is Shrike's).
+  std::map<long long, std::string> elementSetSide;
+  {
+    std::set<long long> used;
+    for (const ContactRec& c : s.contacts) {
+      if (c.sstyp == 1) used.insert(c.ssid);
+      if (c.mstyp == 1) used.insert(c.msid);
+    }
+    for (const auto* sets : {&s.shellSets, &s.solidSets})
+      for (const auto& [sid, set] : *sets)
+        if (!used.count(sid) || (sets == &s.solidSets && s.shellSets.count(sid)))
+          s.warnings.push_back(set.where + ": " + (sets == &s.shellSets ? "shell" : "solid") +
+                               " set " + std::to_string(sid) +
+                               " is not a contact's surface (STYP 1): not used");
+    std::set<int> sideIds;
+    for (const SideSetData& ss : mesh.sideSets) sideIds.insert(ss.id);
+    // Each element of the deck by its id: (block, element in the block).
+    std::unordered_map<long long, std::pair<int, int>> shellAt, solidAt;
+    std::vector<int> blockBase;
+    std::vector<std::map<std::array<int, 4>, int>> faceCount(mesh.blocks.size());
+    int base = 0;
+    for (size_t b = 0; b < mesh.blocks.size(); ++b) {
+      const MeshBlock& blk = mesh.blocks[b];
+      blockBase.push_back(base);
+      base += blk.numElements();
+      if (blk.type == ElementType::Sphere) continue;
+      auto& at = blk.type == ElementType::Hex8 ? solidAt : shellAt;
+      for (int e = 0; e < blk.numElements(); ++e) at[blk.elementIds[size_t(e)]] = {int(b), e};
+    }
+    for (long long sid : used) {
+      const bool shell = s.shellSets.count(sid) > 0;
+      if (!shell && !s.solidSets.count(sid)) continue;  // the contact names the missing set
+      const Set& set = shell ? s.shellSets.at(sid) : s.solidSets.at(sid);
+      SideSetData ss;
+      ss.id = int(sid);
+      while (sideIds.count(ss.id)) ++ss.id;  // a segment set has the id
+      sideIds.insert(ss.id);
+      ss.name = set.name;
+      for (long long eid : set.ids) {
+        const auto& at = shell ? shellAt : solidAt;
+        const auto it = at.find(eid);
+        if (it == at.end()) {
+          s.errors.push_back(set.where + ": " + (shell ? "shell " : "solid ") +
+                             std::to_string(eid) + " is not an element of the deck (" +
+                             (shell ? "*ELEMENT_SHELL" : "*ELEMENT_SOLID") + ")");
+          continue;
+        }
+        const auto [b, e] = it->second;
+        if (shell) {
+          ss.elements.push_back(blockBase[size_t(b)] + e), ss.sides.push_back(1);
+          continue;
+        }
+        const MeshBlock& blk = mesh.blocks[size_t(b)];
+        auto& count = faceCount[size_t(b)];
+        if (count.empty())
+          for (int q = 0; q < blk.numElements(); ++q)
+            for (int k = 0; k < 6; ++k) ++count[hexFace(&blk.connectivity[size_t(q * 8)], k)];
+        for (int k = 0; k < 6; ++k)
+          if (count[hexFace(&blk.connectivity[size_t(e * 8)], k)] == 1)
+            ss.elements.push_back(blockBase[size_t(b)] + e), ss.sides.push_back(k + 1);
+      }
+      if (ss.elements.empty()) {
+        s.errors.push_back(set.where + ": the " + (shell ? "shell" : "solid") + " set " +
+                           std::to_string(sid) + " has no " +
+                           (shell ? "elements" : "faces on the exterior of its part") +
+                           ": a contact surface needs faces");
+        continue;
+      }
+      elementSetSide[sid] = ss.name;
       mesh.sideSets.push_back(std::move(ss));
     }
   }
@@ -740,13 +819,17 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
     Teuchos::ParameterList& cl = root.sublist("Contacts").sublist(c.name);
     const bool particles = sph > 0;
     cl.set("Type", std::string(particles ? "Particles to Surface" : "Nodes to Surface"));
-    auto sideSet = [&](long long id, const char* role, const char* param) {
-      const auto n = sideSetName.find(id);
-      if (n == sideSetName.end())
+    auto sideSet = [&](long long id, int typ, const char* role, const char* param) {
+      const auto& names = typ == 0 ? sideSetName : elementSetSide;
+      const auto n = names.find(id);
+      if (n != names.end())
+        cl.set(param, Teuchos::Array<std::string>(1, n->second));
+      else if (typ == 0)
         s.errors.push_back(c.where + ": " + role + " segment set " + std::to_string(id) +
                            " is not defined (*SET_SEGMENT)");
-      else
-        cl.set(param, Teuchos::Array<std::string>(1, n->second));
+      else if (!s.shellSets.count(id) && !s.solidSets.count(id))
+        s.errors.push_back(c.where + ": " + role + " shell set " + std::to_string(id) +
+                           " is not defined (*SET_SHELL_LIST, or *SET_SOLID)");
     };
     if (c.sstyp == 4) {
       const auto n = nodeSetName.find(c.ssid);
@@ -755,13 +838,13 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
                            " is not defined (*SET_NODE_LIST)");
       else
         cl.set("Slave Node Sets", Teuchos::Array<std::string>(1, n->second));
-    } else if (c.sstyp == 0) {
-      sideSet(c.ssid, "slave", "Slave Side Sets");
+    } else if (c.sstyp == 0 || c.sstyp == 1) {
+      sideSet(c.ssid, c.sstyp, "slave", "Slave Side Sets");
     } else {
       cl.set("Slave Parts", slaves);
     }
-    if (c.mstyp == 0)
-      sideSet(c.msid, "master", "Master Side Sets");
+    if (c.mstyp == 0 || c.mstyp == 1)
+      sideSet(c.msid, c.mstyp, "master", "Master Side Sets");
     else
       cl.set("Master Parts", masters);
     if (c.surfaceToSurface && !particles) cl.set("Symmetric", true);

@@ -1,5 +1,6 @@
 // The LS-DYNA importer's mesh keywords: *NODE, *ELEMENT_SOLID/SHELL/SPH, *PART, *SECTION_SOLID/
-// SHELL/SPH, *SET_NODE_LIST, *SET_PART_LIST and *SET_SEGMENT (core/io/LsDynaModel.hpp).
+// SHELL/SPH, *SET_NODE_LIST, *SET_PART_LIST, *SET_SHELL_LIST, *SET_SOLID (with _GENERATE)
+// and *SET_SEGMENT (core/io/LsDynaModel.hpp).
 #include <cctype>
 #include <string>
 #include <vector>
@@ -159,25 +160,47 @@ void sectionSph(Model& s, const DeckKeyword& k, size_t first) {
   addSection(s, c, sec);
 }
 
-// *SET_NODE_LIST / *SET_PART_LIST: SID (DA1-DA4: 0) then ids, 8 a card (0 or blank: none).
+// *SET_NODE_LIST / *SET_PART_LIST / *SET_SHELL_LIST: SID (DA1-DA4: 0) SOLVER; *SET_SOLID: SID
+// SOLVER. Then ids, 8 a card (0 or blank: none), or with _GENERATE ranges: B1 E1 B2 E2 ... (the
+// ids B to E; blank pairs: none).
 void setList(Model& s, const DeckKeyword& k, size_t first, std::map<long long, Set>& sets,
-             const std::string& what) {
-  const DeckCard c(*s.deck, k, first, {10, 10, 10, 10, 10, 10},
-                   {"SID", "DA1", "DA2", "DA3", "DA4", "SOLVER"});
+             const std::string& what, bool attributes, bool generate) {
+  const DeckCard c(*s.deck, k, first,
+                   attributes ? std::vector<int>{10, 10, 10, 10, 10, 10} : std::vector<int>{10, 10},
+                   attributes
+                       ? std::vector<std::string>{"SID", "DA1", "DA2", "DA3", "DA4", "SOLVER"}
+                       : std::vector<std::string>{"SID", "SOLVER"});
   const long long sid = c.integer(0, 0);
   if (sid <= 0) c.fail(0, "a set id must be a positive integer");
   if (sets.count(sid)) c.fail(0, what + " set " + std::to_string(sid) + " is defined twice");
-  for (int a = 1; a < 5; ++a) unsupported(s, c, a, 0, "set attributes");
+  if (attributes)
+    for (int a = 1; a < 5; ++a) unsupported(s, c, a, 0, "set attributes");
   Set set;
   set.name = s.title.empty() ? what + "_set_" + std::to_string(sid) : s.title;
   set.where = c.where(0);
   for (size_t i = first + 1; i < k.cards.size(); ++i) {
-    const DeckCard d(*s.deck, k, i, std::vector<int>(8, 10),
-                     {"ID1", "ID2", "ID3", "ID4", "ID5", "ID6", "ID7", "ID8"});
-    for (int a = 0; a < 8; ++a) {
+    const DeckCard d(
+        *s.deck, k, i, std::vector<int>(8, 10),
+        generate
+            ? std::vector<std::string>{"B1", "E1", "B2", "E2", "B3", "E3", "B4", "E4"}
+            : std::vector<std::string>{"ID1", "ID2", "ID3", "ID4", "ID5", "ID6", "ID7", "ID8"});
+    for (int a = 0; a < 8; a += generate ? 2 : 1) {
       const long long id = d.integer(a, 0);
       if (id < 0) d.fail(a, "an id must be positive");
-      if (id > 0) set.ids.push_back(id);
+      if (!generate) {
+        if (id > 0) set.ids.push_back(id);
+        continue;
+      }
+      const long long last = d.integer(a + 1, 0);
+      if (id == 0 && last == 0) continue;
+      if (id == 0) d.fail(a, "the range's first id is missing");
+      if (last < id)
+        d.fail(a + 1, "the range ends at " + std::to_string(last) + ", before its first id " +
+                          std::to_string(id));
+      if (last - id >= 100000000)
+        d.fail(a + 1, "the range " + std::to_string(id) + "-" + std::to_string(last) +
+                          " holds more than 1e8 ids");
+      for (long long n = id; n <= last; ++n) set.ids.push_back(n);
     }
   }
   sets[sid] = set;
@@ -241,7 +264,14 @@ std::vector<KeywordHandler> meshKeywords() {
        {}},
       {{"SECTION_SPH", "SECID CSLH HMIN HMAX", "SPH parts: CSLH, HMIN, HMAX"}, sectionSph, {}},
       {{"SET_NODE_LIST", "SID; NID1-NID8 ...", "a node set of the mesh (id SID)"},
-       [](Model& s, const DeckKeyword& k, size_t f) { setList(s, k, f, s.nodeSets, "node"); },
+       [](Model& s, const DeckKeyword& k, size_t f) {
+         setList(s, k, f, s.nodeSets, "node", true, false);
+       },
+       {}},
+      {{"SET_NODE_LIST_GENERATE", "SID; B1 E1 B2 E2 ...", "as SET_NODE_LIST, the nodes B to E"},
+       [](Model& s, const DeckKeyword& k, size_t f) {
+         setList(s, k, f, s.nodeSets, "node", true, true);
+       },
        {}},
       {{"SET_SEGMENT", "SID; N1 N2 N3 N4 ...",
         "a side set of the mesh (each segment the face of an element of the deck with those "
@@ -249,7 +279,37 @@ std::vector<KeywordHandler> meshKeywords() {
        setSegment,
        {}},
       {{"SET_PART_LIST", "SID; PID1-PID8 ...", "a part set (for STYP = 1 and contacts)"},
-       [](Model& s, const DeckKeyword& k, size_t f) { setList(s, k, f, s.partSets, "part"); },
+       [](Model& s, const DeckKeyword& k, size_t f) {
+         setList(s, k, f, s.partSets, "part", true, false);
+       },
+       {}},
+      {{"SET_PART_LIST_GENERATE", "SID; B1 E1 B2 E2 ...", "as SET_PART_LIST, the parts B to E"},
+       [](Model& s, const DeckKeyword& k, size_t f) {
+         setList(s, k, f, s.partSets, "part", true, true);
+       },
+       {}},
+      {{"SET_SHELL_LIST", "SID; EID1-EID8 ...",
+        "for contacts (STYP 1): a side set of the mesh, each shell's face"},
+       [](Model& s, const DeckKeyword& k, size_t f) {
+         setList(s, k, f, s.shellSets, "shell", true, false);
+       },
+       {"SET_SHELL"}},
+      {{"SET_SHELL_LIST_GENERATE", "SID; B1 E1 B2 E2 ...", "as SET_SHELL_LIST, the shells B to E"},
+       [](Model& s, const DeckKeyword& k, size_t f) {
+         setList(s, k, f, s.shellSets, "shell", true, true);
+       },
+       {}},
+      {{"SET_SOLID", "SID; EID1-EID8 ...",
+        "for contacts (STYP 1 when no *SET_SHELL has the id, a Shrike extension): a side set of "
+        "the mesh, the solids' faces on the exterior of their part"},
+       [](Model& s, const DeckKeyword& k, size_t f) {
+         setList(s, k, f, s.solidSets, "solid", false, false);
+       },
+       {}},
+      {{"SET_SOLID_GENERATE", "SID; B1 E1 B2 E2 ...", "as SET_SOLID, the solids B to E"},
+       [](Model& s, const DeckKeyword& k, size_t f) {
+         setList(s, k, f, s.solidSets, "solid", false, true);
+       },
        {}},
   };
 }

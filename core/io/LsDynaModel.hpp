@@ -59,7 +59,7 @@ struct MaterialRec {
 struct EosRec {
   std::string type;  // Shrike's EOS Type
   Values values;
-  double e0 = 0;           // internal energy per unit reference volume (LS-DYNA's E0)
+  double e0 = 0;  // internal energy per unit reference volume (LS-DYNA's E0)
   // The bulk modulus, for E and PR from G: rho0 c^2 (Gruneisen: c = C) or C1 (polynomial).
   double soundSpeed = 0, c1 = 0;
   double bulkModulus(double rho0) const { return c1 > 0 ? c1 : rho0 * soundSpeed * soundSpeed; }
@@ -139,6 +139,8 @@ struct Model {
   std::vector<VelocityGeneration> velocities;
   std::vector<NodeVelocity> nodeVelocities;
   std::map<long long, Set> nodeSets, partSets;
+  // *SET_SHELL_LIST / *SET_SOLID: element ids, for contacts (STYP 1).
+  std::map<long long, Set> shellSets, solidSets;
   // *SET_SEGMENT: each segment's four node ids (N3 = N4 refused), in Set::ids by fours.
   std::map<long long, Set> segmentSets;
   std::vector<Spc> spcs;

@@ -372,6 +372,19 @@ case("plp_curve_start", "a hardening curve not starting at 0", plp_curve([("0.05
 case("plp_both", "both a curve and EPS/ES points", jc(PLPC + row(0.0, 0.1) + row(0.25, 0.35) + "*DEFINE_CURVE\n         7\n" + "%20s%20s\n%20s%20s\n" % ("0.0", "0.25", "1.0", "0.5")),
      r"field 'ES1' \(columns 1-10\): both LCSS and the EPS/ES points are given")
 
+# --- element sets as contact surfaces (STYP 1)
+ESET = lambda sets: insert("*END", sets + CONTACT.replace("         1         2         3         3\n", "         1         7         3         1\n", 1))
+case("solid_set_good", "an SPH-to-face contact on a solid set (valid)", ESET("*SET_SOLID\n         7\n        10\n"),
+     r"input and mesh are valid", exit=0)
+case("solid_set_element", "a solid set naming an element that does not exist", ESET("*SET_SOLID\n         7\n        10        11\n"),
+     r"\*SET_SOLID, card 1, field 'SID' \(columns 1-10\): solid 11 is not an element of the deck \(\*ELEMENT_SOLID\)")
+case("shell_set_missing", "a contact on a shell set that does not exist", ESET(""),
+     r"field 'SSID' \(columns 1-10\): master shell set 7 is not defined \(\*SET_SHELL_LIST, or \*SET_SOLID\)")
+case("set_range_reversed", "a generated range that ends before it starts", ESET("*SET_SOLID_GENERATE\n         7\n        10         9\n"),
+     r"\*SET_SOLID_GENERATE, card 2, field 'E1' \(columns 11-20\): the range ends at 9, before its first id 10")
+case("shell_set_solid", "a shell set naming a solid", ESET("*SET_SHELL_LIST\n         7\n        10\n"),
+     r"\*SET_SHELL_LIST, card 1, field 'SID' \(columns 1-10\): shell 10 is not an element of the deck \(\*ELEMENT_SHELL\)")
+
 
 def main():
     os.makedirs(OUT, exist_ok=True)

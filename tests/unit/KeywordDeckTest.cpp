@@ -679,6 +679,86 @@ TEST(KeywordDeck, SegmentSetMaster) {
   EXPECT_EQ(contact.strings("Slave Parts"), (std::vector<std::string>{"ball"}));
 }
 
+// Element sets as contact surfaces (STYP 1): a *SET_SHELL_LIST_GENERATE's shells become a side
+// set on their side 1 (the master); a *SET_SOLID's solids one on their faces on the exterior of
+// the part, the face the two bricks share left out (the slave). The model builds with them; a
+// missing element, a missing set and a set no contact uses are reported.
+TEST(KeywordDeck, ElementSetSurfaces) {
+  const verification::ScratchDirectory dir("deck-element-sets");
+  std::string nodes = unitCubeNodes();
+  for (int a = 0; a < 4; ++a) {  // the second brick's top (nodes 9-12 above 5-8)
+    const double c[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    char line[80];
+    std::snprintf(line, sizeof line, "%8d%16.6f%16.6f%16.6f\n", 9 + a, c[a][0], c[a][1], 2.0);
+    nodes += line;
+  }
+  nodes +=  // the plate below the bricks: shells 30 and 31
+      "      21            -1.0            -1.0            -0.5\n"
+      "      22             0.5            -1.0            -0.5\n"
+      "      23             2.0            -1.0            -0.5\n"
+      "      24            -1.0             2.0            -0.5\n"
+      "      25             0.5             2.0            -0.5\n"
+      "      26             2.0             2.0            -0.5\n";
+  auto deck = [&](const std::string& sets, const std::string& contact) {
+    return "*MAT_ELASTIC\n         1    2.7e-6      70.0       0.3\n"
+           "*SECTION_SOLID\n         1\n*SECTION_SHELL\n         2         2\n       0.1\n"
+           "*PART\nbricks\n         1         1         1\nplate\n         2         2         "
+           "1\n" +
+           nodes +
+           "*ELEMENT_SOLID\n"
+           "      10       1       1       2       3       4       5       6       7       8\n"
+           "      11       1       5       6       7       8       9      10      11      12\n"
+           "*ELEMENT_SHELL\n      30       2      21      22      25      24\n"
+           "      31       2      22      23      26      25\n" +
+           sets + contact + "*CONTROL_TERMINATION\n    1.0e-5\n";
+  };
+  const std::string sets =
+      "*SET_SOLID_TITLE\nlower\n         4\n        10\n"
+      "*SET_SHELL_LIST_GENERATE\n         5\n        30        31\n";
+  const std::string contact =
+      "*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE\n         4         5"
+      "         1         1\n       0.0\n       1.0\n";
+  const std::string good = write(dir, "good.k", deck(sets, contact));
+  const std::string xml = writeImportedDeck(good, std::string(dir) + "/out/good", false);
+  const MeshData m = readExodus(std::string(dir) + "/out/good.e");
+  ASSERT_EQ(m.sideSets.size(), 2u);
+  EXPECT_EQ(m.sideSets[0].id, 4);
+  EXPECT_EQ(m.sideSets[0].name, "lower");
+  EXPECT_EQ(m.sideSets[0].elements, (std::vector<int>(5, 0)));  // brick 10 is the block's first
+  EXPECT_EQ(m.sideSets[0].sides, (std::vector<int>{1, 2, 3, 4, 5}));  // not side 6, the shared
+  EXPECT_EQ(m.sideSets[1].id, 5);
+  EXPECT_EQ(m.sideSets[1].name, "shell_set_5");
+  EXPECT_EQ(m.sideSets[1].elements, (std::vector<int>{2, 3}));
+  EXPECT_EQ(m.sideSets[1].sides, (std::vector<int>{1, 1}));
+  Simulation sim(xml, verification::quietRun(std::string(dir) + "/run"));
+  sim.setup();
+  const Params c = sim.model().input.sublist("Contacts").sublist("contact_1");
+  EXPECT_EQ(c.string("Type"), "Nodes to Surface");
+  EXPECT_EQ(c.strings("Slave Side Sets"), (std::vector<std::string>{"lower"}));
+  EXPECT_EQ(c.strings("Master Side Sets"), (std::vector<std::string>{"shell_set_5"}));
+  EXPECT_TRUE(c.boolean("Symmetric"));
+
+  const std::string missing = write(
+      dir, "missing.k",
+      deck("*SET_SOLID\n         4\n        10        12\n*SET_SOLID\n         6\n        11\n",
+           "*CONTACT_AUTOMATIC_NODES_TO_SURFACE\n         4         7         1         1\n"
+           "       0.0\n       1.0\n"));
+  const std::string e = error([&] { importKeywordDeck(missing, {}); });
+  EXPECT_NE(e.find(": solid 12 is not an element of the deck (*ELEMENT_SOLID)"), std::string::npos)
+      << e;
+  EXPECT_NE(e.find(": master shell set 7 is not defined (*SET_SHELL_LIST, or *SET_SOLID)"),
+            std::string::npos)
+      << e;
+  const std::string unused =
+      write(dir, "unused.k", deck(sets + "*SET_SHELL_LIST\n         8\n        30\n", contact));
+  const ImportedDeck d = importKeywordDeck(unused, {});
+  bool warned = false;
+  for (const std::string& w : d.warnings)
+    warned = warned || w.find("shell set 8 is not a contact's surface (STYP 1): not used") !=
+                           std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
 // *MAT_024 with its hardening curve: LCSS's points (scaled by SFA and SFO) become the
 // 'Plastic Strains' and 'Yield Stresses' of a Piecewise-Linear Plastic material; with EPS/ES
 // points those. The model builds with them.
