@@ -901,7 +901,9 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
       Teuchos::ParameterList& el = ml.sublist("EOS");
       el.set("Type", e->second.type);
       for (const auto& [k, v] : e->second.values) el.set(k, v);
-      if (e->second.type == "Mie-Gruneisen" && e->second.e0 != 0)
+      for (const auto& [k, v] : e->second.tables)
+        el.set(k, Teuchos::Array<double>(v.begin(), v.end()));
+      if ((e->second.type == "Mie-Gruneisen" || e->second.type == "Tabulated") && e->second.e0 != 0)
         el.set("E0", e->second.e0 / m.density);
     }
     if (m.type == "Johnson-Cook" && !m.elasticGiven) {

@@ -1,7 +1,7 @@
 // The LS-DYNA importer's materials, equations of state and curves: *MAT_ELASTIC (001),
 // *MAT_PLASTIC_KINEMATIC (003), *MAT_NULL (009), *MAT_JOHNSON_COOK (015), *MAT_RIGID (020),
 // *MAT_PIECEWISE_LINEAR_PLASTICITY (024, its bilinear form), *EOS_GRUNEISEN,
-// *EOS_LINEAR_POLYNOMIAL, *DEFINE_CURVE (core/io/LsDynaModel.hpp).
+// *EOS_LINEAR_POLYNOMIAL, *EOS_TABULATED, *DEFINE_CURVE (core/io/LsDynaModel.hpp).
 #include <cmath>
 #include <string>
 #include <vector>
@@ -317,6 +317,61 @@ void eosLinearPolynomial(Model& s, const DeckKeyword& k, size_t first) {
   }
 }
 
+// *EOS_TABULATED: EOSID GAMA E0 V0; then EV1-EV10, C1-C10 and T1-T10, five 16-column fields a
+// card (two cards each; cards left out are blank). EV decreases from tension into compression;
+// a blank EV after the first ends the table.
+void eosTabulated(Model& s, const DeckKeyword& k, size_t first) {
+  const DeckCard c(*s.deck, k, first, {10, 10, 10, 10}, {"EOSID", "GAMA", "E0", "V0"});
+  EosRec& e = eos(s, c, "Tabulated");
+  e.values = {{"Gamma", c.real(1, 0)}};
+  e.e0 = c.real(2, 0);
+  v0(s, k, first, 3, {10, 10, 10, 10}, {"EOSID", "GAMA", "E0", "V0"});
+  if (k.cards.size() > first + 7)
+    throw InputError(k.where() + ": " + std::to_string(k.cards.size() - first) +
+                     " cards: *EOS_TABULATED has seven (EOSID GAMA E0 V0; EV1-EV5; EV6-EV10; "
+                     "C1-C5; C6-C10; T1-T5; T6-T10)");
+  const char* what[3] = {"EV", "C", "T"};
+  std::vector<double> v[3];
+  int points = 10;
+  for (int t = 0; t < 3; ++t)
+    for (int half = 0; half < 2; ++half) {
+      const size_t card = first + 1 + size_t(2 * t + half);
+      std::vector<std::string> names;
+      for (int a = 1; a <= 5; ++a) names.push_back(what[t] + std::to_string(5 * half + a));
+      for (int a = 0; a < 5; ++a) {
+        const int i = 5 * half + a;
+        if (card >= k.cards.size()) {  // a card left out: blank
+          if (t == 0 && i > 0 && points == 10) points = i;
+          if (i < points) v[t].push_back(0);
+          continue;
+        }
+        const DeckCard d(*s.deck, k, card, std::vector<int>(5, 16), names);
+        if (t == 0 && i > 0 && d.blank(a) && points == 10) points = i;
+        if (i >= points) {
+          if (!d.blank(a))
+            d.fail(a, "the table ends at point " + std::to_string(points) + " (EV" +
+                          std::to_string(points + 1) + " is blank): " + names[size_t(a)] +
+                          " has no point");
+          continue;
+        }
+        v[t].push_back(d.real(a, 0));
+        if (t == 0 && i > 0 && !(v[0][size_t(i)] < v[0][size_t(i - 1)]))
+          d.fail(a, "the volumetric strains EV must decrease (from tension into compression): " +
+                        names[size_t(a)] + " = " + number(v[0][size_t(i)]) + " after " +
+                        number(v[0][size_t(i - 1)]));
+      }
+    }
+  if (points < 2) c.fail(0, "the table needs at least two points (EV1, EV2)");
+  for (int i = 1; i < points; ++i)
+    if (v[0][size_t(i)] < 0 && v[0][size_t(i - 1)] >= 0)
+      e.c1 = (v[1][size_t(i)] - v[1][size_t(i - 1)]) / (v[0][size_t(i - 1)] - v[0][size_t(i)]);
+  if (e.c1 == 0)  // eps = 0 outside the table: its nearer end segment
+    e.c1 = v[0][0] < 0 ? (v[1][1] - v[1][0]) / (v[0][0] - v[0][1])
+                       : (v[1][size_t(points - 1)] - v[1][size_t(points - 2)]) /
+                             (v[0][size_t(points - 2)] - v[0][size_t(points - 1)]);
+  e.tables = {{"Volumetric Strains", v[0]}, {"Cold Pressures", v[1]}, {"Thermal Terms", v[2]}};
+}
+
 // *DEFINE_CURVE: LCID SIDR SFA SFO OFFA OFFO DATTYP; then A1 O1 (20 columns each) ...
 void defineCurve(Model& s, const DeckKeyword& k, size_t first) {
   const DeckCard c(*s.deck, k, first, std::vector<int>(7, 10),
@@ -376,11 +431,16 @@ std::vector<KeywordHandler> materialKeywords() {
         "EOS Mie-Gruneisen of the parts naming it, E0 / RO as its specific E0 (a warning "
         "when GAMAO or A is given: Shrike's energy term is rho e, LS-DYNA's rho0 e)"},
        eosGruneisen,
-       {}},
+       {"EOS_004"}},
       {{"EOS_LINEAR_POLYNOMIAL", "EOSID C0-C6; E0 V0 (1)",
         "EOS Linear Polynomial; E0 / RO as the SPH parts' 'Initial Specific Energy'"},
        eosLinearPolynomial,
-       {}},
+       {"EOS_001"}},
+      {{"EOS_TABULATED", "EOSID GAMA E0 V0 (1); EV1-EV10; C1-C10; T1-T10",
+        "EOS Tabulated ('Volumetric Strains', 'Cold Pressures', 'Thermal Terms', 'Gamma'; E0 / "
+        "RO as its E0)"},
+       eosTabulated,
+       {"EOS_009"}},
       {{"DEFINE_CURVE", "LCID SFA SFO OFFA OFFO; A O ...",
         "a curve (x = SFA (A + OFFA), y = SFO (O + OFFO)); no keyword read uses one yet (a "
         "warning)"},

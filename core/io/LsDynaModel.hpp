@@ -59,8 +59,10 @@ struct MaterialRec {
 struct EosRec {
   std::string type;  // Shrike's EOS Type
   Values values;
+  std::vector<std::pair<std::string, std::vector<double>>> tables;  // *EOS_TABULATED's
   double e0 = 0;  // internal energy per unit reference volume (LS-DYNA's E0)
-  // The bulk modulus, for E and PR from G: rho0 c^2 (Gruneisen: c = C) or C1 (polynomial).
+  // The bulk modulus, for E and PR from G: rho0 c^2 (Gruneisen: c = C) or C1 (polynomial; the
+  // tabulated: the slope -dC/deps at eps = 0).
   double soundSpeed = 0, c1 = 0;
   double bulkModulus(double rho0) const { return c1 > 0 ? c1 : rho0 * soundSpeed * soundSpeed; }
   std::string where;

@@ -1,7 +1,10 @@
 // The equations of state. Each is a small functor evaluated pointwise in one labelled kernel.
 #include "modules/materials/Eos.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace shrike {
 
@@ -28,8 +31,8 @@ struct MieGruneisenF {
   double rho0, C, S1, S2, S3, g0, a;
   KOKKOS_INLINE_FUNCTION double cold(double mu) const {
     if (mu > 0) {
-      const double den = 1 - (S1 - 1) * mu - S2 * mu * mu / (mu + 1) -
-                         S3 * mu * mu * mu / ((mu + 1) * (mu + 1));
+      const double den =
+          1 - (S1 - 1) * mu - S2 * mu * mu / (mu + 1) - S3 * mu * mu * mu / ((mu + 1) * (mu + 1));
       // The Hugoniot's denominator vanishes at extreme compression; keep it positive.
       const double d = den > 0.05 ? den : 0.05;
       return rho0 * C * C * mu * (1 + (1 - 0.5 * g0) * mu - 0.5 * a * mu * mu) / (d * d);
@@ -95,8 +98,8 @@ struct LinearPolynomialF {
     const double mu2 = mu > 0 ? mu * mu : 0;  // quadratic terms vanish in tension
     const double E = rho0 * e;
     p = c0 + c1 * mu + c2 * mu2 + c3 * mu * mu * mu + (c4 + c5 * mu + c6 * mu2) * E;
-    const double dpdmu = c1 + 2 * c2 * (mu > 0 ? mu : 0) + 3 * c3 * mu * mu +
-                         (c5 + 2 * c6 * (mu > 0 ? mu : 0)) * E;
+    const double dpdmu =
+        c1 + 2 * c2 * (mu > 0 ? mu : 0) + 3 * c3 * mu * mu + (c5 + 2 * c6 * (mu > 0 ? mu : 0)) * E;
     const double dpdE = c4 + c5 * mu + c6 * mu2;
     const double cs2 = dpdmu / rho0 + p / (rho * rho) * dpdE * rho0;
     const double floor = 1e-4 * c1 / rho0;
@@ -118,7 +121,13 @@ class LinearPolynomial : public Eos {
     return s;
   }
   explicit LinearPolynomial(const Params& p)
-      : f_{0, p.real("C0"), p.real("C1"), p.real("C2"), p.real("C3"), p.real("C4"), p.real("C5"),
+      : f_{0,
+           p.real("C0"),
+           p.real("C1"),
+           p.real("C2"),
+           p.real("C3"),
+           p.real("C4"),
+           p.real("C5"),
            p.real("C6")} {}
   void evaluate(const MaterialPoints& pts, int id) const override {
     auto f = f_;
@@ -208,6 +217,105 @@ class IdealGas : public Eos {
 };
 SHRIKE_REGISTER(Eos, IdealGas, "Ideal Gas",
                 "Gamma-law gas: p = (gamma - 1) rho e (theory.md eq. 24).")
+
+// ------------------------------------------------------------------------- Tabulated ---
+// theory.md eq. (24b), LS-DYNA *EOS_TABULATED: p = C(eps) + gamma T(eps) E, eps = ln(rho0/rho)
+// the volumetric strain, E = rho0 e; C and T linear between the points, along the end
+// segments beyond them.
+struct TabulatedF {
+  static constexpr int kMaxPoints = 16;
+  double rho0 = 0, gamma = 0, floor = 0;  // floor: the least c^2
+  int n = 0;
+  double eps[kMaxPoints] = {}, C[kMaxPoints] = {}, T[kMaxPoints] = {};
+  // The segment holding x (the points run from tension to compression: eps decreasing).
+  KOKKOS_INLINE_FUNCTION int segment(double x) const {
+    int k = 0;
+    while (k + 2 < n && x < eps[k + 1]) ++k;
+    return k;
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(double rho, double e, double& p, double& c) const {
+    const double x = kmath::log(rho0 / rho);
+    const int k = segment(x);
+    const double dx = eps[k + 1] - eps[k];
+    const double dC = (C[k + 1] - C[k]) / dx, dT = (T[k + 1] - T[k]) / dx;
+    const double Cx = C[k] + (x - eps[k]) * dC, Tx = T[k] + (x - eps[k]) * dT;
+    const double E = rho0 * e;
+    p = Cx + gamma * Tx * E;
+    // c^2 = dp/drho|_e + (p / rho^2) dp/de|_rho, with deps/drho = -1/rho.
+    const double c2 = -(dC + gamma * dT * E) / rho + p / (rho * rho) * gamma * Tx * rho0;
+    c = kmath::sqrt(c2 > floor ? c2 : floor);
+  }
+};
+
+class Tabulated : public Eos {
+ public:
+  static Spec spec() {
+    Spec s;
+    s.reals("Volumetric Strains", {}, "",
+            "the points' volumetric strains eps_k = ln(rho0/rho), decreasing (from tension to "
+            "compression), 2 to 16 points");
+    s.reals("Cold Pressures", {}, "GPa",
+            "C(eps_k): not decreasing with compression, and rising somewhere");
+    s.reals("Thermal Terms", {}, "",
+            "T(eps_k), multiplying gamma E (E = rho0 e); none given: T = 0");
+    s.real("Gamma", 0, "", "the factor gamma of the thermal term");
+    s.real("E0", 0, "J/kg", "initial specific internal energy e0 (J/kg = mm^2/ms^2)");
+    return s;
+  }
+  explicit Tabulated(const Params& p) : e0_(p.real("E0")) {
+    const std::vector<double> eps = p.reals("Volumetric Strains"), C = p.reals("Cold Pressures");
+    std::vector<double> T = p.reals("Thermal Terms");
+    if (T.empty()) T.assign(eps.size(), 0.0);
+    if (eps.size() < 2 || eps.size() > size_t(TabulatedF::kMaxPoints))
+      p.fail("the table needs 2 to " + std::to_string(TabulatedF::kMaxPoints) +
+             " points, 'Volumetric Strains' has " + std::to_string(eps.size()));
+    if (C.size() != eps.size() || T.size() != eps.size())
+      p.fail("'Volumetric Strains' has " + std::to_string(eps.size()) +
+             " values, 'Cold Pressures' " + std::to_string(C.size()) + " and 'Thermal Terms' " +
+             std::to_string(T.size()) + ": one of each for each point");
+    f_.n = int(eps.size());
+    f_.gamma = p.real("Gamma");
+    double stiffest = 0;
+    for (size_t k = 0; k < eps.size(); ++k) {
+      if (k > 0 && !(eps[k] < eps[k - 1]))
+        p.fail("'Volumetric Strains' must decrease (from tension to compression): point " +
+               std::to_string(k + 1) + " (" + std::to_string(eps[k]) + ") is not below point " +
+               std::to_string(k) + " (" + std::to_string(eps[k - 1]) + ")");
+      if (k > 0 && C[k] < C[k - 1])
+        p.fail("'Cold Pressures' must not fall with compression: point " + std::to_string(k + 1) +
+               " (" + std::to_string(C[k]) + " GPa) is below point " + std::to_string(k) + " (" +
+               std::to_string(C[k - 1]) + " GPa)");
+      if (k > 0) stiffest = std::max(stiffest, (C[k] - C[k - 1]) / (eps[k - 1] - eps[k]));
+      f_.eps[k] = eps[k], f_.C[k] = C[k], f_.T[k] = T[k];
+    }
+    if (!(stiffest > 0))
+      p.fail(
+          "'Cold Pressures' never rise with compression: the material would have no "
+          "stiffness");
+    stiffest_ = stiffest;
+  }
+  void evaluate(const MaterialPoints& pts, int id) const override {
+    forPoints("shrike::eos_tabulated", pts, id, functor());
+  }
+  void pointValue(double rho, double e, double& p, double& c) const override {
+    functor()(rho, e, p, c);
+  }
+  double initialEnergy() const override { return e0_; }
+
+ private:
+  TabulatedF functor() const {
+    TabulatedF f = f_;
+    f.rho0 = rho0_;
+    f.floor = 1e-4 * stiffest_ / rho0_;  // 1 % of the stiffest segment's sound speed
+    return f;
+  }
+  TabulatedF f_;
+  double e0_, stiffest_ = 0;
+};
+SHRIKE_REGISTER(Eos, Tabulated, "Tabulated",
+                "p = C(eps) + gamma T(eps) rho0 e, eps = ln(rho0/rho), C and T tabulated, linear "
+                "between the points and extrapolated along the end segments (LS-DYNA "
+                "*EOS_TABULATED; theory.md eq. 24b).")
 
 }  // namespace
 }  // namespace shrike

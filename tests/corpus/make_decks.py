@@ -385,6 +385,19 @@ case("set_range_reversed", "a generated range that ends before it starts", ESET(
 case("shell_set_solid", "a shell set naming a solid", ESET("*SET_SHELL_LIST\n         7\n        10\n"),
      r"\*SET_SHELL_LIST, card 1, field 'SID' \(columns 1-10\): shell 10 is not an element of the deck \(\*ELEMENT_SHELL\)")
 
+# --- *EOS_TABULATED
+TAB = lambda ev, c: tweak("*PART\nball\n         1         1         1\n", "*PART\nball\n         1         1         2         3\n",
+                          insert("*SECTION_SPH", "*MAT_NULL\n         2    1.0e-6\n*EOS_TABULATED\n         3\n" + ev + " " * 80 + "\n" + c))
+TABROW = lambda *v: "".join("%16s" % x for x in v) + "\n"
+case("eos_tabulated_good", "an SPH fluid with a tabulated EOS (valid)", TAB(TABROW("0.0", "-0.1", "-0.2"), TABROW("0.0", "1.0", "3.0")),
+     r"input and mesh are valid", exit=0)
+case("eos_tabulated_order", "volumetric strains that rise", TAB(TABROW("0.0", "-0.1", "0.1"), TABROW("0.0", "1.0", "3.0")),
+     r"\*EOS_TABULATED, card 2, field 'EV3' \(columns 33-48\): the volumetric strains EV must decrease \(from tension into compression\): EV3 = 0.1 after -0.1")
+case("eos_tabulated_falls", "cold pressures that fall with compression", TAB(TABROW("0.0", "-0.1", "-0.2"), TABROW("0.0", "1.0", "0.5")),
+     r"'Cold Pressures' must not fall with compression: point 3")
+case("eos_tabulated_cards", "an eighth card", TAB(TABROW("0.0", "-0.1"), TABROW("0.0", "1.0") + "\n".join([" " * 80] * 3) + "\n" + TABROW("1.0")),
+     r"\*EOS_TABULATED: 8 cards: \*EOS_TABULATED has seven")
+
 
 def main():
     os.makedirs(OUT, exist_ok=True)

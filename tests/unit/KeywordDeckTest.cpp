@@ -759,6 +759,65 @@ TEST(KeywordDeck, ElementSetSurfaces) {
   EXPECT_TRUE(warned);
 }
 
+// *EOS_TABULATED (the alias EOS_009) for an SPH fluid: its four points (a blank EV5 ends the
+// table; cards left out are blank), GAMA and E0 / RO become a Tabulated EOS; a Johnson-Cook solid
+// with a blank E takes its bulk modulus from the table's slope at eps = 0 (2 / 0.02 = 100 GPa). The
+// model builds.
+TEST(KeywordDeck, TabulatedEos) {
+  const verification::ScratchDirectory dir("deck-tabulated");
+  std::string nodes = unitCubeNodes();
+  nodes += "      21             0.5             0.5             3.0\n";
+  auto row = [](std::vector<std::string> v) {
+    std::string r;
+    for (const std::string& x : v) r += std::string(16 - x.size(), ' ') + x;
+    return r + "\n";
+  };
+  const std::string blank = std::string(80, ' ') + "\n";
+  const std::string table =
+      "         1       0.5    2.0e-6\n" + row({"0.01", "0.0", "-0.02", "-0.1"}) + blank +
+      row({"-0.2", "0.0", "2.0", "15.0"}) + blank + row({"0.0", "1.0", "1.0", "2.0"}) + blank;
+  const std::string deck =
+      write(dir, "tabulated.k",
+            "*MAT_NULL\n         1    1.0e-6\n*EOS_009\n" + table +
+                "*MAT_JOHNSON_COOK\n         2   4.43e-6      41.9\n"
+                "     1.098     1.092      0.93     0.014                              0.001\n"
+                "       0.0      -2.0       1.0       0.0     -0.09      0.27      0.48     0.014\n"
+                "       0.0                          0.01\n"
+                "*EOS_TABULATED\n" +
+                std::string("         2") + table.substr(10) +
+                "*SECTION_SOLID\n         1\n*SECTION_SPH\n         2\n"
+                "*PART\nblock\n         1         1         2         2\nbird\n         2         2"
+                "         1         1\n" +
+                nodes +
+                "*ELEMENT_SOLID\n      10       1       1       2       3       4       5       6"
+                "       7       8\n*ELEMENT_SPH\n      21       2          1.0e-6\n"
+                "*CONTROL_TERMINATION\n    1.0e-5\n");
+  const std::string xml = writeImportedDeck(deck, std::string(dir) + "/out/tabulated", false);
+  Simulation sim(xml, verification::quietRun(std::string(dir) + "/run"));
+  sim.setup();
+  const Params mats = sim.model().input.sublist("Materials");
+  const Params eos = mats.sublist("mat_1").sublist("EOS");
+  EXPECT_EQ(eos.string("Type"), "Tabulated");
+  EXPECT_EQ(eos.reals("Volumetric Strains"), (std::vector<double>{0.01, 0, -0.02, -0.1}));
+  EXPECT_EQ(eos.reals("Cold Pressures"), (std::vector<double>{-0.2, 0, 2, 15}));
+  EXPECT_EQ(eos.reals("Thermal Terms"), (std::vector<double>{0, 1, 1, 2}));
+  EXPECT_EQ(eos.real("Gamma"), 0.5);
+  EXPECT_DOUBLE_EQ(eos.real("E0"), 2.0);  // 2e-6 per mm^3 / 1e-6 kg/mm^3
+  const Params jc = mats.sublist("mat_2");
+  const double K = 100, G = 41.9;
+  EXPECT_DOUBLE_EQ(jc.real("Young's Modulus"), 9 * K * G / (3 * K + G));
+  EXPECT_EQ(jc.sublist("EOS").string("Type"), "Tabulated");
+  // A value past the table's end is refused, naming the field.
+  const std::string past = write(dir, "past.k",
+                                 "*MAT_NULL\n         1    1.0e-6\n*EOS_TABULATED\n         1\n" +
+                                     row({"0.0", "-0.1"}) + blank + row({"0.0", "1.0", "3.0"}));
+  const std::string e = error([&] { importKeywordDeck(past, {}); });
+  EXPECT_NE(e.find("*EOS_TABULATED, card 4, field 'C3' (columns 33-48): the table ends at point 2 "
+                   "(EV3 is blank): C3 has no point"),
+            std::string::npos)
+      << e;
+}
+
 // *MAT_024 with its hardening curve: LCSS's points (scaled by SFA and SFO) become the
 // 'Plastic Strains' and 'Yield Stresses' of a Piecewise-Linear Plastic material; with EPS/ES
 // points those. The model builds with them.

@@ -4,6 +4,8 @@
 // return the von Mises stress must be the curve's yield stress (interpolated here) at the
 // plastic strain reached, and that strain the radial return's. The shells' plane-stress return
 // with the same law lands on the curve too. A malformed curve is refused with its reason.
+// The tabulated equation of state (theory.md eq. (24b)) gives the table's pressure and sound
+// speed.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -14,6 +16,7 @@
 
 #include "core/Simulation.hpp"
 #include "modules/fem/Shell4.hpp"
+#include "modules/materials/Eos.hpp"
 #include "modules/materials/Material.hpp"
 #include "tests/unit/SphVerificationUtil.hpp"
 
@@ -148,5 +151,101 @@ TEST(MaterialTabulated, MalformedCurvesAreRefused) {
   e = error("negative", "0, -0.1", "0.3, 0.4");
   EXPECT_NE(e.find("parameter 'Plastic Strains': component 2 = -0.1 is out of range"),
             std::string::npos)
+      << e;
+}
+
+namespace {
+
+// A Fluid SPH cube with a Tabulated EOS (theory.md eq. (24b)).
+std::string eosInput(const std::string& eps, const std::string& C, const std::string& T) {
+  std::string s =
+      "<ParameterList name=\"Shrike\"><ParameterList name=\"Materials\">"
+      "<ParameterList name=\"gel\">"
+      "<Parameter name=\"Type\" type=\"string\" value=\"Fluid\"/>"
+      "<Parameter name=\"Density\" type=\"double\" value=\"1e-6\"/>"
+      "<ParameterList name=\"EOS\"><Parameter name=\"Type\" type=\"string\" value=\"Tabulated\"/>"
+      "<Parameter name=\"Gamma\" type=\"double\" value=\"0.5\"/>"
+      "<Parameter name=\"Volumetric Strains\" type=\"Array(double)\" value=\"" +
+      list(eps) +
+      "\"/>"
+      "<Parameter name=\"Cold Pressures\" type=\"Array(double)\" value=\"" +
+      list(C) + "\"/>";
+  if (!T.empty())
+    s += "<Parameter name=\"Thermal Terms\" type=\"Array(double)\" value=\"" + list(T) + "\"/>";
+  return s +
+         "</ParameterList></ParameterList></ParameterList><ParameterList name=\"Parts\">"
+         "<ParameterList name=\"cube\">"
+         "<Parameter name=\"Type\" type=\"string\" value=\"SPH\"/>"
+         "<Parameter name=\"Material\" type=\"string\" value=\"gel\"/>"
+         "<Parameter name=\"Generate\" type=\"string\" value=\"Box\"/>"
+         "<Parameter name=\"Upper Corner\" type=\"Array(double)\" value=\"{2, 2, 2}\"/>"
+         "<Parameter name=\"Spacing\" type=\"double\" value=\"1\"/>"
+         "</ParameterList></ParameterList><ParameterList name=\"Time\">"
+         "<Parameter name=\"End Time\" type=\"double\" value=\"1e-3\"/>"
+         "</ParameterList></ParameterList>";
+}
+
+}  // namespace
+
+// The tabulated EOS (LS-DYNA *EOS_TABULATED): its pressure and sound speed, computed here from
+// the table by hand, between the points, at a point and extrapolated beyond both ends, in
+// tension and compression, with and without internal energy. A malformed table is refused.
+TEST(MaterialTabulated, EosTable) {
+  const ScratchDirectory dir("tabulated-eos");
+  const std::vector<double> eps = {0.1, 0, -0.1, -0.3}, C = {-0.2, 0, 0.3, 1.5}, T = {1, 1, 2, 4};
+  const double rho0 = 1e-6, gamma = 0.5;
+  Simulation sim(
+      writeScratchFile(dir, "in.xml",
+                       eosInput("0.1, 0, -0.1, -0.3", "-0.2, 0, 0.3, 1.5", "1, 1, 2, 4")),
+      quietRun(std::string(dir)));
+  const Eos& eos = materials(sim.model())[0].eos();
+  for (double r : {0.8, 1.0, 1.05, 1.1, 1.2, 1.6}) {
+    for (double e : {0.0, 250.0}) {
+      const double rho = r * rho0, x = std::log(rho0 / rho);
+      size_t k = 0;  // the segment: the first whose lower end lies below x, else the last
+      while (k + 2 < eps.size() && x < eps[k + 1]) ++k;
+      const double w = (x - eps[k]) / (eps[k + 1] - eps[k]);
+      const double Cx = C[k] + w * (C[k + 1] - C[k]), Tx = T[k] + w * (T[k + 1] - T[k]);
+      const double dC = (C[k + 1] - C[k]) / (eps[k + 1] - eps[k]);
+      const double dT = (T[k + 1] - T[k]) / (eps[k + 1] - eps[k]);
+      const double E = rho0 * e, pRef = Cx + gamma * Tx * E;
+      const double c2 = -(dC + gamma * dT * E) / rho + pRef / (rho * rho) * gamma * Tx * rho0;
+      double p = 0, c = 0;
+      eos.pointValue(rho, e, p, c);
+      std::printf(
+          "[ MaterialTabulated ] EOS at rho/rho0 = %.2f, e = %5.1f: p = %+.6f GPa "
+          "(by hand %+.6f), c = %.2f mm/ms (by hand %.2f)\n",
+          r, e, p, pRef, c, std::sqrt(c2));
+      EXPECT_NEAR(p, pRef, 1e-12) << "rho/rho0 = " << r << ", e = " << e;
+      EXPECT_NEAR(c, std::sqrt(c2), 1e-9 * std::sqrt(c2)) << "rho/rho0 = " << r;
+    }
+  }
+  // At the points themselves: C there (e = 0).
+  for (size_t k = 0; k < eps.size(); ++k) {
+    double p = 0, c = 0;
+    eos.pointValue(rho0 * std::exp(-eps[k]), 0, p, c);
+    EXPECT_NEAR(p, C[k], 1e-12) << "point " << k + 1;
+  }
+
+  auto error = [&](const std::string& tag, const std::string& e, const std::string& c,
+                   const std::string& t) {
+    return setupError(writeScratchFile(std::string(dir) + "/" + tag, "in.xml", eosInput(e, c, t)),
+                      std::string(dir) + "/" + tag);
+  };
+  std::string e = error("order", "0, -0.1, -0.1", "0, 0.1, 0.2", "");
+  EXPECT_NE(e.find("'Volumetric Strains' must decrease (from tension to compression): point 3"),
+            std::string::npos)
+      << e;
+  e = error("falls", "0, -0.1, -0.2", "0, 0.2, 0.1", "");
+  EXPECT_NE(e.find("'Cold Pressures' must not fall with compression: point 3"), std::string::npos)
+      << e;
+  e = error("flat", "0, -0.1", "0.1, 0.1", "");
+  EXPECT_NE(e.find("'Cold Pressures' never rise with compression"), std::string::npos) << e;
+  e = error("sizes", "0, -0.1, -0.2", "0, 0.1, 0.2", "1, 1");
+  EXPECT_NE(e.find("'Volumetric Strains' has 3 values, 'Cold Pressures' 3 and 'Thermal Terms' 2"),
+            std::string::npos)
+      << e;
+  e = error("one", "0", "0", "");
+  EXPECT_NE(e.find("the table needs 2 to 16 points, 'Volumetric Strains' has 1"), std::string::npos)
       << e;
 }
