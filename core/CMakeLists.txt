@@ -3,6 +3,7 @@ shrike_library(shrike_core
   MeshData.cpp
   Particles.cpp
   InitialVelocity.cpp
+  InitialState.cpp
   Model.cpp
   CellGrid.cpp
   MirrorGhosts.cpp

@@ -6,6 +6,9 @@ shrike_gtest(Exodus LABELS unit)
 shrike_gtest(ForeignMesh LABELS unit)
 # Initial velocity fields (issue 19 §3): radial, linear, rotation, nodal variables of the mesh.
 shrike_gtest(InitialVelocity LABELS unit)
+# Initial material state from element variables of the mesh (issue 19 §3): density, energy,
+# plastic strain.
+shrike_gtest(InitialState LABELS unit)
 # LS-DYNA keyword decks, the format layer (issue 19 §1): formats, parameters, includes, errors.
 shrike_gtest(KeywordDeck LABELS unit RANKS 1)
 shrike_gtest(MeshGen LABELS unit RANKS 1)

@@ -987,6 +987,70 @@ std::vector<std::vector<double>> readExodusNodalVariables(const std::string& fil
   return out;
 }
 
+std::vector<std::vector<double>> readExodusElementVariables(const std::string& file, int blockId,
+                                                            const std::vector<std::string>& names,
+                                                            int step) {
+  const int id = openForReading(file);
+  FileCloser closer(id);
+  Reader r(file, id);
+  const std::string block = "element block " + std::to_string(blockId);
+  const int steps = r.count(ex_inquire_int(id, EX_INQ_TIME), "time step count");
+  const int numBlocks = r.count(ex_inquire_int(id, EX_INQ_ELEM_BLK), "element block count");
+  std::vector<int64_t> ids(size_t(numBlocks), 0);
+  if (numBlocks > 0) r.check(ex_get_ids(id, EX_ELEM_BLOCK, ids.data()), "the element block ids");
+  if (std::find(ids.begin(), ids.end(), int64_t(blockId)) == ids.end()) r.fail("has no " + block);
+  char type[kNameBuffer] = {0};
+  int64_t numElements = 0, perElement = 0, perEdge = 0, perFace = 0, numAttributes = 0;
+  r.check(ex_get_block(id, EX_ELEM_BLOCK, blockId, type, &numElements, &perElement, &perEdge,
+                       &perFace, &numAttributes),
+          "the parameters of " + block);
+  if (numElements < 0 || numElements > 2000000000) r.fail(block + ": implausible element count");
+  int numVars = 0;
+  r.check(ex_get_variable_param(id, EX_ELEM_BLOCK, &numVars), "the element variable count");
+  if (numVars < 0 || numVars > 100000) r.fail("implausible element variable count");
+  std::vector<std::vector<char>> buffers(size_t(numVars), std::vector<char>(kNameBuffer, '\0'));
+  std::vector<char*> ptrs;
+  for (auto& b : buffers) ptrs.push_back(b.data());
+  if (numVars > 0)
+    r.check(ex_get_variable_names(id, EX_ELEM_BLOCK, numVars, ptrs.data()),
+            "the element variable names");
+  std::vector<std::string> have;
+  for (auto* p : ptrs) have.push_back(trimmed(p));
+  std::vector<int> truth(size_t(numVars), 1);
+  if (numVars > 0)
+    r.check(ex_get_object_truth_vector(id, EX_ELEM_BLOCK, blockId, numVars, truth.data()),
+            "the truth table of " + block);
+  std::vector<std::vector<double>> out;
+  for (const auto& name : names) {
+    const auto it = std::find(have.begin(), have.end(), name);
+    if (it == have.end()) {
+      std::string msg = "has no element variable '" + name + "'";
+      const std::string close = closestMatch(name, have);
+      if (!close.empty()) msg += ". Did you mean '" + close + "'?";
+      r.fail(msg + (have.empty() ? ". The file has no element variables"
+                                 : ". Element variables: " + joinQuoted(have)));
+    }
+    const int k = int(it - have.begin());
+    if (!truth[size_t(k)])
+      r.fail(block + " has no values of element variable '" + name + "' (its truth table)");
+    if (step < 1 || step > steps)
+      r.fail("time step " + std::to_string(step) + " of element variable '" + name +
+             "' does not exist: the file has " + std::to_string(steps) + " time step(s)" +
+             (steps > 0 ? " (1.." + std::to_string(steps) + ")" : ""));
+    std::vector<double> v(size_t(numElements), 0.0);
+    if (numElements > 0)
+      r.check(
+          ex_get_var(id, step, EX_ELEM_BLOCK, k + 1, blockId, numElements, v.data()),
+          "element variable '" + name + "' of " + block + " at time step " + std::to_string(step));
+    for (int64_t e = 0; e < numElements; ++e)
+      if (!std::isfinite(v[size_t(e)]))
+        r.fail("element variable '" + name + "' is not finite at element " + std::to_string(e + 1) +
+               " of " + block + " (time step " + std::to_string(step) + ")");
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
 void writeExodusMesh(const std::string& file, const MeshData& mesh) {
   const int id = createFile(file, mesh, nullptr, nullptr);
   if (ex_close(id) < 0) writeFail(file, "closing failed: " + libraryMessage());

@@ -27,6 +27,13 @@ MeshData readExodus(const std::string& file);
 std::vector<std::vector<double>> readExodusNodalVariables(const std::string& file,
                                                           const std::vector<std::string>& names,
                                                           int step);
+// The element variables `names` of element block `blockId` at time step `step` (1-based), in
+// the block's element order. InputError naming the file, the block and the variable when a name
+// is not an element variable (listing those there are), the block has no values of it (its
+// truth table), the step does not exist or a value is not finite.
+std::vector<std::vector<double>> readExodusElementVariables(const std::string& file, int blockId,
+                                                            const std::vector<std::string>& names,
+                                                            int step);
 // Writes a mesh without results (the mesh generator's output). Throws RunError on any failure.
 void writeExodusMesh(const std::string& file, const MeshData& mesh);
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "core/InitialState.hpp"
 #include "core/Preload.hpp"
 #include "core/meshgen/Generators.hpp"
 #include "modules/fem/Hex8.hpp"
@@ -252,6 +253,19 @@ int addFeBlock(Model& model, const MeshData& mesh, int blockIndex, const std::st
   Kokkos::deep_copy(E.pointMaterial, o.material);
   Kokkos::deep_copy(E.rho, rho0);
   Kokkos::deep_copy(E.e, mat.eos().initialEnergy());
+  // 'Initial State Fields': each element's energy and plastic strain (all its layers).
+  const InitialStateFields state(where, model, E.meshBlock, o.body >= 0);
+  if (state.active()) {
+    auto he = Kokkos::create_mirror_view_and_copy(HostSpace(), E.e);
+    auto hep = Kokkos::create_mirror_view_and_copy(HostSpace(), E.epsp);
+    const int pts = E.pointsPerElement();
+    for (int e = 0; e < ne; ++e)
+      for (int q = e * pts; q < (e + 1) * pts; ++q) {
+        if (state.hasEnergy()) he(q) = state.energy(e);
+        if (state.hasPlasticStrain()) hep(q) = state.plasticStrain(e);
+      }
+    Kokkos::deep_copy(E.e, he), Kokkos::deep_copy(E.epsp, hep);
+  }
   Kokkos::deep_copy(N.x, hx), Kokkos::deep_copy(N.v, hv), Kokkos::deep_copy(N.m, hm);
   Kokkos::deep_copy(N.gid, hg), Kokkos::deep_copy(N.counted, hc), Kokkos::deep_copy(N.body, hb);
   Kokkos::deep_copy(N.part, hp), Kokkos::deep_copy(N.sets, hs);

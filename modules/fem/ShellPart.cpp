@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/Component.hpp"
+#include "core/InitialState.hpp"
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
 #include "core/meshgen/Generators.hpp"
@@ -53,6 +54,7 @@ class ShellPart : public Part {
                      "hourglass modes (theory.md eq. (42))",
                      "Belytschko-Tsay stiffness form on the same modes (theory.md eqs. (66)-(67))");
     addInitialMotionSpec(s);
+    addInitialStateFieldsSpec(s, false);
     addTieSpec(s);
     return s;
   }

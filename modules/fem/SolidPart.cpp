@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/Component.hpp"
+#include "core/InitialState.hpp"
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
 #include "core/meshgen/Generators.hpp"
@@ -39,6 +40,7 @@ class SolidPart : public Part {
         s, "Flanagan-Belytschko viscous forces on the 12 hourglass modes (theory.md eq. (33))",
         "Flanagan-Belytschko stiffness form (theory.md eqs. (63)-(65))");
     addInitialMotionSpec(s);
+    addInitialStateFieldsSpec(s, false);
     return s;
   }
 

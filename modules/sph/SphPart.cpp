@@ -6,6 +6,7 @@
 
 #include "core/Component.hpp"
 #include "core/Error.hpp"
+#include "core/InitialState.hpp"
 #include "core/InitialVelocity.hpp"
 #include "core/Registry.hpp"
 #include "core/meshgen/Generators.hpp"
@@ -42,7 +43,8 @@ class SphPart : public Part {
            "generated particles: keep only those inside the box from this corner to 'Clip "
            "Upper Corner' (a half or quarter of a symmetric body, with 'Symmetry Plane' "
            "conditions on the cuts); default: no clip");
-    s.vec3("Clip Upper Corner", {1e30, 1e30, 1e30}, "mm", "generated particles: see 'Clip Lower Corner'");
+    s.vec3("Clip Upper Corner", {1e30, 1e30, 1e30}, "mm",
+           "generated particles: see 'Clip Lower Corner'");
     s.real("CSLH", 1.2, "",
            "initial smoothing length h0 = CSLH x particle spacing (LS-DYNA *SECTION_SPH CSLH; "
            "1.05-1.3 usual, 1.6 for the Sod tube). Between 0.5 and 3: below 0.5 the kernel "
@@ -63,6 +65,7 @@ class SphPart : public Part {
     s.real("Initial Specific Energy", -1, "J/kg",
            "initial specific internal energy e (J/kg = mm^2/ms^2); -1: the EOS's E0")
         .min(-1);
+    addInitialStateFieldsSpec(s, true);
     return s;
   }
 
@@ -104,12 +107,15 @@ class SphPart : public Part {
     }
     const bool clip = p.given("Clip Lower Corner") || p.given("Clip Upper Corner");
     if (gen == "None" && clip)
-      p.fail("'Clip Lower Corner' and 'Clip Upper Corner' apply to generated particles only "
-             "(this part reads block '" + p.string("Block") + "')");
+      p.fail(
+          "'Clip Lower Corner' and 'Clip Upper Corner' apply to generated particles only "
+          "(this part reads block '" +
+          p.string("Block") + "')");
     if (gen != "None" && clip && !lattice.blocks.empty()) {
       const auto lo = p.vec3("Clip Lower Corner"), hi = p.vec3("Clip Upper Corner");
       for (int d = 0; d < 3; ++d)
-        if (!(hi[d] > lo[d])) p.fail("'Clip Upper Corner' must exceed 'Clip Lower Corner' in x, y and z");
+        if (!(hi[d] > lo[d]))
+          p.fail("'Clip Upper Corner' must exceed 'Clip Lower Corner' in x, y and z");
       lattice = clipParticles(lattice, lo, hi, dx);
     }
     if (gen != "None") {
@@ -170,7 +176,8 @@ class SphPart : public Part {
     const int mat = lib.id(p.string("Material"), p);
     const Material& material = lib[mat];
     if (material.rigid())
-      p.fail("material '" + p.string("Material") + "' is Rigid: rigid bodies are FE parts "
+      p.fail("material '" + p.string("Material") +
+             "' is Rigid: rigid bodies are FE parts "
              "(Type 'Solid' or 'Shell'); SPH particles need a deformable material");
     const int part = model.partId(p.name());
     sphSolver(model).setPartLimits(part, p.real("HMIN"), p.real("HMAX"), p.real("Max Velocity"));
@@ -250,15 +257,24 @@ class SphPart : public Part {
     auto hmat = Kokkos::create_mirror_view(P.material);
     auto hpart = Kokkos::create_mirror_view(P.part);
     auto hsets = Kokkos::create_mirror_view(P.sets);
+    auto hepsp = Kokkos::create_mirror_view(P.epsp);
+    Kokkos::deep_copy(hepsp, P.epsp);
     Kokkos::deep_copy(hx, P.x), Kokkos::deep_copy(hv, P.v), Kokkos::deep_copy(hm, P.m);
     Kokkos::deep_copy(hrho, P.rho), Kokkos::deep_copy(he, P.e), Kokkos::deep_copy(hh, P.h);
     Kokkos::deep_copy(hgid, P.gid), Kokkos::deep_copy(hmat, P.material);
     Kokkos::deep_copy(hpart, P.part), Kokkos::deep_copy(hsets, P.sets);
     const auto v0 = p.vec3("Initial Velocity");
     const InitialVelocityField field(p, model, &mesh == &model.mesh);
+    const InitialStateFields state(p, model,
+                                   &mesh == &model.mesh ? int(&b - mesh.blocks.data()) : -1, false);
+    if (state.hasEnergy() && p.given("Initial Specific Energy"))
+      p.fail(
+          "both 'Initial Specific Energy' and 'Initial State Fields'/'Specific Energy' are "
+          "given: give one");
     const double cslh = p.real("CSLH");
     const double eIn = p.real("Initial Specific Energy");
-    if (eIn < 0 && eIn != -1) p.fail("'Initial Specific Energy' must be >= 0, or -1 for the EOS's E0");
+    if (eIn < 0 && eIn != -1)
+      p.fail("'Initial Specific Energy' must be >= 0, or -1 for the EOS's E0");
     const double e0 = eIn >= 0 ? eIn : material.eos().initialEnergy();
     for (int e = 0; e < n; ++e) {
       const int i = first + e;
@@ -279,9 +295,11 @@ class SphPart : public Part {
       hx(i, 2) = mesh.z[size_t(node)];
       const auto vf = field.at({hx(i, 0), hx(i, 1), hx(i, 2)}, node);
       for (int d = 0; d < 3; ++d) hv(i, d) = v0[size_t(d)] + vf[size_t(d)];
-      hrho(i) = material.density();
-      hm(i) = material.density() * vol;
-      he(i) = e0;
+      // The density field: the particle's density at the start, its mass that times its volume.
+      hrho(i) = state.hasDensity() ? state.density(e) : material.density();
+      hm(i) = hrho(i) * vol;
+      he(i) = state.hasEnergy() ? state.energy(e) : e0;
+      hepsp(i) = state.hasPlasticStrain() ? state.plasticStrain(e) : 0.0;
       hh(i) = cslh * std::cbrt(vol);
       hgid(i) = firstGid + e;
       hmat(i) = mat;
@@ -295,6 +313,7 @@ class SphPart : public Part {
     Kokkos::deep_copy(P.rho, hrho), Kokkos::deep_copy(P.e, he), Kokkos::deep_copy(P.h, hh);
     Kokkos::deep_copy(P.gid, hgid), Kokkos::deep_copy(P.material, hmat);
     Kokkos::deep_copy(P.part, hpart), Kokkos::deep_copy(P.sets, hsets);
+    Kokkos::deep_copy(P.epsp, hepsp);
     double h0max = 0;
     for (int e = 0; e < n; ++e) h0max = std::max(h0max, hh(first + e));
     sphSolver(model).noteInitialH(h0max);
