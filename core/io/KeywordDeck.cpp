@@ -87,14 +87,17 @@ struct Reader {
     std::string text;
     int n = 0;
     DeckKeyword* current = nullptr;
+    int empty = 0;  // an empty line after a card of the current keyword
     while (std::getline(in, text)) {
       ++n;
       if (!text.empty() && text.back() == '\r') text.pop_back();
       if (text.find('\0') != std::string::npos)
         failAt(file, n, "a NUL byte: this is not a text keyword deck");
+      if (text.empty() && current && !current->cards.empty() && empty == 0) empty = n;
       if (text.empty() || text[0] == '$') continue;
       if (text[0] == '*') {
         DeckKeyword k = keywordLine(text, file, n);
+        empty = 0;
         if (k.name == "END") break;
         deck.keywords.push_back(std::move(k));
         current = &deck.keywords.back();
@@ -104,6 +107,12 @@ struct Reader {
         if (trim(text).empty()) continue;
         failAt(file, n, "a data line before the first keyword (keyword lines start with '*')");
       }
+      // An empty line between two cards is skipped: say so, since a card of defaults may have
+      // been meant (that is a line of spaces).
+      if (empty > 0)
+        deck.warnings.push_back(at(file, empty) + ": an empty line inside *" + current->name +
+                                " was skipped (a card of default values is a line of spaces)");
+      empty = 0;
       current->cards.push_back({text, file, n});
     }
     // What this file defined and included: *TITLE, *PARAMETER, *INCLUDE are handled here, in

@@ -35,6 +35,8 @@ struct Deck {
   std::map<std::string, double> numbers;     // *PARAMETER R and I values, by upper-case name
   std::map<std::string, std::string> texts;  // *PARAMETER C values
   std::vector<std::string> files;            // the files read, the main one first
+  // "deck.k:12: an empty line inside *NODE was skipped ..." (between two cards of a keyword)
+  std::vector<std::string> warnings;
 };
 
 // Reads `file` and everything it includes.

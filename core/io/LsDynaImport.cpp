@@ -306,6 +306,7 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
   const Deck deck = readKeywordDeck(deckFile);
   Model s;
   s.deck = &deck;
+  s.warnings = deck.warnings;
   readKeywords(s, deck, options);
 
   // The model: parts by their elements.

@@ -59,7 +59,8 @@ const std::vector<std::string> kNodeNames = {"NID", "X", "Y", "Z", "TC", "RC"};
 }  // namespace
 
 // Fixed columns (the 8/16 of *NODE), blanks as defaults, free format with commas, the long
-// format by '+' and by *KEYWORD long=y, comments ($ and $#), CRLF line ends and *TITLE.
+// format by '+' and by *KEYWORD long=y, comments ($ and $#), CRLF line ends and *TITLE; empty
+// lines.
 TEST(KeywordDeck, FixedFreeAndLongFormats) {
   const verification::ScratchDirectory dir("deck-formats");
   const std::string deck = write(dir, "deck.k",
@@ -117,6 +118,22 @@ TEST(KeywordDeck, FixedFreeAndLongFormats) {
   EXPECT_EQ(DeckCard(e, e.keywords[1], 0, kNode, kNodeNames).real(1, 0), 1.0);
   EXPECT_FALSE(e.keywords[2].longFormat);
   EXPECT_EQ(DeckCard(e, e.keywords[2], 0, kNode, kNodeNames).real(1, 0), 2.0);
+  EXPECT_TRUE(e.warnings.empty());
+
+  // An empty line between two cards is skipped with a warning naming it (a card of defaults
+  // is a line of spaces, read as a card); empty lines after a keyword's last card are not.
+  const std::string gaps = write(dir, "gaps.k",
+                                 "*NODE\n       1     1.0\n\n       2     2.0\n\n\n"
+                                 "*NODE\n" +
+                                     std::string(40, ' ') + "\n       3     3.0\n\n");
+  const Deck g = readKeywordDeck(gaps);
+  ASSERT_EQ(g.keywords.size(), 2u);
+  EXPECT_EQ(g.keywords[0].cards.size(), 2u);
+  EXPECT_EQ(g.keywords[1].cards.size(), 2u);
+  ASSERT_EQ(g.warnings.size(), 1u);
+  EXPECT_EQ(g.warnings[0], gaps +
+                               ":3: an empty line inside *NODE was skipped (a card of default "
+                               "values is a line of spaces)");
 }
 
 // *PARAMETER (R, I, C; fixed and free) and &name references (and -&name) in fields, in the
