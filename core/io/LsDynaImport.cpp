@@ -215,8 +215,9 @@ std::array<double, 3> centreOfMass(const Model& s, const std::vector<const Elem*
 }
 
 // A rigid part's 'Rigid Body' list from its *MAT_RIGID constraints and its
-// *BOUNDARY_PRESCRIBED_MOTION_RIGID cards: Free (none of either), or Prescribed when every
-// degree of freedom is constrained (at rest) or given. True when Prescribed.
+// *BOUNDARY_PRESCRIBED_MOTION_RIGID cards: Free when none is prescribed (the constraints its held
+// directions) unless all six are constrained, or Prescribed when every degree of freedom is
+// constrained (at rest) or given. True when Prescribed.
 bool rigidMotion(Model& s, const PartRec& p, const MaterialRec& mr,
                  const std::vector<const Elem*>& elems, const Section& sec,
                  Teuchos::ParameterList& rb) {
@@ -282,8 +283,15 @@ bool rigidMotion(Model& s, const PartRec& p, const MaterialRec& mr,
     rb.set("Angular Velocity", r.sf * value);
     if (ramp > 0) rb.set("Ramp Time", ramp);
   }
-  if (!any && !fixed) {
+  bool all = true;
+  for (int d = 0; d < 6; ++d) all = all && mr.fixed[d];
+  if (!any && !all) {  // free, with the *MAT_RIGID's constraints as held directions
     rb.set("Motion", std::string("Free"));
+    Teuchos::Array<std::string> held[2];
+    for (int d = 0; d < 6; ++d)
+      if (mr.fixed[d]) held[d / 3].push_back(std::string(1, "XYZ"[d % 3]));
+    if (!held[0].empty()) rb.set("Constrained Translations", held[0]);
+    if (!held[1].empty()) rb.set("Constrained Rotations", held[1]);
     return false;
   }
   std::string open;
@@ -294,7 +302,7 @@ bool rigidMotion(Model& s, const PartRec& p, const MaterialRec& mr,
     s.errors.push_back(p.where + ": rigid part " + std::to_string(p.pid) +
                        " has degrees of freedom neither constrained (its *MAT_RIGID's CON1, "
                        "CON2) nor prescribed (*BOUNDARY_PRESCRIBED_MOTION_RIGID): " +
-                       open + "; Shrike's rigid body is free or fully prescribed");
+                       open + "; Shrike's prescribed rigid body has its whole motion given");
   rb.set("Motion", std::string("Prescribed"));
   if (velocity[0] != 0 || velocity[1] != 0 || velocity[2] != 0) rb.set("Velocity", velocity);
   return true;

@@ -417,7 +417,8 @@ std::vector<KeywordHandler> materialKeywords() {
        matJohnsonCook,
        {"MAT_015"}},
       {{"MAT_RIGID", "MID RO E PR; CMO (0, 1) CON1 CON2",
-        "Type Rigid: its part's 'Rigid Body' Motion Free (no constraints) or Prescribed (every "
+        "Type Rigid: its part's 'Rigid Body' Motion Free (CON1, CON2 as its 'Constrained "
+        "Translations', 'Constrained Rotations') or Prescribed (all six constrained, or each "
         "degree of freedom constrained or given by *BOUNDARY_PRESCRIBED_MOTION_RIGID)"},
        matRigid,
        {"MAT_020"}},

@@ -304,6 +304,13 @@ Spec rigidBodySpec() {
   s.vec3("Center", {0, 0, 0}, "mm", "Prescribed: a point of the rotation axis at t = 0");
   s.real("Ramp Time", 0, "ms", "Prescribed: the rotation rate grows linearly from 0 over this time")
       .nonNegative();
+  s.strings("Constrained Translations", {},
+            "Free: the global directions ('X', 'Y', 'Z') in which the centre of mass does not "
+            "move (LS-DYNA *MAT_RIGID CON1); a reaction cancels the force along them");
+  s.strings("Constrained Rotations", {},
+            "Free: the global axes ('X', 'Y', 'Z') about which the body does not turn (LS-DYNA "
+            "*MAT_RIGID CON2); a reaction moment about them keeps those components of its "
+            "angular velocity 0 (theory.md eq. (48b))");
   return s;
 }
 
@@ -436,8 +443,8 @@ void beginRigidPart(Model& model, const Params& p, const Material& mat, FeBlockO
   const bool rigid = mat.rigid();
   if (!rigid && p.hasSublist("Rigid Body")) {
     const Params r = p.sublist("Rigid Body");
-    for (const char* k :
-         {"Motion", "Velocity", "RPM", "Angular Velocity", "Axis", "Center", "Ramp Time"})
+    for (const char* k : {"Motion", "Velocity", "RPM", "Angular Velocity", "Axis", "Center",
+                          "Ramp Time", "Constrained Translations", "Constrained Rotations"})
       if (r.given(k))
         r.fail(std::string("'") + k + "' is given but the part's material '" + mat.name() +
                "' is not Rigid: only rigid parts have a rigid-body motion");
@@ -460,6 +467,21 @@ void beginRigidPart(Model& model, const Params& p, const Material& mat, FeBlockO
     body.omega = r.given("Angular Velocity") ? r.real("Angular Velocity")
                                              : r.real("RPM") * 2 * M_PI / 60000.0;  // rad/ms
     body.ramp = r.real("Ramp Time");
+    // Held directions of a free body: 'X', 'Y', 'Z', each once.
+    for (const char* k : {"Constrained Translations", "Constrained Rotations"}) {
+      auto& held =
+          std::string(k) == "Constrained Translations" ? body.fixedTranslation : body.fixedRotation;
+      for (const std::string& a : r.strings(k)) {
+        const int d = a == "X" ? 0 : a == "Y" ? 1 : a == "Z" ? 2 : -1;
+        if (d < 0)
+          r.fail(std::string("'") + k + "' holds '" + a + "': the global axes are 'X', 'Y', 'Z'");
+        if (held[size_t(d)]) r.fail(std::string("'") + k + "' names '" + a + "' twice");
+        held[size_t(d)] = true;
+      }
+      if (body.prescribed && !r.strings(k).empty())
+        r.fail(std::string("'") + k +
+               "' is for Motion = 'Free': a prescribed body's motion is given whole");
+    }
     o.body = rigidBodies(model).add(body);
     if (body.prescribed) {
       // The nodes start with the prescribed motion (zero rate at t = 0 with a ramp).
@@ -471,7 +493,7 @@ void beginRigidPart(Model& model, const Params& p, const Material& mat, FeBlockO
   }
 }
 
-void finishRigidPart(Model& model, FeBlockOptions& o) {
+void finishRigidPart(Model& model, const Params& p, FeBlockOptions& o) {
   RigidBodies& rb = rigidBodies(model);
   rb.computeMassProperties(model, o.body);
   RigidBodyState& b = rb.body(o.body);
@@ -489,6 +511,19 @@ void finishRigidPart(Model& model, FeBlockOptions& o) {
     b.kinetic =
         0.5 * b.mass * (b.vcom[0] * b.vcom[0] + b.vcom[1] * b.vcom[1] + b.vcom[2] * b.vcom[2]) +
         0.5 * (w[0] * b.L[0] + w[1] * b.L[1] + w[2] * b.L[2]);
+    // A held direction must start at rest.
+    const char* axis[3] = {"X", "Y", "Z"};
+    for (int d = 0; d < 3; ++d) {
+      if (b.fixedTranslation[size_t(d)] && b.vcom[size_t(d)] != 0)
+        p.fail("the centre of mass starts with the velocity " + std::to_string(b.vcom[size_t(d)]) +
+               " mm/ms along " + axis[d] +
+               " (from 'Initial Velocity' and 'Initial Angular "
+               "Velocity'), but 'Rigid Body'/'Constrained Translations' holds " +
+               axis[d]);
+      if (b.fixedRotation[size_t(d)] && w[size_t(d)] != 0)
+        p.fail("'Initial Angular Velocity' turns the body about " + std::string(axis[d]) +
+               ", but 'Rigid Body'/'Constrained Rotations' holds " + axis[d]);
+    }
   }
 }
 

@@ -61,8 +61,8 @@ FeBlockOptions feBlockOptions(Model& model, const Params& p);
 // nodes' initial velocity field to it.
 void beginRigidPart(Model& model, const Params& p, const Material& mat, FeBlockOptions& o);
 // After: mass properties, and for a free body its initial momentum from the initial velocity
-// and angular velocity of the part.
-void finishRigidPart(Model& model, FeBlockOptions& o);
+// and angular velocity of the part (InputError when it moves along a held direction).
+void finishRigidPart(Model& model, const Params& p, FeBlockOptions& o);
 
 // 'Tied Node Set' / 'Tied To' (solid and shell parts): the declaration, and after the part's
 // elements are built, the set's nodes joined to the rigid body of the named part.

@@ -66,9 +66,30 @@ Mat3 rotation(const V3& phi) {
         {n[2] * n[0] * C - n[1] * s, n[2] * n[1] * C + n[0] * s, c + n[2] * n[2] * C}}};
   return R;
 }
-// Spatial angular velocity from the angular momentum: omega = R I0^-1 R^T L.
+// Spatial angular velocity from the angular momentum: omega = R I0^-1 R^T L; with rotations
+// about global axes C held (theory.md eq. (48b)): omega_C = 0, I_FF omega_F = L_F over the free
+// axes F, with I = R I0 R^T (the reaction moment lies along C, so L_F is the body's own).
 V3 angularVelocity(const RigidBodyState& b, const Mat3& R, const V3& L) {
-  return mul(R, mul(inverse(b.inertia0), mul(transpose(R), L)));
+  const auto& C = b.fixedRotation;
+  if (!C[0] && !C[1] && !C[2]) return mul(R, mul(inverse(b.inertia0), mul(transpose(R), L)));
+  const Mat3 I = mul(R, mul(b.inertia0, transpose(R)));
+  int F[3], n = 0;
+  for (int d = 0; d < 3; ++d)
+    if (!C[size_t(d)]) F[n++] = d;
+  V3 w{0, 0, 0};
+  auto at = [&](int i, int j) { return I[size_t(F[i])][size_t(F[j])]; };
+  if (n == 1) {
+    w[size_t(F[0])] = L[size_t(F[0])] / at(0, 0);
+  } else if (n == 2) {
+    const double det = at(0, 0) * at(1, 1) - at(0, 1) * at(1, 0);
+    w[size_t(F[0])] = (at(1, 1) * L[size_t(F[0])] - at(0, 1) * L[size_t(F[1])]) / det;
+    w[size_t(F[1])] = (at(0, 0) * L[size_t(F[1])] - at(1, 0) * L[size_t(F[0])]) / det;
+  }
+  return w;
+}
+// The angular momentum I omega of a body turning at omega (spatial), I = R I0 R^T.
+V3 angularMomentum(const RigidBodyState& b, const Mat3& R, const V3& w) {
+  return mul(R, mul(b.inertia0, mul(transpose(R), w)));
 }
 }  // namespace
 
@@ -211,7 +232,9 @@ void RigidBodies::run(Phase, Model& model) {
     } else {
       const V3 Lold = b.L, vold = b.vcom;
       for (int d = 0; d < 3; ++d) {
-        b.vcom[size_t(d)] += dtMid * b.force[size_t(d)] / b.mass;
+        // theory.md eq. (48b): a held direction's reaction cancels the force along it.
+        b.vcom[size_t(d)] +=
+            b.fixedTranslation[size_t(d)] ? 0.0 : dtMid * b.force[size_t(d)] / b.mass;
         b.L[size_t(d)] += dtMid * b.moment[size_t(d)];
       }
       // R^{n+1} = exp(dt omega^{n+1/2}) R^n, omega^{n+1/2} from L with the mid-step rotation.
@@ -221,6 +244,10 @@ void RigidBodies::run(Phase, Model& model) {
         w = angularVelocity(b, Rmid, b.L);
       }
       b.R = mul(rotation({dt * w[0], dt * w[1], dt * w[2]}), b.R);
+      // Held rotations: L's held components are those of I omega in the new orientation (the
+      // reaction moment's), so that omega(R, L) keeps them 0.
+      if (b.fixedRotation[0] || b.fixedRotation[1] || b.fixedRotation[2])
+        b.L = angularMomentum(b, b.R, angularVelocity(b, b.R, b.L));
       for (int d = 0; d < 3; ++d) b.com[size_t(d)] += dt * b.vcom[size_t(d)];
       Rn[k] = b.R;
       c0[k] = b.com0;

@@ -24,6 +24,9 @@ struct RigidBodyState {
   std::array<double, 3> center{0, 0, 0};    // a point of the axis at t = 0
   double omega = 0;                         // rad/ms after the ramp
   double ramp = 0;                          // ms
+  // Free bodies: global directions in which the centre does not move, and global axes about
+  // which the body does not turn (theory.md eq. (48b); LS-DYNA *MAT_RIGID CON1, CON2).
+  std::array<bool, 3> fixedTranslation{false, false, false}, fixedRotation{false, false, false};
   // Mass properties (from the elements, at t = 0).
   double mass = 0;
   std::array<double, 3> com0{0, 0, 0};

@@ -115,7 +115,7 @@ class ShellPart : public Part {
       index = addFeBlock(model, model.mesh, b, name, o, p);
     }
     if (rigid) {
-      finishRigidPart(model, o);
+      finishRigidPart(model, p, o);
     } else {
       shellSolver(model);
     }

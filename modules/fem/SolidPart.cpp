@@ -98,7 +98,7 @@ class SolidPart : public Part {
       index = addFeBlock(model, model.mesh, b, name, o, p);
     }
     if (rigid) {
-      finishRigidPart(model, o);
+      finishRigidPart(model, p, o);
     } else {
       solidSolver(model);
     }

@@ -227,9 +227,9 @@ case("part_set_unknown_part", "a part set with a part that does not exist", inse
      r"\*SET_PART_LIST, card 1, field 'SID' \(columns 1-10\): part 9 of part set 4 is not defined \(\*PART\)")
 case("velocity_part_set_missing", "an initial velocity by a part set that does not exist", tweak(VG1, "         6         1       0.0       0.0       0.0     -10.0\n"),
      r"field 'ID' \(columns 1-10\): part set 6 is not defined \(\*SET_PART_LIST\)")
-case("rigid_partial", "a rigid body constrained in x only", tweak("         2         2         1\n", "         2         2         5\n",
+case("rigid_partial", "a free rigid body held in x only (valid)", tweak("         2         2         1\n", "         2         2         5\n",
      tweak("*MAT_ELASTIC\n" + MAT, "*MAT_ELASTIC\n" + MAT + "*MAT_RIGID\n         5   7.85e-6\n       1.0         1         0\n")),
-     r"\*PART, card 2, field 'PID' \(columns 1-10\): rigid part 2 has degrees of freedom neither constrained .* nor prescribed .*: y, z, rx, ry, rz; Shrike's rigid body is free or fully prescribed")
+     r"input and mesh are valid", exit=0)
 case("rigid_card3", "a rigid body with local constraints (card 3)", tweak("*MAT_ELASTIC\n" + MAT, "*MAT_ELASTIC\n" + MAT + "*MAT_RIGID\n         5   7.85e-6\n         0\n         1\n"),
      r"\*MAT_RIGID: card 3 \(local constraints or alias\) is not supported")
 case("rigid_coupling", "a rigid body coupled to another code", tweak("*MAT_ELASTIC\n" + MAT, "*MAT_ELASTIC\n" + MAT + "*MAT_RIGID\n         5   7.85e-6                          1.0\n"),

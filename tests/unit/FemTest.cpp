@@ -89,20 +89,29 @@ TEST(Hex8, VolumeGradientIsExact) {
 TEST(FePatch, DistortedPatchIsExact) {
   const ScratchDirectory dir("fe-patch");
   // Outer cube corners, then the interior points of MacNeal & Harder (1985).
-  const double P[16][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                           {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1},
-                           {0.249, 0.342, 0.192}, {0.826, 0.288, 0.288},
-                           {0.850, 0.649, 0.263}, {0.273, 0.750, 0.230},
-                           {0.320, 0.186, 0.643}, {0.677, 0.305, 0.683},
-                           {0.788, 0.693, 0.644}, {0.165, 0.745, 0.702}};
+  const double P[16][3] = {{0, 0, 0},
+                           {1, 0, 0},
+                           {1, 1, 0},
+                           {0, 1, 0},
+                           {0, 0, 1},
+                           {1, 0, 1},
+                           {1, 1, 1},
+                           {0, 1, 1},
+                           {0.249, 0.342, 0.192},
+                           {0.826, 0.288, 0.288},
+                           {0.850, 0.649, 0.263},
+                           {0.273, 0.750, 0.230},
+                           {0.320, 0.186, 0.643},
+                           {0.677, 0.305, 0.683},
+                           {0.788, 0.693, 0.644},
+                           {0.165, 0.745, 0.702}};
   // The inner hex and one hex between each of its faces and the cube's face.
-  const int H[7][8] = {{8, 9, 10, 11, 12, 13, 14, 15},
-                       {0, 1, 2, 3, 8, 9, 10, 11},       // z = 0 side
-                       {12, 13, 14, 15, 4, 5, 6, 7},     // z = 1 side
-                       {0, 1, 9, 8, 4, 5, 13, 12},       // y = 0 side
-                       {11, 10, 2, 3, 15, 14, 6, 7},     // y = 1 side
-                       {0, 8, 11, 3, 4, 12, 15, 7},      // x = 0 side
-                       {9, 1, 2, 10, 13, 5, 6, 14}};     // x = 1 side
+  const int H[7][8] = {{8, 9, 10, 11, 12, 13, 14, 15}, {0, 1, 2, 3, 8, 9, 10, 11},  // z = 0 side
+                       {12, 13, 14, 15, 4, 5, 6, 7},                                // z = 1 side
+                       {0, 1, 9, 8, 4, 5, 13, 12},                                  // y = 0 side
+                       {11, 10, 2, 3, 15, 14, 6, 7},                                // y = 1 side
+                       {0, 8, 11, 3, 4, 12, 15, 7},                                 // x = 0 side
+                       {9, 1, 2, 10, 13, 5, 6, 14}};                                // x = 1 side
   MeshData mesh;
   for (const auto& p : P) mesh.x.push_back(p[0]), mesh.y.push_back(p[1]), mesh.z.push_back(p[2]);
   for (int i = 0; i < 16; ++i) mesh.nodeIds.push_back(i + 1);
@@ -165,8 +174,12 @@ TEST(FePatch, DistortedPatchIsExact) {
         for (int k = 0; k < 3; ++k) Lm[i][j] += L[i][k] * Ai[k][j];
       }
   }
-  const double Dref[6] = {Lm[0][0], Lm[1][1], Lm[2][2], 0.5 * (Lm[0][1] + Lm[1][0]),
-                          0.5 * (Lm[1][2] + Lm[2][1]), 0.5 * (Lm[2][0] + Lm[0][2])};
+  const double Dref[6] = {Lm[0][0],
+                          Lm[1][1],
+                          Lm[2][2],
+                          0.5 * (Lm[0][1] + Lm[1][0]),
+                          0.5 * (Lm[1][2] + Lm[2][1]),
+                          0.5 * (Lm[2][0] + Lm[0][2])};
   const double Wref[3] = {0.5 * (Lm[1][2] - Lm[2][1]), 0.5 * (Lm[2][0] - Lm[0][2]),
                           0.5 * (Lm[0][1] - Lm[1][0])};
   const Material& mat = materials(model)[0];
@@ -195,18 +208,22 @@ TEST(FePatch, DistortedPatchIsExact) {
   double fInterior = 0, fBoundary = 0, sum[3] = {0, 0, 0};
   for (int i = 0; i < N.count; ++i) {
     const double m = std::sqrt(f(i, 0) * f(i, 0) + f(i, 1) * f(i, 1) + f(i, 2) * f(i, 2));
-    if (gid(i) > 8) fInterior = std::max(fInterior, m);
-    else fBoundary = std::max(fBoundary, m);
-    if (counted(i)) for (int d = 0; d < 3; ++d) sum[d] += f(i, d);
+    if (gid(i) > 8)
+      fInterior = std::max(fInterior, m);
+    else
+      fBoundary = std::max(fBoundary, m);
+    if (counted(i))
+      for (int d = 0; d < 3; ++d) sum[d] += f(i, d);
   }
   fInterior = Comm::world().maxAll(fInterior), fBoundary = Comm::world().maxAll(fBoundary);
   std::vector<double> s(sum, sum + 3);
   Comm::world().sumAll(s);
   worstD = Comm::world().maxAll(worstD), worstS = Comm::world().maxAll(worstS);
   if (Comm::world().root())
-    std::printf("[ FePatch ] max |D - D_ref| %.2e (|D| ~ 2e-3), max |S - S_ref| %.2e, interior "
-                "force %.2e vs boundary %.2e, sum of forces %.1e %.1e %.1e\n",
-                worstD, worstS, fInterior, fBoundary, s[0], s[1], s[2]);
+    std::printf(
+        "[ FePatch ] max |D - D_ref| %.2e (|D| ~ 2e-3), max |S - S_ref| %.2e, interior "
+        "force %.2e vs boundary %.2e, sum of forces %.1e %.1e %.1e\n",
+        worstD, worstS, fInterior, fBoundary, s[0], s[1], s[2]);
   EXPECT_LT(worstD, 1e-15);
   EXPECT_LT(worstS, 1e-17);  // S ~ 1e-6 GPa: relative 1e-11
   EXPECT_GT(fBoundary, 1e-8);
@@ -265,9 +282,10 @@ TEST(FeBar, WaveSpeedAndEnergy) {
   }
   const double c = (double(ns) * stx - st * sx) / (double(ns) * stt - st * st);
   if (Comm::world().root())
-    std::printf("[ FeBar ] front %.1f mm/ms vs sqrt(E/rho) %.1f (%+.2f %%); energy drift %.3f %% "
-                "over 10 transits; hourglass/internal %.3f %%\n",
-                c, c0, 100 * (c / c0 - 1), 100 * worstDrift, 100 * worstHg);
+    std::printf(
+        "[ FeBar ] front %.1f mm/ms vs sqrt(E/rho) %.1f (%+.2f %%); energy drift %.3f %% "
+        "over 10 transits; hourglass/internal %.3f %%\n",
+        c, c0, 100 * (c / c0 - 1), 100 * worstDrift, 100 * worstHg);
   EXPECT_NEAR(c / c0, 1.0, 0.02);
   EXPECT_LT(worstDrift, 0.005);
   EXPECT_LT(worstHg, 0.05);
@@ -309,8 +327,9 @@ TEST(FeCantilever, FirstBendingFrequency) {
   const double period = 2 * (crossings.back() - crossings.front()) / double(crossings.size() - 1);
   const double w = 2 * M_PI / period;
   if (Comm::world().root())
-    std::printf("[ FeCantilever ] %zu crossings, omega1 %.4f rad/ms vs Euler-Bernoulli %.4f (%+.2f %%)\n",
-                crossings.size(), w, omega, 100 * (w / omega - 1));
+    std::printf(
+        "[ FeCantilever ] %zu crossings, omega1 %.4f rad/ms vs Euler-Bernoulli %.4f (%+.2f %%)\n",
+        crossings.size(), w, omega, 100 * (w / omega - 1));
   EXPECT_NEAR(w / omega, 1.0, 0.05);
 }
 
@@ -322,7 +341,8 @@ TEST(RigidBody, FreeSpinConservesEnergyAndMomentum) {
   sim.setup();
   Model& model = sim.model();
   const GlobalSums s0 = sim.sums();
-  const double L0[3] = {historyColumn(s0, "rigid_brick_L_x"), historyColumn(s0, "rigid_brick_L_y"), historyColumn(s0, "rigid_brick_L_z")};
+  const double L0[3] = {historyColumn(s0, "rigid_brick_L_x"), historyColumn(s0, "rigid_brick_L_y"),
+                        historyColumn(s0, "rigid_brick_L_z")};
   const double end = model.input.sublist("Time").real("End Time");
   double worstE = 0, worstL = 0;
   const double Lmag = std::sqrt(L0[0] * L0[0] + L0[1] * L0[1] + L0[2] * L0[2]);
@@ -331,7 +351,9 @@ TEST(RigidBody, FreeSpinConservesEnergyAndMomentum) {
     const GlobalSums s = sim.sums();
     worstE = std::max(worstE, std::fabs(s.kinetic - s0.kinetic) / s0.kinetic);
     for (int d = 0; d < 3; ++d)
-      worstL = std::max(worstL, std::fabs(historyColumn(s, std::string("rigid_brick_L_") + "xyz"[d]) - L0[d]) / Lmag);
+      worstL = std::max(
+          worstL,
+          std::fabs(historyColumn(s, std::string("rigid_brick_L_") + "xyz"[d]) - L0[d]) / Lmag);
   }
   // The body did tumble: its orientation is far from a rotation about the initial axis.
   if (Comm::world().root())
@@ -362,13 +384,117 @@ TEST(RigidBody, ConstantForceGivesUniformAcceleration) {
   double worst = 0;
   for (int d = 0; d < 3; ++d) worst = std::max(worst, std::fabs(b.com[size_t(d)] - ref[d]));
   if (Comm::world().root())
-    std::printf("[ RigidBody ] mass %.6e (exact %.6e); centre at t = %.2f: (%.12f, %.12f, %.12f), "
-                "error %.2e; force z %.6e (m g = %.6e)\n",
-                b.mass, m, t, b.com[0], b.com[1], b.com[2], worst, b.force[2], -m);
+    std::printf(
+        "[ RigidBody ] mass %.6e (exact %.6e); centre at t = %.2f: (%.12f, %.12f, %.12f), "
+        "error %.2e; force z %.6e (m g = %.6e)\n",
+        b.mass, m, t, b.com[0], b.com[1], b.com[2], worst, b.force[2], -m);
   EXPECT_NEAR(b.mass, m, 1e-12 * m);
   EXPECT_LT(worst, 1e-9);
   EXPECT_NEAR(b.force[2], -m, 1e-9 * m);
   EXPECT_NEAR(b.force[0], 0, 1e-12 * m);
+}
+
+// A free rigid body with held directions (theory.md eq. (48b); LS-DYNA *MAT_RIGID CON1, CON2):
+// a rigid shell plate tilted 30 degrees about x (so that its inertia couples z with y) spins
+// about z at 1 rad/ms and slides along x at 1 mm/ms under gravity along -z, with Z held and the
+// rotations about X and Y held. Every node must follow the exact motion x = (t, 0, 0) +
+// Rz(t) X (the central difference is exact for it); free, the plate would fall and tumble.
+namespace {
+std::string heldPlate(const std::string& rigidBody, const std::string& velocity) {
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  char edges[256];
+  std::snprintf(edges, sizeof edges,
+                "<Parameter name=\"Origin\" type=\"Array(double)\" value=\"{-20, %.17g, %.17g}\"/>"
+                "<Parameter name=\"Edge V\" type=\"Array(double)\" value=\"{0, %.17g, %.17g}\"/>",
+                -10 * c, -10 * s, 20 * c, 20 * s);
+  return std::string(
+             "<ParameterList name=\"Shrike\"><ParameterList name=\"Materials\">"
+             "<ParameterList name=\"rigid\"><Parameter name=\"Type\" type=\"string\" "
+             "value=\"Rigid\"/><Parameter name=\"Density\" type=\"double\" value=\"7.85e-6\"/>"
+             "</ParameterList></ParameterList><ParameterList name=\"Parts\">"
+             "<ParameterList name=\"plate\"><Parameter name=\"Type\" type=\"string\" "
+             "value=\"Shell\"/><Parameter name=\"Material\" type=\"string\" value=\"rigid\"/>"
+             "<Parameter name=\"Generate\" type=\"string\" value=\"Plate\"/>") +
+         edges +
+         "<Parameter name=\"Edge U\" type=\"Array(double)\" value=\"{40, 0, 0}\"/>"
+         "<Parameter name=\"Cells U\" type=\"int\" value=\"8\"/>"
+         "<Parameter name=\"Cells V\" type=\"int\" value=\"4\"/>"
+         "<Parameter name=\"Thickness\" type=\"double\" value=\"1\"/>"
+         "<Parameter name=\"Initial Velocity\" type=\"Array(double)\" value=\"" +
+         velocity +
+         "\"/><Parameter name=\"Initial Angular Velocity\" type=\"Array(double)\" "
+         "value=\"{0, 0, 1}\"/><ParameterList name=\"Rigid Body\">"
+         "<Parameter name=\"Motion\" type=\"string\" value=\"Free\"/>" +
+         rigidBody +
+         "</ParameterList></ParameterList></ParameterList>"
+         "<ParameterList name=\"Boundary Conditions\"><ParameterList name=\"gravity\">"
+         "<Parameter name=\"Type\" type=\"string\" value=\"Gravity\"/>"
+         "<Parameter name=\"Acceleration\" type=\"Array(double)\" value=\"{0, 0, -1}\"/>"
+         "</ParameterList></ParameterList><ParameterList name=\"Time\">"
+         "<Parameter name=\"End Time\" type=\"double\" value=\"2\"/>"
+         "<Parameter name=\"Max Time Step\" type=\"double\" value=\"0.01\"/>"
+         "</ParameterList></ParameterList>";
+}
+const std::string kHeld =
+    "<Parameter name=\"Constrained Translations\" type=\"Array(string)\" value=\"{Z}\"/>"
+    "<Parameter name=\"Constrained Rotations\" type=\"Array(string)\" value=\"{X, Y}\"/>";
+}  // namespace
+
+TEST(RigidBody, HeldDirectionsStayAtRest) {
+  const ScratchDirectory dir("rigid-held");
+  Simulation sim(writeScratchFile(dir, "in.xml", heldPlate(kHeld, "{1, 0, 0}")), quietRun(dir));
+  sim.setup();
+  Model& model = sim.model();
+  const auto& N = model.nodes;
+  const auto X = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x0);
+  const double end = model.input.sublist("Time").real("End Time");
+  double worst = 0;
+  while (model.t.time < end * (1 - 1e-12)) {
+    sim.scheduler().step(model);
+    const auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x);
+    const double t = model.t.time, c = std::cos(t), s = std::sin(t);
+    for (int i = 0; i < N.count; ++i) {
+      const double ex[3] = {t + c * X(i, 0) - s * X(i, 1), s * X(i, 0) + c * X(i, 1), X(i, 2)};
+      for (int d = 0; d < 3; ++d) worst = std::max(worst, std::fabs(x(i, d) - ex[d]));
+    }
+  }
+  const RigidBodyState& b = rigidBodies(model).bodies()[0];
+  if (Comm::world().root())
+    std::printf(
+        "[ RigidBody ] held Z and rotations about X, Y: largest node error %.2e mm over "
+        "%lld steps (t = %.2f); the force along z %.6e (m g = %.6e)\n",
+        worst, model.t.step, model.t.time, b.force[2], -b.mass);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_NEAR(b.force[2], -b.mass, 1e-9 * b.mass);  // gravity acts; the reaction holds it
+
+  // Bad input: a held direction the body starts moving along or turning about, a held axis
+  // named wrong or twice.
+  auto error = [&](const std::string& tag, const std::string& rb, const std::string& v) {
+    return setupError(writeScratchFile(std::string(dir) + "/" + tag, "in.xml", heldPlate(rb, v)),
+                      std::string(dir) + "/" + tag);
+  };
+  std::string e = error("moving", kHeld, "{1, 0, 2}");
+  EXPECT_NE(e.find("the centre of mass starts with the velocity 2.000000 mm/ms along Z"),
+            std::string::npos)
+      << e;
+  e = error("turning",
+            "<Parameter name=\"Constrained Rotations\" type=\"Array(string)\" value=\"{Z}\"/>",
+            "{1, 0, 0}");
+  EXPECT_NE(e.find("'Initial Angular Velocity' turns the body about Z, but 'Rigid "
+                   "Body'/'Constrained Rotations' holds Z"),
+            std::string::npos)
+      << e;
+  e = error("name",
+            "<Parameter name=\"Constrained Rotations\" type=\"Array(string)\" value=\"{X, W}\"/>",
+            "{1, 0, 0}");
+  EXPECT_NE(e.find("'Constrained Rotations' holds 'W': the global axes are 'X', 'Y', 'Z'"),
+            std::string::npos)
+      << e;
+  e = error("twice",
+            "<Parameter name=\"Constrained Translations\" type=\"Array(string)\" "
+            "value=\"{Z, Z}\"/>",
+            "{1, 0, 0}");
+  EXPECT_NE(e.find("'Constrained Translations' names 'Z' twice"), std::string::npos) << e;
 }
 
 // Element erosion by plastic strain (issue 5): eroded elements carry no stress, stop
@@ -410,8 +536,10 @@ TEST(FeErosion, ElementsErodeAtThePlasticStrain) {
   sim.run();
   const std::vector<double> counts = erosionCounts(sim.model(), 0.05, 1);
   if (Comm::world().root())
-    std::printf("[ FeErosion ] %.0f of 80 elements eroded; eroded with stress or below 0.05: %.0f; "
-                "active at or above 0.05: %.0f\n", counts[0], counts[1], counts[2]);
+    std::printf(
+        "[ FeErosion ] %.0f of 80 elements eroded; eroded with stress or below 0.05: %.0f; "
+        "active at or above 0.05: %.0f\n",
+        counts[0], counts[1], counts[2]);
   EXPECT_GT(counts[0], 0);
   EXPECT_LT(counts[0], 80);
   EXPECT_EQ(counts[1], 0);
@@ -428,8 +556,10 @@ TEST(FeErosion, ShellElementsErodeWhenALayerReachesThePlasticStrain) {
   sim.run();
   const std::vector<double> counts = erosionCounts(sim.model(), 0.05, 3);
   if (Comm::world().root())
-    std::printf("[ FeErosion ] shells: %.0f of 40 eroded; eroded with stress or below 0.05: %.0f; "
-                "active at or above 0.05: %.0f\n", counts[0], counts[1], counts[2]);
+    std::printf(
+        "[ FeErosion ] shells: %.0f of 40 eroded; eroded with stress or below 0.05: %.0f; "
+        "active at or above 0.05: %.0f\n",
+        counts[0], counts[1], counts[2]);
   EXPECT_GT(counts[0], 0);
   EXPECT_LT(counts[0], 40);
   EXPECT_EQ(counts[1], 0);
@@ -453,12 +583,14 @@ TEST(RigidBody, PrescribedShellRotationIsExact) {
     const double rx = x0(i, 0) - 10, ry = x0(i, 1);
     const double ex = 10 + std::cos(theta) * rx - std::sin(theta) * ry;
     const double ey = std::sin(theta) * rx + std::cos(theta) * ry;
-    worst = std::max({worst, std::fabs(x(i, 0) - ex), std::fabs(x(i, 1) - ey), std::fabs(x(i, 2) - x0(i, 2))});
+    worst = std::max(
+        {worst, std::fabs(x(i, 0) - ex), std::fabs(x(i, 1) - ey), std::fabs(x(i, 2) - x0(i, 2))});
   }
   worst = Comm::world().maxAll(worst);
   if (Comm::world().root())
-    std::printf("[ RigidBody ] rigid shell turned by %.6f rad at t = %.3f ms: largest node error %.2e mm\n",
-                theta, t, worst);
+    std::printf(
+        "[ RigidBody ] rigid shell turned by %.6f rad at t = %.3f ms: largest node error %.2e mm\n",
+        theta, t, worst);
   EXPECT_NEAR(t, 2.0, 1e-12);
   EXPECT_LT(worst, 1e-9);
 }

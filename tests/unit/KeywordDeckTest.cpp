@@ -375,8 +375,8 @@ TEST(KeywordDeck, SolidAndShellPartsBuild) {
   EXPECT_EQ(sim.model().elements[1].thickness, 0.5);
 }
 
-// Rigid parts (*MAT_RIGID fixed in space, and free), a part set for the initial velocity
-// (STYP 1), a node set and a single-node constraint, and the history interval.
+// Rigid parts (*MAT_RIGID fixed in space, and free with held directions), a part set for the
+// initial velocity (STYP 1), a node set and a single-node constraint, and the history interval.
 TEST(KeywordDeck, RigidPartsSetsAndConstraints) {
   const verification::ScratchDirectory dir("deck-rigid");
   std::string nodes, solids;
@@ -401,7 +401,7 @@ TEST(KeywordDeck, RigidPartsSetsAndConstraints) {
       write(dir, "rigid.k",
             "*MAT_RIGID_TITLE\nwall\n         1   7.85e-6     210.0       0.3\n       1.0         "
             "7         7\n"
-            "*MAT_020\n         2   7.85e-6\n"
+            "*MAT_020\n         2   7.85e-6\n       1.0         3         4\n"
             "*MAT_ELASTIC\n         3    2.7e-6      70.0       0.3\n"
             "*SECTION_SOLID\n         1\n"
             "*PART\nwall\n         1         1         1\nshot\n         2         1         2\n"
@@ -425,6 +425,11 @@ TEST(KeywordDeck, RigidPartsSetsAndConstraints) {
   EXPECT_EQ(parts.sublist("wall").sublist("Rigid Body").string("Motion"), "Prescribed");
   EXPECT_EQ(parts.sublist("wall").vec3("Initial Velocity"), (std::array<double, 3>{0, 0, 0}));
   EXPECT_EQ(parts.sublist("shot").sublist("Rigid Body").string("Motion"), "Free");
+  // CON1 = 3 (z) and CON2 = 4 (x, y): held directions of the free body.
+  EXPECT_EQ(parts.sublist("shot").sublist("Rigid Body").strings("Constrained Translations"),
+            (std::vector<std::string>{"Z"}));
+  EXPECT_EQ(parts.sublist("shot").sublist("Rigid Body").strings("Constrained Rotations"),
+            (std::vector<std::string>{"X", "Y"}));
   EXPECT_EQ(parts.sublist("shot").vec3("Initial Velocity"), (std::array<double, 3>{-2, 0, 0}));
   EXPECT_EQ(parts.sublist("block").vec3("Initial Velocity"), (std::array<double, 3>{-2, 0, 0}));
   EXPECT_EQ(in.sublist("Output").real("History Interval"), 1e-4);
@@ -589,8 +594,8 @@ TEST(KeywordDeck, PrescribedRigidRotation) {
             std::string::npos);
   const std::string loose = write(dir, "loose.k", deck("       1.0         7         3\n", ramp));
   EXPECT_NE(error([&] { importKeywordDeck(loose, {}); })
-                .find("nor prescribed (*BOUNDARY_PRESCRIBED_MOTION_RIGID): ry; Shrike's rigid "
-                      "body is free or fully prescribed"),
+                .find("nor prescribed (*BOUNDARY_PRESCRIBED_MOTION_RIGID): ry; Shrike's "
+                      "prescribed rigid body has its whole motion given"),
             std::string::npos);
 }
 

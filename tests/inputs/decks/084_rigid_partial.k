@@ -40,5 +40,6 @@ plate
 *DATABASE_BINARY_D3PLOT
      0.001
 *END
-$ Malformed deck (rigid_partial): a rigid body constrained in x only.
-$ expect: \*PART, card 2, field 'PID' \(columns 1-10\): rigid part 2 has degrees of freedom neither constrained .* nor prescribed .*: y, z, rx, ry, rz; Shrike's rigid body is free or fully prescribed
+$ Malformed deck (rigid_partial): a free rigid body held in x only (valid).
+$ expect: input and mesh are valid
+$ exit: 0
