@@ -942,6 +942,57 @@ MeshData readExodus(const std::string& file) {
   return readMeshOrInputError(file);
 }
 
+namespace {
+
+// The names of the file's variables of one kind ("nodal": EX_NODAL, "element": EX_ELEM_BLOCK).
+std::vector<std::string> variableNames(Reader& r, int id, ex_entity_type type,
+                                       const std::string& kind) {
+  int numVars = 0;
+  r.check(ex_get_variable_param(id, type, &numVars), "the " + kind + " variable count");
+  if (numVars < 0 || numVars > 100000) r.fail("implausible " + kind + " variable count");
+  std::vector<std::vector<char>> buffers(size_t(numVars), std::vector<char>(kNameBuffer, '\0'));
+  std::vector<char*> ptrs;
+  for (auto& b : buffers) ptrs.push_back(b.data());
+  if (numVars > 0)
+    r.check(ex_get_variable_names(id, type, numVars, ptrs.data()),
+            "the " + kind + " variable names");
+  std::vector<std::string> have;
+  for (auto* p : ptrs) have.push_back(trimmed(p));
+  return have;
+}
+
+// The 0-based index of variable `name` among `have`, and the step checked against the file's;
+// failures name the closest name and list those there are, or the steps there are.
+int variableIndex(Reader& r, const std::vector<std::string>& have, const std::string& name,
+                  const std::string& kind, int step, int steps) {
+  const auto it = std::find(have.begin(), have.end(), name);
+  if (it == have.end()) {
+    std::string msg = "has no " + kind + " variable '" + name + "'";
+    const std::string close = closestMatch(name, have);
+    if (!close.empty()) msg += ". Did you mean '" + close + "'?";
+    std::string capital = kind;
+    capital[0] = char(std::toupper((unsigned char)capital[0]));
+    r.fail(msg + (have.empty() ? ". The file has no " + kind + " variables"
+                               : ". " + capital + " variables: " + joinQuoted(have)));
+  }
+  if (step < 1 || step > steps)
+    r.fail("time step " + std::to_string(step) + " of " + kind + " variable '" + name +
+           "' does not exist: the file has " + std::to_string(steps) + " time step(s)" +
+           (steps > 0 ? " (1.." + std::to_string(steps) + ")" : ""));
+  return int(it - have.begin());
+}
+
+// Every value finite, else a failure naming the item ("node 3", "element 3 of element block 2").
+void checkFinite(Reader& r, const std::vector<double>& v, const std::string& variable,
+                 const std::string& item, const std::string& of, int step) {
+  for (size_t k = 0; k < v.size(); ++k)
+    if (!std::isfinite(v[k]))
+      r.fail(variable + " is not finite at " + item + " " + std::to_string(k + 1) + of +
+             " (time step " + std::to_string(step) + ")");
+}
+
+}  // namespace
+
 std::vector<std::vector<double>> readExodusNodalVariables(const std::string& file,
                                                           const std::vector<std::string>& names,
                                                           int step) {
@@ -950,38 +1001,15 @@ std::vector<std::vector<double>> readExodusNodalVariables(const std::string& fil
   Reader r(file, id);
   const int numNodes = r.count(ex_inquire_int(id, EX_INQ_NODES), "node count");
   const int steps = r.count(ex_inquire_int(id, EX_INQ_TIME), "time step count");
-  int numVars = 0;
-  r.check(ex_get_variable_param(id, EX_NODAL, &numVars), "the nodal variable count");
-  if (numVars < 0 || numVars > 100000) r.fail("implausible nodal variable count");
-  std::vector<std::vector<char>> buffers(size_t(numVars), std::vector<char>(kNameBuffer, '\0'));
-  std::vector<char*> ptrs;
-  for (auto& b : buffers) ptrs.push_back(b.data());
-  if (numVars > 0)
-    r.check(ex_get_variable_names(id, EX_NODAL, numVars, ptrs.data()), "the nodal variable names");
-  std::vector<std::string> have;
-  for (auto* p : ptrs) have.push_back(trimmed(p));
+  const std::vector<std::string> have = variableNames(r, id, EX_NODAL, "nodal");
   std::vector<std::vector<double>> out;
   for (const auto& name : names) {
-    const auto it = std::find(have.begin(), have.end(), name);
-    if (it == have.end()) {
-      std::string msg = "has no nodal variable '" + name + "'";
-      const std::string close = closestMatch(name, have);
-      if (!close.empty()) msg += ". Did you mean '" + close + "'?";
-      r.fail(msg + (have.empty() ? ". The file has no nodal variables"
-                                 : ". Nodal variables: " + joinQuoted(have)));
-    }
-    if (step < 1 || step > steps)
-      r.fail("time step " + std::to_string(step) + " of nodal variable '" + name +
-             "' does not exist: the file has " + std::to_string(steps) + " time step(s)" +
-             (steps > 0 ? " (1.." + std::to_string(steps) + ")" : ""));
+    const int k = variableIndex(r, have, name, "nodal", step, steps);
     std::vector<double> v(size_t(numNodes), 0.0);
     if (numNodes > 0)
-      r.check(ex_get_var(id, step, EX_NODAL, int(it - have.begin()) + 1, 1, numNodes, v.data()),
+      r.check(ex_get_var(id, step, EX_NODAL, k + 1, 1, numNodes, v.data()),
               "nodal variable '" + name + "' at time step " + std::to_string(step));
-    for (int n = 0; n < numNodes; ++n)
-      if (!std::isfinite(v[size_t(n)]))
-        r.fail("nodal variable '" + name + "' is not finite at node " + std::to_string(n + 1) +
-               " (time step " + std::to_string(step) + ")");
+    checkFinite(r, v, "nodal variable '" + name + "'", "node", "", step);
     out.push_back(std::move(v));
   }
   return out;
@@ -1005,47 +1033,22 @@ std::vector<std::vector<double>> readExodusElementVariables(const std::string& f
                        &perFace, &numAttributes),
           "the parameters of " + block);
   if (numElements < 0 || numElements > 2000000000) r.fail(block + ": implausible element count");
-  int numVars = 0;
-  r.check(ex_get_variable_param(id, EX_ELEM_BLOCK, &numVars), "the element variable count");
-  if (numVars < 0 || numVars > 100000) r.fail("implausible element variable count");
-  std::vector<std::vector<char>> buffers(size_t(numVars), std::vector<char>(kNameBuffer, '\0'));
-  std::vector<char*> ptrs;
-  for (auto& b : buffers) ptrs.push_back(b.data());
-  if (numVars > 0)
-    r.check(ex_get_variable_names(id, EX_ELEM_BLOCK, numVars, ptrs.data()),
-            "the element variable names");
-  std::vector<std::string> have;
-  for (auto* p : ptrs) have.push_back(trimmed(p));
-  std::vector<int> truth(size_t(numVars), 1);
-  if (numVars > 0)
-    r.check(ex_get_object_truth_vector(id, EX_ELEM_BLOCK, blockId, numVars, truth.data()),
+  const std::vector<std::string> have = variableNames(r, id, EX_ELEM_BLOCK, "element");
+  std::vector<int> truth(have.size(), 1);
+  if (!have.empty())
+    r.check(ex_get_object_truth_vector(id, EX_ELEM_BLOCK, blockId, int(have.size()), truth.data()),
             "the truth table of " + block);
   std::vector<std::vector<double>> out;
   for (const auto& name : names) {
-    const auto it = std::find(have.begin(), have.end(), name);
-    if (it == have.end()) {
-      std::string msg = "has no element variable '" + name + "'";
-      const std::string close = closestMatch(name, have);
-      if (!close.empty()) msg += ". Did you mean '" + close + "'?";
-      r.fail(msg + (have.empty() ? ". The file has no element variables"
-                                 : ". Element variables: " + joinQuoted(have)));
-    }
-    const int k = int(it - have.begin());
+    const int k = variableIndex(r, have, name, "element", step, steps);
     if (!truth[size_t(k)])
       r.fail(block + " has no values of element variable '" + name + "' (its truth table)");
-    if (step < 1 || step > steps)
-      r.fail("time step " + std::to_string(step) + " of element variable '" + name +
-             "' does not exist: the file has " + std::to_string(steps) + " time step(s)" +
-             (steps > 0 ? " (1.." + std::to_string(steps) + ")" : ""));
     std::vector<double> v(size_t(numElements), 0.0);
     if (numElements > 0)
       r.check(
           ex_get_var(id, step, EX_ELEM_BLOCK, k + 1, blockId, numElements, v.data()),
           "element variable '" + name + "' of " + block + " at time step " + std::to_string(step));
-    for (int64_t e = 0; e < numElements; ++e)
-      if (!std::isfinite(v[size_t(e)]))
-        r.fail("element variable '" + name + "' is not finite at element " + std::to_string(e + 1) +
-               " of " + block + " (time step " + std::to_string(step) + ")");
+    checkFinite(r, v, "element variable '" + name + "'", "element", " of " + block, step);
     out.push_back(std::move(v));
   }
   return out;
