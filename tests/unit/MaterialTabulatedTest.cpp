@@ -41,6 +41,21 @@ std::string list(const std::string& v) {
   return "{" + v + "}";
 }
 
+// The end of the input: a 2 x 2 x 2 SPH cube of `material` and the end time.
+std::string cube(const std::string& material) {
+  return "<ParameterList name=\"Parts\"><ParameterList name=\"cube\">"
+         "<Parameter name=\"Type\" type=\"string\" value=\"SPH\"/>"
+         "<Parameter name=\"Material\" type=\"string\" value=\"" +
+         material +
+         "\"/>"
+         "<Parameter name=\"Generate\" type=\"string\" value=\"Box\"/>"
+         "<Parameter name=\"Upper Corner\" type=\"Array(double)\" value=\"{2, 2, 2}\"/>"
+         "<Parameter name=\"Spacing\" type=\"double\" value=\"1\"/>"
+         "</ParameterList></ParameterList><ParameterList name=\"Time\">"
+         "<Parameter name=\"End Time\" type=\"double\" value=\"1e-3\"/>"
+         "</ParameterList></ParameterList>";
+}
+
 std::string input(const std::string& strains, const std::string& stresses) {
   return "<ParameterList name=\"Shrike\"><ParameterList name=\"Materials\">"
          "<ParameterList name=\"steel\">"
@@ -54,16 +69,8 @@ std::string input(const std::string& strains, const std::string& stresses) {
          "<Parameter name=\"Yield Stresses\" type=\"Array(double)\" value=\"" +
          list(stresses) +
          "\"/>"
-         "</ParameterList></ParameterList><ParameterList name=\"Parts\">"
-         "<ParameterList name=\"cube\">"
-         "<Parameter name=\"Type\" type=\"string\" value=\"SPH\"/>"
-         "<Parameter name=\"Material\" type=\"string\" value=\"steel\"/>"
-         "<Parameter name=\"Generate\" type=\"string\" value=\"Box\"/>"
-         "<Parameter name=\"Upper Corner\" type=\"Array(double)\" value=\"{2, 2, 2}\"/>"
-         "<Parameter name=\"Spacing\" type=\"double\" value=\"1\"/>"
-         "</ParameterList></ParameterList><ParameterList name=\"Time\">"
-         "<Parameter name=\"End Time\" type=\"double\" value=\"1e-3\"/>"
-         "</ParameterList></ParameterList>";
+         "</ParameterList></ParameterList>" +
+         cube("steel");
 }
 
 }  // namespace
@@ -172,17 +179,7 @@ std::string eosInput(const std::string& eps, const std::string& C, const std::st
       list(C) + "\"/>";
   if (!T.empty())
     s += "<Parameter name=\"Thermal Terms\" type=\"Array(double)\" value=\"" + list(T) + "\"/>";
-  return s +
-         "</ParameterList></ParameterList></ParameterList><ParameterList name=\"Parts\">"
-         "<ParameterList name=\"cube\">"
-         "<Parameter name=\"Type\" type=\"string\" value=\"SPH\"/>"
-         "<Parameter name=\"Material\" type=\"string\" value=\"gel\"/>"
-         "<Parameter name=\"Generate\" type=\"string\" value=\"Box\"/>"
-         "<Parameter name=\"Upper Corner\" type=\"Array(double)\" value=\"{2, 2, 2}\"/>"
-         "<Parameter name=\"Spacing\" type=\"double\" value=\"1\"/>"
-         "</ParameterList></ParameterList><ParameterList name=\"Time\">"
-         "<Parameter name=\"End Time\" type=\"double\" value=\"1e-3\"/>"
-         "</ParameterList></ParameterList>";
+  return s + "</ParameterList></ParameterList></ParameterList>" + cube("gel");
 }
 
 }  // namespace
