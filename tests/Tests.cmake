@@ -23,6 +23,8 @@ shrike_gtest(SphHugoniot LABELS verification)
 shrike_gtest(SphSod LABELS verification)
 # Failure by maximum velocity (METHOD.md §3) and Johnson-Cook thermal softening.
 shrike_gtest(SphFailure LABELS unit)
+# A HEX8 block turned into particles at set-up (issue 20 part 1): mass and centre exact.
+shrike_gtest(HexToSph LABELS unit)
 shrike_gtest(MaterialJohnsonCook LABELS unit)
 # Piecewise-linear hardening (theory.md eq. (25b)): the return lands on the curve, each segment.
 shrike_gtest(MaterialTabulated LABELS unit)

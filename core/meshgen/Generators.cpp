@@ -544,6 +544,68 @@ MeshData particleFillHex(const MeshData& hexMesh, const std::string& block, doub
   return particleMesh(name, pts, dx);
 }
 
+MeshData particlesFromHex(const MeshData& hexMesh, const std::string& block, int perEdge,
+                          const std::string& name) {
+  const std::string g = "particlesFromHex '" + name + "'";
+  if (perEdge < 1 || perEdge > 10)
+    fail(g, "particles per element edge must be 1 to 10, got " + std::to_string(perEdge));
+  int bi = -1;
+  for (int i = 0; i < int(hexMesh.blocks.size()); ++i)
+    if (hexMesh.blocks[i].name == block) bi = i;
+  if (bi < 0) fail(g, "no block named '" + block + "'");
+  checkBlock(hexMesh, bi, ElementType::Hex8, g.c_str());
+  const MeshBlock& b = hexMesh.blocks[bi];
+  checkCount(double(b.numElements()) * perEdge * perEdge * perEdge, g, "particles");
+  MeshData m;
+  MeshBlock out;
+  out.id = 1;
+  out.name = name;
+  out.type = ElementType::Sphere;
+  out.attributeNames = {"radius", "volume"};
+  NodeSetData all;
+  all.id = 1;
+  all.name = name + "_all";
+  // Each sub-cell of the reference cube, [a, a + w] per direction with w = 2 / n: its volume
+  // and first moment by 2 x 2 x 2 Gauss points, exact for the trilinear map (det J is of degree
+  // 2 and x det J of degree 3 in each reference coordinate), so the particles' volumes sum to
+  // the element's and their centroids to its centre, to round-off.
+  const double w = 2.0 / perEdge, q = 1 / std::sqrt(3.0);
+  for (int e = 0; e < b.numElements(); ++e) {
+    const auto p = hexNodes(hexMesh, b, e);
+    for (int k = 0; k < perEdge; ++k)
+      for (int j = 0; j < perEdge; ++j)
+        for (int i = 0; i < perEdge; ++i) {
+          const Point3 mid{-1 + (i + 0.5) * w, -1 + (j + 0.5) * w, -1 + (k + 0.5) * w};
+          double vol = 0;
+          Point3 moment{0, 0, 0};
+          for (int a = 0; a < 8; ++a) {
+            const Point3 xi{mid[0] + 0.5 * w * q * kCorner[a][0],
+                            mid[1] + 0.5 * w * q * kCorner[a][1],
+                            mid[2] + 0.5 * w * q * kCorner[a][2]};
+            const auto J = hexJacobian(p, xi);
+            const double dv = det3(J[0], J[1], J[2]) * (0.125 * w * w * w);
+            if (!(dv > 0))
+              fail(g, "element " +
+                          std::to_string(b.elementIds.empty() ? e + 1 : b.elementIds[size_t(e)]) +
+                          " of block '" + block +
+                          "' is inverted or degenerate (det J <= 0 inside it)");
+            const Point3 x = hexMap(p, xi);
+            vol += dv;
+            for (int c = 0; c < 3; ++c) moment[c] += dv * x[c];
+          }
+          out.connectivity.push_back(m.numNodes());
+          all.nodes.push_back(m.numNodes());
+          addNode(m, {moment[0] / vol, moment[1] / vol, moment[2] / vol});
+          out.attributes.push_back(0.5 * std::cbrt(vol));
+          out.attributes.push_back(vol);
+        }
+  }
+  numberElements(out);
+  m.blocks.push_back(std::move(out));
+  m.nodeSets.push_back(std::move(all));
+  return m;
+}
+
 // --- Checks and tools ---------------------------------------------------------------------------
 
 std::vector<double> hexCornerJacobians(const MeshData& mesh, int blockIndex) {

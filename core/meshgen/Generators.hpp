@@ -67,6 +67,14 @@ double birdVolume(double diameter, double totalLength);
 MeshData particleFillHex(const MeshData& hexMesh, const std::string& block, double dx,
                          const std::string& name);
 
+// A HEX8 block turned into particles (issue 20 part 1, LS-DYNA *DEFINE_ADAPTIVE_SOLID_TO_SPH at
+// t = 0): each element's reference cube split into n x n x n sub-cells, one particle per
+// sub-cell at its centroid with its volume (the "volume" attribute; "radius" half its cube
+// root), so the particles hold the element's volume and first moment exactly (to round-off) and
+// their size follows the local element size. n = `perEdge`, 1 to 10.
+MeshData particlesFromHex(const MeshData& hexMesh, const std::string& block, int perEdge,
+                          const std::string& name);
+
 // --- Fan ----------------------------------------------------------------------------------------
 
 // A fan of flat twisted blades on a hub ring; the fan axis is +x (the flow goes along +x).

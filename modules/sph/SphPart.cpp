@@ -23,10 +23,20 @@ class SphPart : public Part {
     Spec s;
     s.stringRequired("Material", "name of the material (a sublist of 'Materials')");
     s.string("Block", "",
-             "Exodus SPHERE block holding the particles (or, with Generate = 'Fill Block', the "
-             "HEX8 block to fill)");
-    s.string("Generate", "None", "generate the particles on a simple-cubic lattice instead")
-        .oneOf({"None", "Box", "Sphere", "Cylinder", "Bird", "Fill Block"});
+             "Exodus SPHERE block holding the particles (or, with Generate = 'Fill Block' or "
+             "'Hex Block', the HEX8 block to fill or turn into particles)");
+    s.string("Generate", "None",
+             "generate the particles instead: on a simple-cubic lattice ('Box', 'Sphere', "
+             "'Cylinder', 'Bird', 'Fill Block': the lattice points inside a HEX8 block), or from "
+             "the elements of a HEX8 block ('Hex Block': n^3 particles per element, each with "
+             "its sub-cell's volume, at its centroid)")
+        .oneOf({"None", "Box", "Sphere", "Cylinder", "Bird", "Fill Block", "Hex Block"});
+    s.integer("Particles Per Edge", 1,
+              "Hex Block: n, the particles along each edge of an element (n^3 per element; h0 = "
+              "CSLH x the cube root of each particle's volume, so it follows the local element "
+              "size)")
+        .min(1)
+        .max(10);
     s.real("Spacing", 0, "mm",
            "lattice spacing of generated particles; for SPHERE blocks, overrides the spacing "
            "taken from the volume attribute (0: from the attribute)")
@@ -91,12 +101,22 @@ class SphPart : public Part {
         p.fail("give either 'Block' (an Exodus SPHERE block) or 'Generate' (a lattice shape)");
       block = &model.mesh.blocks[size_t(model.meshBlock(name, ElementType::Sphere, p))];
       model.claimBlock(name, p);
+    } else if (gen == "Hex Block") {
+      // The particles' volumes are the elements' sub-cells: a spacing would override them.
+      if (p.given("Spacing"))
+        p.fail(
+            "Generate = 'Hex Block' takes each particle's volume from its element: "
+            "'Spacing' does not apply (use 'Particles Per Edge')");
+      if (p.string("Block").empty()) p.fail("Generate = 'Hex Block' needs 'Block' (a HEX8 block)");
+      model.claimBlock(p.string("Block"), p);
     } else {
       if (gen != "Fill Block" && !p.string("Block").empty())
         p.fail("give either 'Block' = '" + p.string("Block") + "' or Generate = '" + gen +
                "', not both");
       needSpacing();
     }
+    if (gen != "Hex Block" && p.given("Particles Per Edge"))
+      p.fail("'Particles Per Edge' applies to Generate = 'Hex Block' only");
     // The generators' messages name the shape; the part's path says where it came from.
     try {
       generate(model, gen, dx, lattice);
@@ -106,10 +126,11 @@ class SphPart : public Part {
       throw;
     }
     const bool clip = p.given("Clip Lower Corner") || p.given("Clip Upper Corner");
-    if (gen == "None" && clip)
+    if ((gen == "None" || gen == "Hex Block") && clip)
       p.fail(
-          "'Clip Lower Corner' and 'Clip Upper Corner' apply to generated particles only "
-          "(this part reads block '" +
+          "'Clip Lower Corner' and 'Clip Upper Corner' apply to particles generated on a "
+          "lattice only (this part " +
+          std::string(gen == "None" ? "reads" : "turns into particles") + " block '" +
           p.string("Block") + "')");
     if (gen != "None" && clip && !lattice.blocks.empty()) {
       const auto lo = p.vec3("Clip Lower Corner"), hi = p.vec3("Clip Upper Corner");
@@ -155,6 +176,10 @@ class SphPart : public Part {
         const std::string name = p.string("Block");
         model.meshBlock(name, ElementType::Hex8, p);
         lattice = particleFillHex(model.mesh, name, dx, p.name());
+      } else if (gen == "Hex Block") {
+        const std::string name = p.string("Block");
+        model.meshBlock(name, ElementType::Hex8, p);
+        lattice = particlesFromHex(model.mesh, name, p.integer("Particles Per Edge"), p.name());
       }
     }
   }
