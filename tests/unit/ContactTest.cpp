@@ -220,41 +220,77 @@ TEST(ContactSphere, PressureProbe) {
   EXPECT_EQ(worstPeak, 0.0);
 }
 
-// The bird on a rigid plate against Wilbeck's theory (VERIFICATION.md): impulse m u0 within 3 %,
-// mean force over the steady phase rho0 A u0^2 within 15 %; the peak contact pressure is
-// reported against P_H (its convergence with resolution is in docs/verification.md).
-TEST(WilbeckBird, ImpulseAndSteadyForce) {
-  const ScratchDirectory dir("wilbeck");
-  Simulation sim(inputFile("../bird_plate_coarse.xml"), quietRun(dir));
+namespace {
+// The bird's mass, and its impulse, mean force over the steady phase [0.2, 0.8] L/u0 and peak
+// contact pressure on the plate, integrated step by step over the run of `input`.
+struct Wilbeck {
+  double mass = 0, impulse = 0, steady = 0, peak = 0;
+};
+Wilbeck wilbeckRun(const std::string& input, const std::string& scratch) {
+  const ScratchDirectory dir(scratch);
+  Simulation sim(input, quietRun(dir));
   sim.setup();
   Model& model = sim.model();
   const double end = model.input.sublist("Time").real("End Time");
-  const double rho0 = 1e-6, u0 = 116, D = 111.2, L = 222.4, Us = 1782;
-  const double mass = sim.sums().mass;
-  const double T = L / u0, A = M_PI * D * D / 4;
-  double impulse = 0, fPrev = 0, tPrev = 0, steady = 0, steadyTime = 0, peak = 0;
+  const double u0 = 116, L = 222.4, T = L / u0;
+  Wilbeck w;
+  w.mass = sim.sums().mass;
+  double fPrev = 0, tPrev = 0, steady = 0, steadyTime = 0;
   while (model.t.time < end * (1 - 1e-12)) {
     if (model.t.time + model.t.dt > end) model.t.dt = end - model.t.time;
     sim.scheduler().step(model);
     const GlobalSums s = sim.sums();
     const double f = historyColumn(s, "contact_strike_force_x"), t = model.t.time;
-    impulse += 0.5 * (f + fPrev) * (t - tPrev);
+    w.impulse += 0.5 * (f + fPrev) * (t - tPrev);
     if (t > 0.2 * T && t < 0.8 * T)
       steady += 0.5 * (f + fPrev) * (t - tPrev), steadyTime += t - tPrev;
-    peak = std::max(peak, historyColumn(s, "contact_strike_max_pressure"));
+    w.peak = std::max(w.peak, historyColumn(s, "contact_strike_max_pressure"));
     fPrev = f, tPrev = t;
   }
-  const double Fsteady = steady / steadyTime;
+  w.steady = steady / steadyTime;
+  return w;
+}
+constexpr double kRho0 = 1e-6, kU0 = 116, kD = 111.2, kUs = 1782;
+const double kArea = M_PI * kD * kD / 4;
+}  // namespace
+
+// The bird on a rigid plate against Wilbeck's theory (VERIFICATION.md): impulse m u0 within 3 %,
+// mean force over the steady phase rho0 A u0^2 within 15 %; the peak contact pressure is
+// reported against P_H (its convergence with resolution is in docs/verification.md).
+TEST(WilbeckBird, ImpulseAndSteadyForce) {
+  const Wilbeck w = wilbeckRun(inputFile("../bird_plate_coarse.xml"), "wilbeck");
   if (Comm::world().root())
     std::printf(
         "[ WilbeckBird ] mass %.4f kg; impulse %.2f kN ms vs m u0 = %.2f (%+.2f %%); mean "
         "force over [0.2, 0.8] L/u0 %.1f kN vs rho0 A u0^2 = %.1f (%+.1f %%); peak contact "
         "pressure %.4f GPa vs P_H = %.4f (%.0f %%)\n",
-        mass, impulse, mass * u0, 100 * (impulse / (mass * u0) - 1), Fsteady, rho0 * A * u0 * u0,
-        100 * (Fsteady / (rho0 * A * u0 * u0) - 1), peak, rho0 * Us * u0,
-        100 * peak / (rho0 * Us * u0));
-  EXPECT_NEAR(impulse / (mass * u0), 1.0, 0.03);
-  EXPECT_NEAR(Fsteady / (rho0 * A * u0 * u0), 1.0, 0.15);
+        w.mass, w.impulse, w.mass * kU0, 100 * (w.impulse / (w.mass * kU0) - 1), w.steady,
+        kRho0 * kArea * kU0 * kU0, 100 * (w.steady / (kRho0 * kArea * kU0 * kU0) - 1), w.peak,
+        kRho0 * kUs * kU0, 100 * w.peak / (kRho0 * kUs * kU0));
+  EXPECT_NEAR(w.impulse / (w.mass * kU0), 1.0, 0.03);
+  EXPECT_NEAR(w.steady / (kRho0 * kArea * kU0 * kU0), 1.0, 0.15);
+}
+
+// The same bird meshed as hex8 elements (input/meshes/bird_hex_coarse.xml, 8 mm, 5,488
+// elements) and turned into one particle per element at set-up (input/bird_plate_hex.xml,
+// Generate = 'Hex Block', issue 20 part 1). Its impulse per m u0 must lie within the lattice
+// bird's resolution study (input/bird_plate_coarse.xml at 8, 5.5 and 4 mm, 2026-12-24, each
+// integrated step by step as here: +0.11, -0.67, -0.90 % of m u0; docs/verification.md) and
+// its steady force within Wilbeck's 15 %, as the lattice bird's. (Against the study's steady
+// forces, -11.0, -10.6, -10.1 % of rho0 A u0^2, it lies 1.8 points above: docs/verification.md.)
+TEST(WilbeckBird, HexMeshedBirdAsParticles) {
+  const Wilbeck w = wilbeckRun(inputFile("../bird_plate_hex.xml"), "wilbeck-hex");
+  const double impulse = w.impulse / (w.mass * kU0) - 1;
+  if (Comm::world().root())
+    std::printf(
+        "[ WilbeckBird ] hex8 bird as particles: mass %.4f kg; impulse %.2f kN ms, %+.2f %% of "
+        "m u0 (the lattice study -0.90 ... +0.11 %%); steady force %.1f kN, %+.1f %% of rho0 A "
+        "u0^2 (the lattice study -11.0 ... -10.1 %%)\n",
+        w.mass, w.impulse, 100 * impulse, w.steady,
+        100 * (w.steady / (kRho0 * kArea * kU0 * kU0) - 1));
+  EXPECT_GE(impulse, -0.0090);
+  EXPECT_LE(impulse, 0.0011);
+  EXPECT_NEAR(w.steady / (kRho0 * kArea * kU0 * kU0), 1.0, 0.15);
 }
 
 // Robustness (issue 6): water spheres at 200 m/s on a rigid cube's corner, an edge and the node
