@@ -25,6 +25,8 @@ shrike_gtest(SphSod LABELS verification)
 shrike_gtest(SphFailure LABELS unit)
 # A HEX8 block turned into particles at set-up (issue 20 part 1): mass and centre exact.
 shrike_gtest(HexToSph LABELS unit)
+# Generated SPH parts: their volume against the shape's, scaled to the nominal mass.
+shrike_gtest(SphGeneratedMass LABELS unit)
 shrike_gtest(MaterialJohnsonCook LABELS unit)
 # Piecewise-linear hardening (theory.md eq. (25b)): the return lands on the curve, each segment.
 shrike_gtest(MaterialTabulated LABELS unit)

@@ -31,6 +31,10 @@ class SphPart : public Part {
              "the elements of a HEX8 block ('Hex Block': n^3 particles per element, each with "
              "its sub-cell's volume, at its centroid)")
         .oneOf({"None", "Box", "Sphere", "Cylinder", "Bird", "Fill Block", "Hex Block"});
+    s.boolean("Scale To Nominal Mass", false,
+              "generated particles: scale every particle's mass so that the part's mass is the "
+              "density times the shape's nominal volume (the lattice's volume differs from it by "
+              "the cells cut by the surface; set-up reports both). Not with a clip");
     s.integer("Particles Per Edge", 1,
               "Hex Block: n, the particles along each edge of an element (n^3 per element; h0 = "
               "CSLH x the cube root of each particle's volume, so it follows the local element "
@@ -115,6 +119,9 @@ class SphPart : public Part {
                "', not both");
       needSpacing();
     }
+    if (gen == "None" && p.given("Scale To Nominal Mass"))
+      p.fail("'Scale To Nominal Mass' applies to generated particles (this part reads block '" +
+             p.string("Block") + "', whose particles carry their own volumes)");
     if (gen != "Hex Block" && p.given("Particles Per Edge"))
       p.fail("'Particles Per Edge' applies to Generate = 'Hex Block' only");
     // The generators' messages name the shape; the part's path says where it came from.
@@ -147,7 +154,8 @@ class SphPart : public Part {
       block = &lattice.blocks[0];
       source = &lattice;
     }
-    addParticles(model, *source, *block, gen == "None" ? p.string("Block") : p.name());
+    const double scale = gen == "None" ? 1.0 : nominalScale(model, gen, *block, clip);
+    addParticles(model, *source, *block, gen == "None" ? p.string("Block") : p.name(), scale);
   }
 
  private:
@@ -184,6 +192,45 @@ class SphPart : public Part {
     }
   }
 
+  // The nominal volume of the generated shape against the particles' (their volume
+  // attributes), reported at set-up; the factor that scales the particles' masses to it with
+  // 'Scale To Nominal Mass', else 1. A clipped part has no nominal volume here.
+  double nominalScale(Model& model, const std::string& gen, const MeshBlock& b, bool clip) const {
+    const Params& p = p_;
+    const bool scale = p.boolean("Scale To Nominal Mass");
+    if (clip && scale)
+      p.fail(
+          "'Scale To Nominal Mass' needs the whole shape: the part is clipped ('Clip Lower "
+          "Corner' ... 'Clip Upper Corner'), whose nominal volume Shrike does not know");
+    if (clip) return 1.0;
+    double nominal = 0;
+    if (gen == "Box") {
+      const auto lo = p.vec3("Lower Corner"), hi = p.vec3("Upper Corner");
+      nominal = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+    } else if (gen == "Sphere") {
+      nominal = 4.0 / 3.0 * M_PI * std::pow(p.real("Radius"), 3);
+    } else if (gen == "Cylinder") {
+      nominal = M_PI * p.real("Radius") * p.real("Radius") * p.real("Length");
+    } else if (gen == "Bird") {
+      nominal = birdVolume(p.real("Diameter"), p.real("Length"));
+    } else {  // Fill Block, Hex Block: the HEX8 block's volume
+      nominal = meshVolume(model.mesh, model.meshBlock(p.string("Block"), ElementType::Hex8, p));
+    }
+    double volume = 0;
+    const size_t na = b.attributeNames.size();
+    for (int e = 0; e < b.numElements(); ++e) volume += b.attributes[size_t(e) * na + 1];
+    const double rho = materials(model)[materials(model).id(p.string("Material"), p)].density();
+    if (model.rootRank())
+      std::printf(
+          "part '%s': %d particles, volume %.6g mm^3 = %.2f %% of the shape's %.6g "
+          "(Generate = '%s'); mass %.6g kg%s\n",
+          p.name().c_str(), b.numElements(), volume, 100 * volume / nominal, nominal, gen.c_str(),
+          rho * volume,
+          scale ? (", scaled to the nominal " + std::to_string(rho * nominal) + " kg").c_str()
+                : "");
+    return scale ? nominal / volume : 1.0;
+  }
+
   void positive(const char* name) const {
     if (!(p_.real(name) > 0)) p_.fail(std::string("'") + name + "' must be positive here");
   }
@@ -194,8 +241,8 @@ class SphPart : public Part {
     return {a[0] / n, a[1] / n, a[2] / n};
   }
 
-  void addParticles(Model& model, const MeshData& mesh, const MeshBlock& b,
-                    const std::string& what) {
+  void addParticles(Model& model, const MeshData& mesh, const MeshBlock& b, const std::string& what,
+                    double massScale) {
     const Params& p = p_;
     MaterialLibrary& lib = materials(model);
     const int mat = lib.id(p.string("Material"), p);
@@ -322,7 +369,7 @@ class SphPart : public Part {
       for (int d = 0; d < 3; ++d) hv(i, d) = v0[size_t(d)] + vf[size_t(d)];
       // The density field: the particle's density at the start, its mass that times its volume.
       hrho(i) = state.hasDensity() ? state.density(e) : material.density();
-      hm(i) = hrho(i) * vol;
+      hm(i) = hrho(i) * vol * massScale;
       he(i) = state.hasEnergy() ? state.energy(e) : e0;
       hepsp(i) = state.hasPlasticStrain() ? state.plasticStrain(e) : 0.0;
       hh(i) = cslh * std::cbrt(vol);
