@@ -53,9 +53,12 @@ std::string input(int perSide, int steps, int copies, bool byTime = false) {
     <Parameter name="Type" type="string" value="SPH"/>
     <Parameter name="Material" type="string" value="steel"/>
     <Parameter name="Generate" type="string" value="Box"/>
-    <Parameter name="Lower Corner" type="Array(double)" value="{)X" << -L - 0.5 << R"X(, 0, 0}"/>
-    <Parameter name="Upper Corner" type="Array(double)" value="{-0.5, )X" << copies * L << ", " << L << R"X(}"/>
-    <Parameter name="Spacing" type="double" value=")X" << dx << R"X("/>
+    <Parameter name="Lower Corner" type="Array(double)" value="{)X"
+    << -L - 0.5 << R"X(, 0, 0}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{-0.5, )X"
+    << copies * L << ", " << L << R"X(}"/>
+    <Parameter name="Spacing" type="double" value=")X"
+    << dx << R"X("/>
     <Parameter name="Initial Velocity" type="Array(double)" value="{200, 0, 0}"/>
   </ParameterList></ParameterList>
   <ParameterList name="Boundary Conditions"><ParameterList name="wall">
@@ -65,7 +68,8 @@ std::string input(int perSide, int steps, int copies, bool byTime = false) {
   </ParameterList></ParameterList>
   <ParameterList name="Time">
     <Parameter name="End Time" type="double" value="1.0"/>
-    <Parameter name="Max Steps" type="int" value=")X" << steps << R"X("/>
+    <Parameter name="Max Steps" type="int" value=")X"
+    << steps << R"X("/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Interval" type="double" value="10.0"/>
@@ -95,7 +99,8 @@ std::string feInput(const std::string& kind, bool j2, long n, int steps) {
   std::ostringstream s;
   s << R"X(<ParameterList name="Shrike">
   <ParameterList name="Materials"><ParameterList name="steel">
-    <Parameter name="Type" type="string" value=")X" << (j2 ? "Elastic-Plastic" : "Elastic") << R"X("/>
+    <Parameter name="Type" type="string" value=")X"
+    << (j2 ? "Elastic-Plastic" : "Elastic") << R"X("/>
     <Parameter name="Density" type="double" value="7.85e-6"/>
     <Parameter name="Young's Modulus" type="double" value="210"/>
     <Parameter name="Poisson's Ratio" type="double" value="0.3"/>)X";
@@ -115,8 +120,10 @@ std::string feInput(const std::string& kind, bool j2, long n, int steps) {
     <Parameter name="Material" type="string" value="steel"/>
     <Parameter name="Generate" type="string" value="Box"/>
     <Parameter name="Lower Corner" type="Array(double)" value="{0, 0, 0}"/>
-    <Parameter name="Upper Corner" type="Array(double)" value="{)X" << 4 * m << ", " << m << ", " << m << R"X(}"/>
-    <Parameter name="Cells" type="Array(double)" value="{)X" << 4 * m << ", " << m << ", " << m << R"X(}"/>)X";
+    <Parameter name="Upper Corner" type="Array(double)" value="{)X"
+      << 4 * m << ", " << m << ", " << m << R"X(}"/>
+    <Parameter name="Cells" type="Array(double)" value="{)X"
+      << 4 * m << ", " << m << ", " << m << R"X(}"/>)X";
     clamp = "body_xmin";
   } else {
     const int m = std::max(1, int(std::lround(std::sqrt(double(n) / 4))));
@@ -125,10 +132,14 @@ std::string feInput(const std::string& kind, bool j2, long n, int steps) {
     <Parameter name="Material" type="string" value="steel"/>
     <Parameter name="Thickness" type="double" value="0.2"/>
     <Parameter name="Generate" type="string" value="Plate"/>
-    <Parameter name="Edge U" type="Array(double)" value="{)X" << 4 * m << R"X(, 0, 0}"/>
-    <Parameter name="Edge V" type="Array(double)" value="{0, )X" << m << R"X(, 0}"/>
-    <Parameter name="Cells U" type="int" value=")X" << 4 * m << R"X("/>
-    <Parameter name="Cells V" type="int" value=")X" << m << R"X("/>)X";
+    <Parameter name="Edge U" type="Array(double)" value="{)X"
+      << 4 * m << R"X(, 0, 0}"/>
+    <Parameter name="Edge V" type="Array(double)" value="{0, )X"
+      << m << R"X(, 0}"/>
+    <Parameter name="Cells U" type="int" value=")X"
+      << 4 * m << R"X("/>
+    <Parameter name="Cells V" type="int" value=")X"
+      << m << R"X("/>)X";
     clamp = "body_u0";
   }
   s << R"X(
@@ -136,7 +147,8 @@ std::string feInput(const std::string& kind, bool j2, long n, int steps) {
   </ParameterList></ParameterList>
   <ParameterList name="Boundary Conditions"><ParameterList name="clamp">
     <Parameter name="Type" type="string" value="Velocity"/>
-    <Parameter name="Set" type="string" value=")X" << clamp << R"X("/>)X";
+    <Parameter name="Set" type="string" value=")X"
+    << clamp << R"X("/>)X";
   if (kind == "shell")
     s << R"X(
     <Parameter name="RX" type="bool" value="true"/>
@@ -146,7 +158,8 @@ std::string feInput(const std::string& kind, bool j2, long n, int steps) {
   </ParameterList></ParameterList>
   <ParameterList name="Time">
     <Parameter name="End Time" type="double" value="1.0"/>
-    <Parameter name="Max Steps" type="int" value=")X" << steps << R"X("/>
+    <Parameter name="Max Steps" type="int" value=")X"
+    << steps << R"X("/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Interval" type="double" value="10.0"/>
@@ -353,8 +366,8 @@ int main(int argc, char** argv) {
   if (fe) return feBench(sizes, steps, dir);
   if (paired > 0) return pairedBench(sizes, steps, paired, byTime, dir);
   if (comm.root())
-    std::printf("%10s %8s %7s %12s %14s %14s %9s\n", "particles", "ranks", "steps",
-                "p-steps/s", "interact/s/core", "mean neighb.", "B/particle");
+    std::printf("%10s %8s %7s %12s %14s %14s %9s\n", "particles", "ranks", "steps", "p-steps/s",
+                "interact/s/core", "mean neighb.", "B/particle");
   for (long n : sizes) {
     const int side = std::max(2, int(std::lround(std::cbrt(double(n)))));
     const int copies = weak ? comm.size() : 1;

@@ -14,13 +14,17 @@ int main(int argc, char** argv) {
   std::string spec, out;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if ((a == "-o" || a == "--output") && i + 1 < argc) out = argv[++i];
+    if ((a == "-o" || a == "--output") && i + 1 < argc)
+      out = argv[++i];
     else if (a == "--help" || a == "-h") {
       std::printf("usage: shrike-mesh SPEC.xml -o MESH.e\n");
       return 0;
-    } else if (spec.empty() && a[0] != '-') spec = a;
+    } else if (spec.empty() && a[0] != '-')
+      spec = a;
     else {
-      std::fprintf(stderr, "shrike-mesh: unexpected argument '%s'\nusage: shrike-mesh SPEC.xml -o MESH.e\n", a.c_str());
+      std::fprintf(stderr,
+                   "shrike-mesh: unexpected argument '%s'\nusage: shrike-mesh SPEC.xml -o MESH.e\n",
+                   a.c_str());
       return 64;
     }
   }

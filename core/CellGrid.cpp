@@ -52,8 +52,7 @@ CellBins binItems(const Vec3View& x, int n, double cellSize, double maxCellsPerI
         Kokkos::atomic_increment(&start(c + 1));
       });
   Kokkos::parallel_scan(
-      "shrike::cell_offsets", RangePolicy(0, nc + 1),
-      KOKKOS_LAMBDA(int c, int& sum, bool final) {
+      "shrike::cell_offsets", RangePolicy(0, nc + 1), KOKKOS_LAMBDA(int c, int& sum, bool final) {
         const int v = start(c);
         sum += v;
         if (final) start(c) = sum;

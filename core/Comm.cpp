@@ -15,7 +15,9 @@ namespace shrike {
 
 namespace {
 // The communicator a Comm stands for.
-MPI_Comm handle(const Comm& c) { return *static_cast<MPI_Comm*>(c.raw()); }
+MPI_Comm handle(const Comm& c) {
+  return *static_cast<MPI_Comm*>(c.raw());
+}
 int soloDepth = 0;  // open SoloScopes
 }  // namespace
 
@@ -33,8 +35,12 @@ Comm& Comm::world() {
   return all;
 }
 
-SoloScope::SoloScope() { ++soloDepth; }
-SoloScope::~SoloScope() { --soloDepth; }
+SoloScope::SoloScope() {
+  ++soloDepth;
+}
+SoloScope::~SoloScope() {
+  --soloDepth;
+}
 
 double Comm::minAll(double v) const {
   MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MIN, handle(*this));
@@ -85,7 +91,9 @@ bool Comm::anyAll(bool v) const {
   MPI_Allreduce(MPI_IN_PLACE, &i, 1, MPI_INT, MPI_MAX, handle(*this));
   return i != 0;
 }
-void Comm::barrier() const { MPI_Barrier(handle(*this)); }
+void Comm::barrier() const {
+  MPI_Barrier(handle(*this));
+}
 
 std::string Comm::broadcast(const std::string& s, int root) const {
   long long n = (long long)s.size();
@@ -115,8 +123,7 @@ std::vector<T> gatherImpl(MPI_Comm comm, const std::vector<T>& v, int root, MPI_
     for (int r = 0; r < size; ++r) displs[r] = total, total += counts[r];
     out.resize(size_t(total));
   }
-  MPI_Gatherv(v.data(), n, type, out.data(), counts.data(), displs.data(), type, root,
-              comm);
+  MPI_Gatherv(v.data(), n, type, out.data(), counts.data(), displs.data(), type, root, comm);
   return out;
 }
 template <class T>
@@ -127,8 +134,7 @@ std::vector<T> allGatherImpl(MPI_Comm comm, const std::vector<T>& v, MPI_Datatyp
   int total = 0;
   for (int r = 0; r < size; ++r) displs[r] = total, total += counts[r];
   std::vector<T> out(static_cast<size_t>(total));
-  MPI_Allgatherv(v.data(), n, type, out.data(), counts.data(), displs.data(), type,
-                 comm);
+  MPI_Allgatherv(v.data(), n, type, out.data(), counts.data(), displs.data(), type, comm);
   return out;
 }
 }  // namespace

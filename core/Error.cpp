@@ -11,7 +11,8 @@ int editDistance(const std::string& a, const std::string& b) {
   for (size_t i = 1; i <= a.size(); ++i) {
     cur[0] = int(i);
     for (size_t j = 1; j <= b.size(); ++j) {
-      const bool same = std::tolower((unsigned char)a[i - 1]) == std::tolower((unsigned char)b[j - 1]);
+      const bool same =
+          std::tolower((unsigned char)a[i - 1]) == std::tolower((unsigned char)b[j - 1]);
       cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
     }
     std::swap(prev, cur);

@@ -6,18 +6,24 @@ namespace shrike {
 
 const char* exodusName(ElementType t) {
   switch (t) {
-    case ElementType::Hex8: return "HEX8";
-    case ElementType::Shell4: return "SHELL4";
-    case ElementType::Sphere: return "SPHERE";
+    case ElementType::Hex8:
+      return "HEX8";
+    case ElementType::Shell4:
+      return "SHELL4";
+    case ElementType::Sphere:
+      return "SPHERE";
   }
   return "?";
 }
 
 int nodesPerElement(ElementType t) {
   switch (t) {
-    case ElementType::Hex8: return 8;
-    case ElementType::Shell4: return 4;
-    case ElementType::Sphere: return 1;
+    case ElementType::Hex8:
+      return 8;
+    case ElementType::Shell4:
+      return 4;
+    case ElementType::Sphere:
+      return 1;
   }
   return 0;
 }

@@ -15,13 +15,13 @@ const char* exodusName(ElementType t);
 int nodesPerElement(ElementType t);
 
 struct MeshBlock {
-  int id = 0;                 // Exodus block id
-  std::string name;           // block name (ex_put_name); "block_<id>" when the file has none
+  int id = 0;        // Exodus block id
+  std::string name;  // block name (ex_put_name); "block_<id>" when the file has none
   ElementType type = ElementType::Hex8;
-  std::vector<int> connectivity;         // numElements * nodesPerElement(type), 0-based node index
+  std::vector<int> connectivity;  // numElements * nodesPerElement(type), 0-based node index
   std::vector<std::string> attributeNames;
-  std::vector<double> attributes;        // numElements * attributeNames.size(), element-major
-  std::vector<long long> elementIds;     // global element ids (Exodus element id map), 1-based values
+  std::vector<double> attributes;     // numElements * attributeNames.size(), element-major
+  std::vector<long long> elementIds;  // global element ids (Exodus element id map), 1-based values
   int numElements() const {
     return connectivity.empty() ? 0 : int(connectivity.size()) / nodesPerElement(type);
   }
@@ -42,8 +42,8 @@ struct SideSetData {
 
 struct MeshData {
   std::string title = "shrike";
-  std::vector<double> x, y, z;        // node coordinates
-  std::vector<long long> nodeIds;     // global node ids (Exodus node id map), 1-based values
+  std::vector<double> x, y, z;     // node coordinates
+  std::vector<long long> nodeIds;  // global node ids (Exodus node id map), 1-based values
   std::vector<MeshBlock> blocks;
   std::vector<NodeSetData> nodeSets;
   std::vector<SideSetData> sideSets;

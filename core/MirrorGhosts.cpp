@@ -96,7 +96,8 @@ void MirrorGhosts::refresh(FieldGroup g, ParticleSet& P) const {
         "shrike::mirror_reflect", RangePolicy(begin, end), KOKKOS_LAMBDA(int m) {
           const int i = first + m;
           if (kin) {
-            const double d = (x(i, 0) - q[0]) * n[0] + (x(i, 1) - q[1]) * n[1] + (x(i, 2) - q[2]) * n[2];
+            const double d =
+                (x(i, 0) - q[0]) * n[0] + (x(i, 1) - q[1]) * n[1] + (x(i, 2) - q[2]) * n[2];
             for (int c = 0; c < 3; ++c) x(i, c) -= 2 * d * n[c];
             double a[3] = {v(i, 0), v(i, 1), v(i, 2)}, b[3] = {vs(i, 0), vs(i, 1), vs(i, 2)};
             reflect(a, n), reflect(b, n);
@@ -106,7 +107,8 @@ void MirrorGhosts::refresh(FieldGroup g, ParticleSet& P) const {
             // B' = M B M (B^{-1} transforms the same way).
             double b[3][3], M[3][3], T[3][3];
             for (int r = 0; r < 3; ++r)
-              for (int c = 0; c < 3; ++c) b[r][c] = Bv(i, 3 * r + c), M[r][c] = (r == c) - 2 * n[r] * n[c];
+              for (int c = 0; c < 3; ++c)
+                b[r][c] = Bv(i, 3 * r + c), M[r][c] = (r == c) - 2 * n[r] * n[c];
             for (int r = 0; r < 3; ++r)
               for (int c = 0; c < 3; ++c) {
                 T[r][c] = 0;

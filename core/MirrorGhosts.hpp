@@ -33,9 +33,9 @@ class MirrorGhosts {
 
  private:
   std::vector<MirrorPlane> planes_;
-  IntView source_;                 // source particle of each mirror
-  std::vector<int> planeStart_;    // mirrors of plane k: [planeStart_[k], planeStart_[k+1])
-  int first_ = 0;                  // index of the first mirror in the particle views
+  IntView source_;               // source particle of each mirror
+  std::vector<int> planeStart_;  // mirrors of plane k: [planeStart_[k], planeStart_[k+1])
+  int first_ = 0;                // index of the first mirror in the particle views
 };
 
 }  // namespace shrike

@@ -97,7 +97,7 @@ struct TimeState {
 struct Model {
   Params input;  // the validated input
   std::string inputFile;
-  MeshData mesh;  // as read (on every rank; the decomposition picks what each rank owns)
+  MeshData mesh;         // as read (on every rank; the decomposition picks what each rank owns)
   std::string meshFile;  // the path `mesh` was read from ("" without a mesh)
   ParticleSet particles;
   NodeData nodes;                          // FE nodes (filled by FE parts)
@@ -111,8 +111,8 @@ struct Model {
     long long firstGid = 0;
   };
   std::vector<ParticleSource> particleSources;
-  std::vector<std::string> particleSets;   // particle set bit -> name (from node sets)
-  std::vector<std::string> nodeSets;       // FE node set bit -> name (mesh node sets, parts)
+  std::vector<std::string> particleSets;  // particle set bit -> name (from node sets)
+  std::vector<std::string> nodeSets;      // FE node set bit -> name (mesh node sets, parts)
   TimeState t;
   Scheduler* scheduler = nullptr;
   // Set by the scheduler for the phases of a step in which particles were migrated and

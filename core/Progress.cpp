@@ -22,8 +22,7 @@ std::string Progress::formatDuration(double s) {
   return buf;
 }
 
-std::string Progress::update(long long step, double time, double dt, long long items,
-                             bool force) {
+std::string Progress::update(long long step, double time, double dt, long long items, bool force) {
   const auto now = std::chrono::steady_clock::now();
   if (startStep_ < 0) startStep_ = step, startTime_ = time;
   if (!force && std::chrono::duration<double>(now - last_).count() < interval_) return "";

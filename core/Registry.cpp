@@ -33,7 +33,8 @@ const ComponentInfo& Registry::lookup(const std::string& kind, const std::string
   std::string msg = where + ": unknown " + kind + " Type '" + name + "'.";
   const std::string close = closestMatch(name, valid);
   if (!close.empty()) msg += " Did you mean '" + close + "'?";
-  msg += " Valid " + kind + " types: " + (valid.empty() ? std::string("(none)") : joinQuoted(valid)) + ".";
+  msg += " Valid " + kind +
+         " types: " + (valid.empty() ? std::string("(none)") : joinQuoted(valid)) + ".";
   throw InputError(msg);
 }
 

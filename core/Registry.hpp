@@ -70,11 +70,11 @@ class Factory {
 
 #define SHRIKE_CAT_(a, b) a##b
 #define SHRIKE_CAT(a, b) SHRIKE_CAT_(a, b)
-#define SHRIKE_REGISTER(Base, Class, Name, Doc)                                          \
-  namespace {                                                                            \
-  const bool SHRIKE_CAT(shrike_registered_, __LINE__) = ::shrike::Factory<Base>::add(    \
-      Name, Doc, &Class::spec,                                                           \
-      [](const ::shrike::Params& p) { return std::unique_ptr<Base>(new Class(p)); });    \
+#define SHRIKE_REGISTER(Base, Class, Name, Doc)                                       \
+  namespace {                                                                         \
+  const bool SHRIKE_CAT(shrike_registered_, __LINE__) = ::shrike::Factory<Base>::add( \
+      Name, Doc, &Class::spec,                                                        \
+      [](const ::shrike::Params& p) { return std::unique_ptr<Base>(new Class(p)); }); \
   }
 
 }  // namespace shrike

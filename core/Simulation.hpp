@@ -18,14 +18,13 @@ Spec inputSpec();
 Params readInput(const std::string& file);
 
 // Registers a top-level input section (e.g. "SPH") that a module reads.
-bool registerSection(const std::string& name, const std::string& doc,
-                     std::function<Spec()> spec);
+bool registerSection(const std::string& name, const std::string& doc, std::function<Spec()> spec);
 
 struct RunOptions {
-  bool checkOnly = false;        // validate input and mesh, build the model, do not step
-  std::string outputDirectory;   // overrides Output/Directory when not empty
-  bool quiet = false;            // no progress lines
-  std::string restartFile;       // continue from this checkpoint (shrike --restart FILE)
+  bool checkOnly = false;       // validate input and mesh, build the model, do not step
+  std::string outputDirectory;  // overrides Output/Directory when not empty
+  bool quiet = false;           // no progress lines
+  std::string restartFile;      // continue from this checkpoint (shrike --restart FILE)
 };
 
 // The exit code of a run stopped by a signal (SIGTERM, SIGINT, SIGUSR1, SIGUSR2) or before its
@@ -59,8 +58,8 @@ class Simulation {
  private:
   void output(bool force);
   void restore(const std::string& file);  // the state of a checkpoint, after the model is built
-  std::string onFault();               // last frame and history row; what was written
-  std::string writeFaultCheckpoint();  // the checkpoint writer's hook (issue 8)
+  std::string onFault();                  // last frame and history row; what was written
+  std::string writeFaultCheckpoint();     // the checkpoint writer's hook (issue 8)
   struct Outputs;
   class SignalGuard;
   bool interrupted_ = false;

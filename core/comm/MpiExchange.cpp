@@ -17,7 +17,6 @@
 
 namespace shrike {
 
-
 Spec MpiExchange::spec() {
   Spec s("Decomposition of the particles over MPI ranks (Zoltan2 RCB) and its re-balancing.");
   s.real("Imbalance Threshold", 1.10, "",
@@ -30,8 +29,7 @@ Spec MpiExchange::spec() {
   s.integer("Force Rebalance Every", 0,
             "re-partition every N rebuilds whatever the imbalance (0: never; for tests)")
       .min(0);
-  s.real("Zoltan2 Imbalance Tolerance", 1.02, "", "imbalance_tolerance handed to Zoltan2")
-      .min(1.0);
+  s.real("Zoltan2 Imbalance Tolerance", 1.02, "", "imbalance_tolerance handed to Zoltan2").min(1.0);
   s.string("Balance By", "Work",
            "'Work': the imbalance is max/mean of the ranks' neighbour work and the partition "
            "equalises it (deterministic: runs repeat bitwise); 'Time': the imbalance is "
@@ -121,7 +119,9 @@ int unpackGroup(ParticleSet& P, FieldGroup g, const ScalarView& buf, int first, 
   return offset;
 }
 
-int total(const std::vector<int>& counts) { return std::accumulate(counts.begin(), counts.end(), 0); }
+int total(const std::vector<int>& counts) {
+  return std::accumulate(counts.begin(), counts.end(), 0);
+}
 
 // The number of items each rank sends to this one, from the numbers this one sends to each.
 std::vector<int> receiveCounts(const std::vector<int>& sendCounts) {
@@ -240,7 +240,8 @@ std::vector<double> MpiExchange::speeds(const Model& model) {
   const double now = ownedWork(model.particles);
   const double work = windowWork_ > 0 ? 0.5 * (now + windowWork_) : now;
   windowWork_ = now;
-  std::vector<double> s = Comm::world().allGather(std::vector<double>{seconds > 0 ? work / seconds : 0.0});
+  std::vector<double> s =
+      Comm::world().allGather(std::vector<double>{seconds > 0 ? work / seconds : 0.0});
   for (double v : s)
     if (!(v > 0)) return {};
   return s;
@@ -426,7 +427,9 @@ void MpiExchange::reserveBuffers(size_t send, size_t recv) {
                           recv + recv / 4);
 }
 
-int MpiExchange::numGhostsSent() const { return int(sendIdx_.size()); }
+int MpiExchange::numGhostsSent() const {
+  return int(sendIdx_.size());
+}
 
 std::vector<std::vector<int>> MpiExchange::haloSendLists() const {
   std::vector<std::vector<int>> lists;

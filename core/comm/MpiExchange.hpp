@@ -75,12 +75,12 @@ class MpiExchange : public ParticleExchange {
   std::vector<double> boxes_;  // the parts' boxes the regions were built from (6 per rank)
   int rebuilds_ = 0;
   double computeSeconds_ = 0, windowStart_ = 0;  // compute time told, and at the last check
-  double windowWork_ = 0;                         // this rank's work at the last check
-  double range_ = 0;  // of the current halo plan
+  double windowWork_ = 0;                        // this rank's work at the last check
+  double range_ = 0;                             // of the current halo plan
   std::vector<RebalanceRecord> log_;
   // Halo plan: owned indices to send, grouped by destination rank; receive counts by source.
   std::vector<int> sendIdx_, sendCounts_, recvCounts_;
-  IntView sendIdxView_;          // sendIdx_ where the kernels run
+  IntView sendIdxView_;           // sendIdx_ where the kernels run
   ScalarView sendBuf_, recvBuf_;  // transfer buffers, kept between exchanges
 };
 

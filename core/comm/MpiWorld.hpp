@@ -8,6 +8,8 @@
 
 namespace shrike {
 
-inline MPI_Comm mpiWorld() { return *static_cast<MPI_Comm*>(Comm::world().raw()); }
+inline MPI_Comm mpiWorld() {
+  return *static_cast<MPI_Comm*>(Comm::world().raw());
+}
 
 }  // namespace shrike

@@ -13,7 +13,6 @@
 
 namespace shrike {
 
-
 std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<double>& weights,
                               const std::vector<long long>& gids, double imbalanceTolerance,
                               const std::vector<double>& partSizes) {
@@ -49,8 +48,7 @@ std::vector<int> rcbPartition(const std::vector<double>& xyz, const std::vector<
   // at that plane, the region tree cannot tell the two halves apart, and the next migration
   // moves one half back, undoing the balance (found by tests/unit/ParallelTest.cpp).
   params.sublist("zoltan_parameters").set("RCB_RECTILINEAR_BLOCKS", "1");
-  Teuchos::RCP<const Teuchos::Comm<int>> comm =
-      Teuchos::rcp(new Teuchos::MpiComm<int>(mpiWorld()));
+  Teuchos::RCP<const Teuchos::Comm<int>> comm = Teuchos::rcp(new Teuchos::MpiComm<int>(mpiWorld()));
   Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, comm);
   // Every rank passes every part's size (Zoltan takes each part id once over all ranks: root
   // gives them, the others none).

@@ -14,7 +14,8 @@ struct Box {
   std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   bool empty() const { return lo[0] > hi[0]; }
   void add(const double* x) {
-    for (std::size_t d = 0; d < 3; ++d) lo[d] = std::min(lo[d], x[d]), hi[d] = std::max(hi[d], x[d]);
+    for (std::size_t d = 0; d < 3; ++d)
+      lo[d] = std::min(lo[d], x[d]), hi[d] = std::max(hi[d], x[d]);
   }
 };
 
@@ -29,10 +30,10 @@ class RegionTree {
 
  private:
   struct Node {
-    int dim = -1;          // -1: leaf
+    int dim = -1;  // -1: leaf
     double cut = 0;
     int left = -1, right = -1;  // child nodes (x[dim] < cut goes left)
-    int part = -1;         // leaf: its part
+    int part = -1;              // leaf: its part
   };
   int buildNode(std::vector<int> parts, const std::vector<Box>& boxes);
   std::vector<Node> nodes_;

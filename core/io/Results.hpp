@@ -37,10 +37,10 @@ class Results {
   std::string file_;
   std::unique_ptr<ExodusWriter> writer_;  // rank 0 only
   long long numParticles_ = 0;
-  std::vector<int> blockOfPart_;             // part id -> output block index (-1: none)
-  std::vector<long long> blockFirstGid_;     // first global id of each output block
+  std::vector<int> blockOfPart_;          // part id -> output block index (-1: none)
+  std::vector<long long> blockFirstGid_;  // first global id of each output block
   std::vector<int> blockSize_;
-  std::vector<double> x0_;                   // reference positions by gid-1 (rank 0)
+  std::vector<double> x0_;  // reference positions by gid-1 (rank 0)
   // FE part of the output (rank 0): node ids in output order, their reference positions, the
   // element ids of each FE block in output order.
   std::vector<long long> feNodeOrder_;
@@ -48,7 +48,8 @@ class Results {
   std::vector<std::vector<long long>> feElementIds_;
   int feBlocks_ = 0;
   size_t feIndex(long long gid) const {
-    return size_t(std::lower_bound(feNodeOrder_.begin(), feNodeOrder_.end(), gid) - feNodeOrder_.begin());
+    return size_t(std::lower_bound(feNodeOrder_.begin(), feNodeOrder_.end(), gid) -
+                  feNodeOrder_.begin());
   }
 };
 

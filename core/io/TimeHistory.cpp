@@ -11,9 +11,18 @@
 namespace shrike {
 
 std::vector<std::string> TimeHistory::baseColumns() {
-  return {"time",          "dt",           "step",       "kinetic_energy",
-          "internal_energy", "hourglass_energy", "contact_energy", "total_energy",
-          "momentum_x",    "momentum_y",   "momentum_z", "mass",
+  return {"time",
+          "dt",
+          "step",
+          "kinetic_energy",
+          "internal_energy",
+          "hourglass_energy",
+          "contact_energy",
+          "total_energy",
+          "momentum_x",
+          "momentum_y",
+          "momentum_z",
+          "mass",
           "particles"};
 }
 
@@ -22,8 +31,8 @@ TimeHistory::TimeHistory(const std::string& file, const std::vector<std::string>
     : file_(file), numExtra_(extra.size()) {
   f_ = std::fopen(file.c_str(), append ? "a" : "w");
   if (!f_)
-    throw RunError("cannot open the time history '" + file + "' for writing: " +
-                   std::strerror(errno));
+    throw RunError("cannot open the time history '" + file +
+                   "' for writing: " + std::strerror(errno));
   if (!append) {
     std::string header;
     for (const auto& c : baseColumns()) header += (header.empty() ? "" : ",") + c;
@@ -70,7 +79,8 @@ void TimeHistory::truncateAfter(const std::string& file, long long step,
     if (!out.flush()) throw RunError("restart: cannot write '" + tmp + "'");
   }
   std::filesystem::rename(tmp, file, ec);
-  if (ec) throw RunError("restart: cannot replace the time history '" + file + "': " + ec.message());
+  if (ec)
+    throw RunError("restart: cannot replace the time history '" + file + "': " + ec.message());
 }
 
 TimeHistory::~TimeHistory() {

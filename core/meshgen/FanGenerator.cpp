@@ -120,7 +120,8 @@ MeshData fan(const FanSpec& s, const std::string& bladesName, const std::string&
   root.name = bladesName + "_root";
   for (int bl = 0; bl < s.blades; ++bl)
     for (int k = 0; k <= nk; ++k)
-      for (int j = 0; j <= nj; ++j) root.nodes.push_back(bl * (ni + 1) * (nj + 1) * (nk + 1) + (k * (nj + 1) + j) * (ni + 1));
+      for (int j = 0; j <= nj; ++j)
+        root.nodes.push_back(bl * (ni + 1) * (nj + 1) * (nk + 1) + (k * (nj + 1) + j) * (ni + 1));
   blades.nodeSets.push_back(std::move(root));
   all.id = 1;
   all.name = bladesName;

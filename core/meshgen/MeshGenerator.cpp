@@ -8,9 +8,11 @@
 namespace shrike {
 
 Spec meshSpecFileSpec() {
-  Spec s("A mesh for shrike: named pieces, each a sublist selected by its Type, appended in order.");
+  Spec s(
+      "A mesh for shrike: named pieces, each a sublist selected by its Type, appended in order.");
   s.string("Title", "shrike mesh", "title written to the Exodus file");
-  s.instances("Pieces", "Mesh Generator", "the pieces of the mesh; each piece's name names its block(s)");
+  s.instances("Pieces", "Mesh Generator",
+              "the pieces of the mesh; each piece's name names its block(s)");
   return s;
 }
 
@@ -22,7 +24,8 @@ MeshData generateMesh(const Params& spec) {
   for (const auto& name : pieces.sublistNames()) {
     const MeshData piece = Factory<MeshGenerator>::create(pieces.sublist(name))->generate();
     for (const auto& b : piece.blocks)
-      if (mesh.findBlock(b.name)) pieces.sublist(name).fail("block name '" + b.name + "' is used twice");
+      if (mesh.findBlock(b.name))
+        pieces.sublist(name).fail("block name '" + b.name + "' is used twice");
     mesh.append(piece);
   }
   return mesh;
@@ -98,7 +101,8 @@ class ParticleBoxGen : public MeshGenerator {
   }
   explicit ParticleBoxGen(const Params& p) : p_(p) {}
   MeshData generate() const override {
-    return particleBox(p_.name(), p_.vec3("Lower Corner"), p_.vec3("Upper Corner"), p_.real("Spacing"));
+    return particleBox(p_.name(), p_.vec3("Lower Corner"), p_.vec3("Upper Corner"),
+                       p_.real("Spacing"));
   }
   Params p_;
 };
@@ -197,7 +201,8 @@ class FanGen : public MeshGenerator {
     Spec s;
     FanSpec d;
     s.integer("Blades", d.blades, "number of blades").min(1);
-    s.real("Hub Radius", d.hubRadius, "mm", "outer radius of the hub = blade root radius").positive();
+    s.real("Hub Radius", d.hubRadius, "mm", "outer radius of the hub = blade root radius")
+        .positive();
     s.real("Tip Radius", d.tipRadius, "mm", "blade tip radius").positive();
     s.real("Chord", d.chord, "mm", "blade chord").positive();
     s.real("Thickness", d.thickness, "mm", "blade thickness").positive();
@@ -209,7 +214,8 @@ class FanGen : public MeshGenerator {
     s.integer("Radial Cells", d.radialCells, "elements along the span").min(1);
     s.integer("Chord Cells", d.chordCells, "elements along the chord").min(1);
     s.integer("Thickness Cells", d.thicknessCells, "elements through the thickness").min(1);
-    s.integer("Hub Circumferential Cells", d.hubCircumferentialCells, "elements around the hub").min(3);
+    s.integer("Hub Circumferential Cells", d.hubCircumferentialCells, "elements around the hub")
+        .min(3);
     s.integer("Hub Axial Cells", d.hubAxialCells, "elements along the hub").min(1);
     s.integer("Hub Radial Cells", d.hubRadialCells, "elements through the hub ring").min(1);
     return s;

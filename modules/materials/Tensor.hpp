@@ -50,9 +50,8 @@ KOKKOS_INLINE_FUNCTION void rotateHughesWinget(double s[6], const double w[3], d
   const double S[3][3] = {{s[0], s[3], s[5]}, {s[3], s[1], s[4]}, {s[5], s[4], s[2]}};
   double T[3][3];  // T = Q S
   SHRIKE_UNROLL
-  for (int i = 0; i < 3; ++i)
-    SHRIKE_UNROLL
-    for (int j = 0; j < 3; ++j) T[i][j] = Q[i][0] * S[0][j] + Q[i][1] * S[1][j] + Q[i][2] * S[2][j];
+  for (int i = 0; i < 3; ++i) SHRIKE_UNROLL
+  for (int j = 0; j < 3; ++j) T[i][j] = Q[i][0] * S[0][j] + Q[i][1] * S[1][j] + Q[i][2] * S[2][j];
   // U = T Q^T is symmetric: its upper triangle, with the off-diagonal terms averaged as before.
   auto U = [&](int i, int j) { return T[i][0] * Q[j][0] + T[i][1] * Q[j][1] + T[i][2] * Q[j][2]; };
   s[0] = U(0, 0), s[1] = U(1, 1), s[2] = U(2, 2);

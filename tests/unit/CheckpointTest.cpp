@@ -38,9 +38,10 @@ std::string readText(const std::string& file) {
 
 // The input with a step limit and a checkpoint every `every` steps (0: none).
 std::string withSteps(std::string xml, int maxSteps, int every) {
-  const std::string block = "  <ParameterList name=\"Checkpoint\">\n"
-                            "    <Parameter name=\"Interval Steps\" type=\"int\" value=\"" +
-                            std::to_string(every) + "\"/>\n  </ParameterList>\n";
+  const std::string block =
+      "  <ParameterList name=\"Checkpoint\">\n"
+      "    <Parameter name=\"Interval Steps\" type=\"int\" value=\"" +
+      std::to_string(every) + "\"/>\n  </ParameterList>\n";
   const std::string time = "<ParameterList name=\"Time\">";
   const size_t at = xml.find(time);
   EXPECT_NE(at, std::string::npos);
@@ -93,14 +94,16 @@ State capture(Simulation& sim) {
   s.step = m.t.step, s.time = m.t.time;
   const auto& P = m.particles;
   for (auto* v : {&P.x, &P.v}) addRows(s.items["particle x, v"], P.gid, *v, P.numOwned);
-  for (auto* v : {&P.rho, &P.e, &P.p}) addRows(s.items["particle rho, e, p"], P.gid, *v, P.numOwned);
+  for (auto* v : {&P.rho, &P.e, &P.p})
+    addRows(s.items["particle rho, e, p"], P.gid, *v, P.numOwned);
   addRows(s.items["particle S"], P.gid, P.S, P.numOwned);
   const auto& N = m.nodes;
   if (N.count > 0) {
     auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
     std::vector<char> use(size_t(N.count));
     for (int i = 0; i < N.count; ++i) use[size_t(i)] = char(c(i));
-    for (auto* v : {&N.x, &N.v, &N.w}) addRows(s.items["node x, v, w"], N.gid, *v, N.count, 1, &use);
+    for (auto* v : {&N.x, &N.v, &N.w})
+      addRows(s.items["node x, v, w"], N.gid, *v, N.count, 1, &use);
   }
   for (const auto& E : m.elements) {
     if (E.body >= 0) continue;
@@ -143,9 +146,11 @@ double compare(const State& a, const State& b, const std::string& what) {
   EXPECT_EQ(a.sums.size(), b.sums.size());
   double scale = 0, diff = 0;
   for (size_t k = 0; k < std::min(a.sums.size(), b.sums.size()); ++k)
-    scale = std::max(scale, std::fabs(a.sums[k])), diff = std::max(diff, std::fabs(a.sums[k] - b.sums[k]));
+    scale = std::max(scale, std::fabs(a.sums[k])),
+    diff = std::max(diff, std::fabs(a.sums[k] - b.sums[k]));
   if (Comm::world().root())
-    std::printf("  %s, energies and history sums: %.3e\n", what.c_str(), scale > 0 ? diff / scale : diff);
+    std::printf("  %s, energies and history sums: %.3e\n", what.c_str(),
+                scale > 0 ? diff / scale : diff);
   return std::max(worst, scale > 0 ? diff / scale : diff);
 }
 
@@ -161,7 +166,8 @@ size_t countLines(const std::string& file) {
 using HalfRunCheck = std::function<void(Simulation&)>;
 
 // The input with every `from` replaced by `to` (each must occur).
-std::string replaced(std::string text, const std::vector<std::pair<std::string, std::string>>& edits) {
+std::string replaced(std::string text,
+                     const std::vector<std::pair<std::string, std::string>>& edits) {
   for (const auto& [from, to] : edits) {
     const size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
@@ -171,9 +177,10 @@ std::string replaced(std::string text, const std::vector<std::pair<std::string, 
 }
 
 // N steps in one go against N/2 + checkpoint + restart + N/2; returns the largest difference.
-double continuedAgainstUninterrupted(const std::string& input, int steps, const std::string& tag,
-                                     const std::vector<std::pair<std::string, std::string>>& edits = {},
-                                     const HalfRunCheck& check = {}) {
+double continuedAgainstUninterrupted(
+    const std::string& input, int steps, const std::string& tag,
+    const std::vector<std::pair<std::string, std::string>>& edits = {},
+    const HalfRunCheck& check = {}) {
   const ScratchDirectory dir("checkpoint-" + tag);
   const std::string text = replaced(readText(inputFile(input)), edits);
   const std::string full = writeScratchFile(dir, "full.xml", withSteps(text, steps, 0));
@@ -238,11 +245,12 @@ const std::vector<std::pair<std::string, std::string>> kCloseBlock = {
     {"{-4.7, -4.8, 0.5}", "{-4.7, -4.8, 0.05}"}, {"{5.3, 5.2, 6.5}", "{5.3, 5.2, 6.05}"}};
 
 TEST(Checkpoint, FeContactContinuesAsUninterrupted) {
-  EXPECT_EQ(continuedAgainstUninterrupted("contact_fe_block.xml", 120, "fe-contact", kCloseBlock,
-                                          [](Simulation& b) {
-                                            EXPECT_GT(sumNamed(b, "contact_impact_active"), 0);
-                                            EXPECT_GT(std::fabs(sumNamed(b, "contact_impact_force_z")), 0);
-                                          }),
+  EXPECT_EQ(continuedAgainstUninterrupted(
+                "contact_fe_block.xml", 120, "fe-contact", kCloseBlock,
+                [](Simulation& b) {
+                  EXPECT_GT(sumNamed(b, "contact_impact_active"), 0);
+                  EXPECT_GT(std::fabs(sumNamed(b, "contact_impact_force_z")), 0);
+                }),
             0.0);
 }
 
@@ -281,10 +289,13 @@ const std::vector<std::pair<std::string, std::string>> kShortTube = {
     {"{-0.6, 0, 0}", "{-0.1, 0, 0}"}, {"{1.0, 0.04, 0.04}", "{0.1, 0.04, 0.04}"}};
 
 TEST(Checkpoint, MirrorPlanesContinueAsUninterrupted) {
-  EXPECT_EQ(continuedAgainstUninterrupted("sod.xml", 36, "mirror", kShortTube, [](Simulation& b) {
-              EXPECT_GT(b.model().particles.numGhost, 0) << "no mirror or halo ghosts";
-              EXPECT_FALSE(b.model().rebuild) << "the checkpoint is at a rebuild";
-            }),
+  EXPECT_EQ(continuedAgainstUninterrupted("sod.xml", 36, "mirror", kShortTube,
+                                          [](Simulation& b) {
+                                            EXPECT_GT(b.model().particles.numGhost, 0)
+                                                << "no mirror or halo ghosts";
+                                            EXPECT_FALSE(b.model().rebuild)
+                                                << "the checkpoint is at a rebuild";
+                                          }),
             0.0);
 }
 
@@ -295,7 +306,8 @@ TEST(Checkpoint, KeepsTheNewestAndNoTemporary) {
   const ScratchDirectory dir("checkpoint-keep");
   std::string text = withSteps(readText(inputFile("rigid_spin.xml")), 50, 10);
   text = std::regex_replace(text, std::regex("<ParameterList name=\"Checkpoint\">"),
-                            "<ParameterList name=\"Checkpoint\">\n    <Parameter name=\"Keep\" type=\"int\" value=\"3\"/>");
+                            "<ParameterList name=\"Checkpoint\">\n    <Parameter name=\"Keep\" "
+                            "type=\"int\" value=\"3\"/>");
   const std::string in = writeScratchFile(dir, "keep.xml", text);
   Simulation s(in, quietRun(dir));
   s.setup();
@@ -320,7 +332,8 @@ TEST(Checkpoint, KeepsTheNewestAndNoTemporary) {
 // Missing, damaged and foreign checkpoints: InputError naming the file and the problem.
 TEST(Checkpoint, BadCheckpointsAreClearErrors) {
   const ScratchDirectory dir("checkpoint-bad");
-  const std::string rigid = writeScratchFile(dir, "r.xml", withSteps(readText(inputFile("rigid_spin.xml")), 10, 10));
+  const std::string rigid =
+      writeScratchFile(dir, "r.xml", withSteps(readText(inputFile("rigid_spin.xml")), 10, 10));
   std::string ckpt;
   double nodeX = 0;  // a value of the bulk data: node 0's x at the checkpoint
   {
@@ -331,7 +344,8 @@ TEST(Checkpoint, BadCheckpointsAreClearErrors) {
     auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), s.model().nodes.x);
     nodeX = x(0, 0);
   }
-  auto expectError = [&](const std::string& input, const std::string& file, const std::string& what) {
+  auto expectError = [&](const std::string& input, const std::string& file,
+                         const std::string& what) {
     RunOptions o = quietRun(dir);
     o.restartFile = file;
     try {
@@ -371,7 +385,8 @@ TEST(Checkpoint, BadCheckpointsAreClearErrors) {
   expectError(rigid, flipped, "does not match its checksum");
   expectError(rigid, flipped, "dataset 'model/nodes/field");
   // Another model: the SPH collision's input with the rigid body's checkpoint.
-  const std::string sph = writeScratchFile(dir, "c.xml", withSteps(readText(inputFile("collision.xml")), 10, 0));
+  const std::string sph =
+      writeScratchFile(dir, "c.xml", withSteps(readText(inputFile("collision.xml")), 10, 0));
   expectError(sph, ckpt, "another model");
 }
 
@@ -379,7 +394,8 @@ TEST(Checkpoint, BadCheckpointsAreClearErrors) {
 // file) rather than an error, with the checkpoint from the first directory.
 TEST(Checkpoint, RestartIntoAnotherDirectoryStartsNewOutputs) {
   const ScratchDirectory dir("checkpoint-newdir");
-  const std::string in = writeScratchFile(dir, "n.xml", withSteps(readText(inputFile("rigid_spin.xml")), 20, 10));
+  const std::string in =
+      writeScratchFile(dir, "n.xml", withSteps(readText(inputFile("rigid_spin.xml")), 20, 10));
   std::string ckpt;
   {
     Simulation s(in, quietRun(dir));

@@ -72,12 +72,14 @@ std::string sphere(double x) {
     </ParameterList>)XML";
 }
 
-std::string solid(const std::string& name, const std::string& material, const std::string& velocity = "0") {
+std::string solid(const std::string& name, const std::string& material,
+                  const std::string& velocity = "0") {
   return "\n    <ParameterList name=\"" + name +
          "\">\n      <Parameter name=\"Type\" type=\"string\" value=\"Solid\"/>\n      <Parameter "
          "name=\"Material\" type=\"string\" value=\"" +
          material + "\"/>\n      <Parameter name=\"Block\" type=\"string\" value=\"" + name +
-         "\"/>\n      <Parameter name=\"Initial Velocity\" type=\"Array(double)\" value=\"{0, 0, -" +
+         "\"/>\n      <Parameter name=\"Initial Velocity\" type=\"Array(double)\" value=\"{0, 0, "
+         "-" +
          velocity + "}\"/>\n    </ParameterList>";
 }
 
@@ -132,7 +134,8 @@ History run(const std::string& dir, const std::string& name, const std::string& 
     auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), P.vs);
     auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), P.x);
     auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.m);
-    for (int i = 0; i < P.numOwned; ++i) v[0] += m(i) * vs(i, 2), v[1] += m(i), v[2] = std::max(v[2], -x(i, 2));
+    for (int i = 0; i < P.numOwned; ++i)
+      v[0] += m(i) * vs(i, 2), v[1] += m(i), v[2] = std::max(v[2], -x(i, 2));
   } else {
     const auto& N = model.nodes;
     const int fe = model.partId(fePart);
@@ -180,19 +183,22 @@ TEST(ContactSurfaces, SideSetOfTheTouchedFacesGivesTheWholePartResult) {
   writeScratchMesh(dir, "plate.e", plateMesh());
   const std::string mesh = std::string(dir) + "/plate.e";
   const std::string parts = sphere(0) + solid("plate", "steel");
-  const History whole = run(dir, "whole.xml",
-                            input(mesh, parts, "Particles to Surface",
-                                  strings("Slave Parts", "sphere") + strings("Master Parts", "plate"), 0.03));
-  const History top = run(dir, "top.xml",
-                          input(mesh, parts, "Particles to Surface",
-                                strings("Slave Parts", "sphere") + strings("Master Side Sets", "plate_zmax"), 0.03));
+  const History whole =
+      run(dir, "whole.xml",
+          input(mesh, parts, "Particles to Surface",
+                strings("Slave Parts", "sphere") + strings("Master Parts", "plate"), 0.03));
+  const History top = run(
+      dir, "top.xml",
+      input(mesh, parts, "Particles to Surface",
+            strings("Slave Parts", "sphere") + strings("Master Side Sets", "plate_zmax"), 0.03));
   const double dF = worst(whole.force, top.force, whole.peakForce);
   const double dE = worst(whole.total, top.total, std::fabs(whole.total.front()));
   if (Comm::world().root())
-    std::printf("[ ContactSurfaces ] sphere on plate, whole part vs side set plate_zmax: up to %.0f "
-                "contacts, peak force %.4g kN, largest force difference %.1e of the peak, total "
-                "energy %.1e\n",
-                whole.maxActive, whole.peakForce, dF, dE);
+    std::printf(
+        "[ ContactSurfaces ] sphere on plate, whole part vs side set plate_zmax: up to %.0f "
+        "contacts, peak force %.4g kN, largest force difference %.1e of the peak, total "
+        "energy %.1e\n",
+        whole.maxActive, whole.peakForce, dF, dE);
   EXPECT_GT(whole.maxActive, 0) << "the sphere never touched the plate";
   EXPECT_EQ(whole.maxActive, top.maxActive);
   EXPECT_LT(dF, 1e-12);
@@ -208,17 +214,20 @@ TEST(ContactSurfaces, ParticlesDoNotFeelFacesOutsideTheSideSet) {
   writeScratchMesh(dir, "plate.e", plateMesh({westTop()}));
   const std::string mesh = std::string(dir) + "/plate.e";
   const std::string parts = sphere(7.5) + solid("plate", "steel");
-  const History west = run(dir, "west.xml",
-                           input(mesh, parts, "Particles to Surface",
-                                 strings("Slave Parts", "sphere") + strings("Master Side Sets", "west_top"), 0.05));
-  const History top = run(dir, "top.xml",
-                          input(mesh, parts, "Particles to Surface",
-                                strings("Slave Parts", "sphere") + strings("Master Side Sets", "plate_zmax"), 0.05));
+  const History west =
+      run(dir, "west.xml",
+          input(mesh, parts, "Particles to Surface",
+                strings("Slave Parts", "sphere") + strings("Master Side Sets", "west_top"), 0.05));
+  const History top = run(
+      dir, "top.xml",
+      input(mesh, parts, "Particles to Surface",
+            strings("Slave Parts", "sphere") + strings("Master Side Sets", "plate_zmax"), 0.05));
   if (Comm::world().root())
-    std::printf("[ ContactSurfaces ] sphere over the east half: west half only: %.0f contacts, "
-                "sphere vz %.6f mm/ms, lowest particle z = %.3f mm; whole top: %.0f contacts, vz %.3f, "
-                "lowest %.3f\n",
-                west.maxActive, west.finalVz, west.lowest, top.maxActive, top.finalVz, top.lowest);
+    std::printf(
+        "[ ContactSurfaces ] sphere over the east half: west half only: %.0f contacts, "
+        "sphere vz %.6f mm/ms, lowest particle z = %.3f mm; whole top: %.0f contacts, vz %.3f, "
+        "lowest %.3f\n",
+        west.maxActive, west.finalVz, west.lowest, top.maxActive, top.finalVz, top.lowest);
   EXPECT_EQ(west.maxActive, 0) << "a particle felt a face outside the side set";
   EXPECT_NEAR(west.finalVz, -20.0, 1e-9) << "the sphere was slowed without a contact";
   EXPECT_LT(west.lowest, -0.3) << "the sphere did not go into the plate";
@@ -238,22 +247,27 @@ TEST(ContactSurfaces, NodesToSurfaceFromSideSetsAndNodeSets) {
   writeScratchMesh(dir, "fe.e", m);
   const std::string mesh = std::string(dir) + "/fe.e";
   const std::string parts = solid("block", "aluminium", "20") + solid("plate", "steel");
-  const std::string penalty = "<Parameter name=\"Penalty Scale\" type=\"double\" value=\"0.02\"/>"
-                              "<Parameter name=\"Soft Scale\" type=\"double\" value=\"0.02\"/>";
+  const std::string penalty =
+      "<Parameter name=\"Penalty Scale\" type=\"double\" value=\"0.02\"/>"
+      "<Parameter name=\"Soft Scale\" type=\"double\" value=\"0.02\"/>";
   auto go = [&](const std::string& name, const std::string& c) {
     return run(dir, name, input(mesh, parts, "Nodes to Surface", c + penalty, 0.05), "block");
   };
-  const History parts_ = go("parts.xml", strings("Slave Parts", "block") + strings("Master Parts", "plate"));
-  const History sides = go("sides.xml", strings("Slave Side Sets", "block_zmin") + strings("Master Side Sets", "plate_zmax"));
-  const History nodes = go("nodes.xml", strings("Slave Node Sets", "block_zmin") + strings("Master Side Sets", "plate_zmax"));
+  const History parts_ =
+      go("parts.xml", strings("Slave Parts", "block") + strings("Master Parts", "plate"));
+  const History sides = go("sides.xml", strings("Slave Side Sets", "block_zmin") +
+                                            strings("Master Side Sets", "plate_zmax"));
+  const History nodes = go("nodes.xml", strings("Slave Node Sets", "block_zmin") +
+                                            strings("Master Side Sets", "plate_zmax"));
   const double e0 = std::fabs(parts_.total.front());
   const double dS = worst(parts_.force, sides.force, parts_.peakForce);
   const double dN = worst(parts_.force, nodes.force, parts_.peakForce);
   if (Comm::world().root())
-    std::printf("[ ContactSurfaces ] block on plate (Nodes to Surface): up to %.0f contacts, peak "
-                "force %.4g kN, block vz at the end %.3f mm/ms; force vs the parts' contact: side "
-                "sets %.1e, node set %.1e of the peak\n",
-                parts_.maxActive, parts_.peakForce, parts_.finalVz, dS, dN);
+    std::printf(
+        "[ ContactSurfaces ] block on plate (Nodes to Surface): up to %.0f contacts, peak "
+        "force %.4g kN, block vz at the end %.3f mm/ms; force vs the parts' contact: side "
+        "sets %.1e, node set %.1e of the peak\n",
+        parts_.maxActive, parts_.peakForce, parts_.finalVz, dS, dN);
   EXPECT_GT(parts_.maxActive, 0) << "the block never touched the plate";
   EXPECT_GT(parts_.finalVz, -0.9 * 20.0) << "the block was not slowed";
   EXPECT_LT(dS, 1e-9);
@@ -299,37 +313,45 @@ TEST(ContactSurfaces, BadSetsAreReported) {
       <Parameter name="Thickness" type="double" value="1"/>
     </ParameterList>)XML";
   auto particles = [&](const std::string& name, const std::string& set) {
-    return setupError(dir, name, input(mesh, parts, "Particles to Surface",
-                                       strings("Slave Parts", "ball") + strings("Master Side Sets", set), 0.01));
+    return setupError(
+        dir, name,
+        input(mesh, parts, "Particles to Surface",
+              strings("Slave Parts", "ball") + strings("Master Side Sets", set), 0.01));
   };
   const std::string where = "Shrike/Contacts/impact: 'Master Side Sets': ";
   std::string e = particles("interior.xml", "inside");
-  EXPECT_NE(e.find("interior.xml: " + where + "side set 'inside' (id 100) holds element 1 side 6 of block "
+  EXPECT_NE(e.find("interior.xml: " + where +
+                   "side set 'inside' (id 100) holds element 1 side 6 of block "
                    "'plate', which is not an exterior face of the block"),
             std::string::npos)
       << e;
   e = particles("sph.xml", "ball_side");
   EXPECT_NE(e.find(where + "side set 'ball_side'"), std::string::npos) << e;
-  EXPECT_NE(e.find("of block 'ball', which is not the block of an FE part"), std::string::npos) << e;
+  EXPECT_NE(e.find("of block 'ball', which is not the block of an FE part"), std::string::npos)
+      << e;
   e = particles("edge.xml", "skin_edge");
   EXPECT_NE(e.find(where + "side set 'skin_edge'"), std::string::npos) << e;
   EXPECT_NE(e.find("an edge of a shell"), std::string::npos) << e;
   e = particles("unknown.xml", "plate_zmx");
-  EXPECT_NE(e.find("unknown.xml: Shrike/Contacts/impact: parameter 'Master Side Sets' names 'plate_zmx', "
-                   "which is not a side set of the mesh (by name or id). Did you mean 'plate_zmax'?"),
-            std::string::npos)
+  EXPECT_NE(
+      e.find("unknown.xml: Shrike/Contacts/impact: parameter 'Master Side Sets' names 'plate_zmx', "
+             "which is not a side set of the mesh (by name or id). Did you mean 'plate_zmax'?"),
+      std::string::npos)
       << e;
   EXPECT_NE(e.find("'plate_surface' (id 1)"), std::string::npos) << e;
   EXPECT_NE(e.find("'skin_edge' (id "), std::string::npos) << e;
-  e = setupError(dir, "nodes.xml",
-                 input(mesh, parts, "Nodes to Surface",
-                       strings("Slave Node Sets", "plate_all") + strings("Master Parts", "skin"), 0.01));
-  EXPECT_NE(e.find("nodes.xml: Shrike/Contacts/impact: 'Slave Node Sets': node set 'plate_all' (id 50) "
-                   "holds node 134, which is not a node of an exterior face"),
-            std::string::npos)
+  e = setupError(
+      dir, "nodes.xml",
+      input(mesh, parts, "Nodes to Surface",
+            strings("Slave Node Sets", "plate_all") + strings("Master Parts", "skin"), 0.01));
+  EXPECT_NE(
+      e.find("nodes.xml: Shrike/Contacts/impact: 'Slave Node Sets': node set 'plate_all' (id 50) "
+             "holds node 134, which is not a node of an exterior face"),
+      std::string::npos)
       << e;
-  e = setupError(dir, "ok.xml",
-                 input(mesh, parts, "Particles to Surface",
-                       strings("Slave Parts", "ball") + strings("Master Side Sets", "7,plate_zmax"), 0.01));
+  e = setupError(
+      dir, "ok.xml",
+      input(mesh, parts, "Particles to Surface",
+            strings("Slave Parts", "ball") + strings("Master Side Sets", "7,plate_zmax"), 0.01));
   EXPECT_EQ(e, "") << "side set id 7 (plate_zmax, named twice) is a valid surface";
 }

@@ -28,7 +28,8 @@ using verification::writeScratchFile;
 // contact; `limits` and `time` go into their lists.
 std::string input(const std::string& dir, const std::string& time, const std::string& extra = "",
                   const std::string& velocity = "{0, 0, 0}") {
-  return writeScratchFile(dir, "faults.xml", R"X(<ParameterList name="Shrike">
+  return writeScratchFile(dir, "faults.xml",
+                          R"X(<ParameterList name="Shrike">
   <ParameterList name="Materials"><ParameterList name="aluminium">
     <Parameter name="Type" type="string" value="Elastic"/>
     <Parameter name="Density" type="double" value="2.7e-6"/>
@@ -43,7 +44,8 @@ std::string input(const std::string& dir, const std::string& time, const std::st
       <Parameter name="Lower Corner" type="Array(double)" value="{0, 0, 0}"/>
       <Parameter name="Upper Corner" type="Array(double)" value="{3, 3, 3}"/>
       <Parameter name="Spacing" type="double" value="1"/>
-      <Parameter name="Initial Velocity" type="Array(double)" value=")X" + velocity + R"X("/>
+      <Parameter name="Initial Velocity" type="Array(double)" value=")X" +
+                              velocity + R"X("/>
     </ParameterList>
     <ParameterList name="plate">
       <Parameter name="Type" type="string" value="Solid"/>
@@ -54,7 +56,8 @@ std::string input(const std::string& dir, const std::string& time, const std::st
       <Parameter name="Cells" type="Array(double)" value="{2, 2, 1}"/>
     </ParameterList>
   </ParameterList>
-  <ParameterList name="Time">)X" + time + R"X(</ParameterList>)X" + extra + R"X(
+  <ParameterList name="Time">)X" +
+                              time + R"X(</ParameterList>)X" + extra + R"X(
 </ParameterList>)X");
 }
 
@@ -124,8 +127,10 @@ TEST(Faults, NonFiniteParticleFieldStopsNamingTheParticle) {
   auto& P = sim.model().particles;
   poison(P.x0, P.gid, P.numOwned, 14, std::numeric_limits<double>::quiet_NaN());
   const std::string msg = runToFault(sim);
-  EXPECT_NE(msg.find("non-finite value (nan in component 0) in field 'x0' of particle 14 of part 'block' at x = ("),
-            std::string::npos) << msg;
+  EXPECT_NE(msg.find("non-finite value (nan in component 0) in field 'x0' of particle 14 of part "
+                     "'block' at x = ("),
+            std::string::npos)
+      << msg;
   EXPECT_NE(msg.find("at step 1, time"), std::string::npos) << msg;
   EXPECT_NE(msg.find("last output frame and history row written at step 1"), std::string::npos)
       << msg;
@@ -139,7 +144,9 @@ TEST(Faults, NonFiniteNodeFieldStopsNamingTheNode) {
   auto& N = sim.model().nodes;
   poisonFirst(N.x0, std::numeric_limits<double>::infinity());
   const std::string msg = runToFault(sim);
-  EXPECT_NE(msg.find("non-finite value (inf in component 0) in field 'x0' of node "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("non-finite value (inf in component 0) in field 'x0' of node "),
+            std::string::npos)
+      << msg;
   EXPECT_NE(msg.find("of part 'plate'"), std::string::npos) << msg;
 }
 
@@ -151,7 +158,8 @@ TEST(Faults, NonFiniteElementStressStopsNamingTheElement) {
   // The plastic strain of an elastic material is carried, never recomputed: the NaN stays put.
   poisonFirst(E.epsp, std::numeric_limits<double>::quiet_NaN());
   const std::string msg = runToFault(sim);
-  EXPECT_NE(msg.find("non-finite value (nan) in field 'epsp' of element "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("non-finite value (nan) in field 'epsp' of element "), std::string::npos)
+      << msg;
   EXPECT_NE(msg.find(" of part 'plate' (block 'plate') at centroid ("), std::string::npos) << msg;
 }
 
@@ -165,7 +173,9 @@ TEST(Faults, LeavingTheBoundingBoxStops) {
   // The plate's elements limit the step to 2.5e-5 ms: the box's front (x = 2.5) reaches 3.2
   // after 28 steps.
   Simulation sim(input(dir, R"(<Parameter name="End Time" type="double" value="0.01"/>
-    <Parameter name="Max Steps" type="int" value="100"/>)", limits, "{1000, 0, 0}"), quietRun(dir));
+    <Parameter name="Max Steps" type="int" value="100"/>)",
+                       limits, "{1000, 0, 0}"),
+                 quietRun(dir));
   sim.setup();
   const std::string msg = runToFault(sim);
   EXPECT_NE(msg.find("of part 'block' left the bounding box (-10, -10, -10) - (3.2, 10, 10) "
@@ -187,8 +197,10 @@ TEST(Faults, TimeStepBelowTheFloorNamesTheLimitingItem) {
     const std::string msg = e.what();
     EXPECT_TRUE(e.allRanks());
     EXPECT_NE(msg.find("time step collapsed to "), std::string::npos) << msg;
-    EXPECT_NE(msg.find("(below Shrike/Time/Min Time Step = 0.001) at step 0"), std::string::npos) << msg;
-    // The particles (h = 1.2, c = 6.2 mm/us) limit the step, not the plate's 3.5 x 3.5 x 2 elements.
+    EXPECT_NE(msg.find("(below Shrike/Time/Min Time Step = 0.001) at step 0"), std::string::npos)
+        << msg;
+    // The particles (h = 1.2, c = 6.2 mm/us) limit the step, not the plate's 3.5 x 3.5 x 2
+    // elements.
     EXPECT_NE(msg.find("the step is limited by SPH at particle "), std::string::npos) << msg;
     EXPECT_NE(msg.find("of part 'block' at x = ("), std::string::npos) << msg;
   }
@@ -208,7 +220,9 @@ TEST(Faults, TimeStepBelowTheFloorNamesTheLimitingElement) {
       <Parameter name="Cells V" type="int" value="2"/>)X"}};
   for (const auto& [type, geometry] : parts) {
     ScratchDirectory dir("faults-dt-" + type);
-    const std::string file = writeScratchFile(dir, "dt.xml", R"X(<ParameterList name="Shrike">
+    const std::string file = writeScratchFile(
+        dir, "dt.xml",
+        R"X(<ParameterList name="Shrike">
   <ParameterList name="Materials"><ParameterList name="aluminium">
     <Parameter name="Type" type="string" value="Elastic"/>
     <Parameter name="Density" type="double" value="2.7e-6"/>
@@ -216,10 +230,14 @@ TEST(Faults, TimeStepBelowTheFloorNamesTheLimitingElement) {
     <Parameter name="Poisson's Ratio" type="double" value="0.3"/>
   </ParameterList></ParameterList>
   <ParameterList name="Parts"><ParameterList name="plate">
-    <Parameter name="Type" type="string" value=")X" + type + R"X("/>
+    <Parameter name="Type" type="string" value=")X" +
+            type + R"X("/>
     <Parameter name="Material" type="string" value="aluminium"/>
-    )X" + (type == "Solid" ? std::string(R"X(<Parameter name="Generate" type="string" value="Box"/>)X") : std::string()) +
-                                                     geometry + R"X(
+    )X" +
+            (type == "Solid"
+                 ? std::string(R"X(<Parameter name="Generate" type="string" value="Box"/>)X")
+                 : std::string()) +
+            geometry + R"X(
   </ParameterList></ParameterList>
   <ParameterList name="Time"><Parameter name="End Time" type="double" value="0.01"/>
     <Parameter name="Min Time Step" type="double" value="1e-3"/></ParameterList>
@@ -235,7 +253,8 @@ TEST(Faults, TimeStepBelowTheFloorNamesTheLimitingElement) {
                          (type == "Solid" ? "solids" : "shells") + " at element "),
                 std::string::npos)
           << msg;
-      EXPECT_NE(msg.find("of part 'plate' (block 'plate') at centroid ("), std::string::npos) << msg;
+      EXPECT_NE(msg.find("of part 'plate' (block 'plate') at centroid ("), std::string::npos)
+          << msg;
     }
   }
 }
@@ -243,7 +262,8 @@ TEST(Faults, TimeStepBelowTheFloorNamesTheLimitingElement) {
 TEST(Faults, FullDiskForTheHistoryStopsBeforeTheRun) {
   ScratchDirectory dir("faults-full");
   const std::string file = input(dir, kTime);
-  if (Comm::world().root()) std::filesystem::create_symlink("/dev/full", std::string(dir) + "/faults.csv");
+  if (Comm::world().root())
+    std::filesystem::create_symlink("/dev/full", std::string(dir) + "/faults.csv");
   Simulation sim(file, quietRun(dir));
   try {
     sim.setup();
@@ -259,10 +279,12 @@ TEST(Faults, FullDiskForTheHistoryStopsBeforeTheRun) {
 
 TEST(Faults, FullDiskForTheResultsStopsAtTheFailingWrite) {
   ScratchDirectory dir("faults-fsize");
-  Simulation sim(input(dir, R"(<Parameter name="End Time" type="double" value="0.01"/>
+  Simulation sim(
+      input(
+          dir, R"(<Parameter name="End Time" type="double" value="0.01"/>
     <Parameter name="Max Steps" type="int" value="40"/>)",
-                       R"(<ParameterList name="Output"><Parameter name="Interval" type="double" value="1e-9"/></ParameterList>)"),
-                 quietRun(dir));
+          R"(<ParameterList name="Output"><Parameter name="Interval" type="double" value="1e-9"/></ParameterList>)"),
+      quietRun(dir));
   sim.setup();
   // A file-size limit just above the results file's size: the disk is "full" a few frames on.
   const auto size = Comm::world().root() ? std::filesystem::file_size(sim.resultsFile()) : 0;

@@ -92,9 +92,10 @@ TEST(MaterialJohnsonCook, ThermalSoftening) {
   const double qTrial = 3 * G * kRate * kDt;
   for (size_t k = 0; k < e.size(); ++k) {
     const double sy = yieldStress(rt[k].ep, e[k], true);
-    std::printf("[ MaterialJohnsonCook ] T* = %5.2f (T = %6.1f K): q = %.6f GPa, formula %.6f at "
-                "ep = %.5f; isothermal q = %.6f GPa\n",
-                tstar[k], kTroom + e[k] / kCp, rt[k].q, sy, rt[k].ep, ri[k].q);
+    std::printf(
+        "[ MaterialJohnsonCook ] T* = %5.2f (T = %6.1f K): q = %.6f GPa, formula %.6f at "
+        "ep = %.5f; isothermal q = %.6f GPa\n",
+        tstar[k], kTroom + e[k] / kCp, rt[k].q, sy, rt[k].ep, ri[k].q);
     // On the softened yield surface at the plastic strain reached...
     EXPECT_NEAR(rt[k].q, sy, 1e-9 * kA) << "T* = " << tstar[k];
     // ...and that plastic strain is the radial return's: q = q_trial - 3 G dep (0 once melted).

@@ -165,7 +165,8 @@ TEST(MeshGen, HexBoxFaceSideSets) {
   std::set<std::pair<int, int>> all, surface;
   const SideSetData* surf = sideSet(m, "b_surface");
   ASSERT_NE(surf, nullptr);
-  for (size_t f = 0; f < surf->elements.size(); ++f) surface.insert({surf->elements[f], surf->sides[f]});
+  for (size_t f = 0; f < surf->elements.size(); ++f)
+    surface.insert({surf->elements[f], surf->sides[f]});
   std::set<int> ids = {surf->id};
   for (const auto& [name, n] : sizes) {
     const SideSetData* s = sideSet(m, name);
@@ -437,8 +438,9 @@ TEST(MeshGen, FanDefault) {
     EXPECT_TRUE(bladeNodes.count(n)) << n;
     EXPECT_GE(std::hypot(m.y[n], m.z[n]), s.hubRadius - 1e-9);
     const double b = s.staggerHubDeg * kPi / 180;
-    EXPECT_LE(std::hypot(m.y[n], m.z[n]),
-              std::hypot(s.hubRadius, s.chord / 2 * std::sin(b) + s.thickness / 2 * std::cos(b)) + 1e-9);
+    EXPECT_LE(
+        std::hypot(m.y[n], m.z[n]),
+        std::hypot(s.hubRadius, s.chord / 2 * std::sin(b) + s.thickness / 2 * std::cos(b)) + 1e-9);
   }
   // ... and no other node of the blades is that close to the axis.
   for (int n : bladeNodes)

@@ -41,12 +41,14 @@ int partIndex(const Model& model, const std::string& name) {
   return it == n.end() ? -1 : int(it - n.begin());
 }
 
-bool bitwiseEqual(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool bitwiseEqual(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 // One particle as its owner holds it.
 struct Item {
   long long gid = 0;
-  int rank = 0;        // owner
+  int rank = 0;  // owner
   int part = 0;
   long long sets = 0;  // particle-set bits
   int status = 0;
@@ -134,10 +136,10 @@ std::vector<Item> gatherOwned(const Model& model, bool all) {
 
 // The particles as the migration test tracks them, by global id (rank 0).
 struct Census {
-  std::string error;            // the first violation found, empty when none
-  std::vector<int> owner;       // by gid
-  std::vector<Item> byGid;      // sorted by gid
-  double massInGidOrder = 0;    // sum of m in gid order: independent of the decomposition
+  std::string error;          // the first violation found, empty when none
+  std::vector<int> owner;     // by gid
+  std::vector<Item> byGid;    // sorted by gid
+  double massInGidOrder = 0;  // sum of m in gid order: independent of the decomposition
 };
 
 Census census(const Model& model, long long expected) {
@@ -199,8 +201,8 @@ TEST(Parallel, MigrationConservesParticles) {
   for (const Item& it : c0.byGid) {
     const bool isFlyer = it.gid <= 1000;
     flyers += isFlyer;
-    badMembership0 += it.part != (isFlyer ? flyer : target) ||
-                      it.sets != (isFlyer ? flyerMask : targetMask);
+    badMembership0 +=
+        it.part != (isFlyer ? flyer : target) || it.sets != (isFlyer ? flyerMask : targetMask);
   }
   if (comm.root()) {
     EXPECT_EQ(flyers, 1000);
@@ -246,8 +248,8 @@ TEST(Parallel, MigrationConservesParticles) {
     if (sums.particles != n0) err << "GlobalSums::particles " << sums.particles << "; ";
     err << c.error;
     if (!bitwiseEqual(c.massInGidOrder, c0.massInGidOrder))
-      err << "total mass (summed in gid order) " << c.massInGidOrder << " != "
-          << c0.massInGidOrder << "; ";
+      err << "total mass (summed in gid order) " << c.massInGidOrder << " != " << c0.massInGidOrder
+          << "; ";
     if (c.byGid.size() == c0.byGid.size()) {
       long long massBad = 0, partBad = 0, setsBad = 0;
       for (size_t k = 0; k < c.byGid.size(); ++k) {
@@ -281,14 +283,15 @@ TEST(Parallel, MigrationConservesParticles) {
   if (exchange)
     for (const auto& r : exchange->rebalances()) movedByRebalance += r.step > 0 ? r.moved : 0;
   if (comm.root())
-    std::printf("[ Parallel ] %d ranks, %d steps, %lld rebuilds, %zu re-partitions (%lld "
-                "particles moved by them); owner changes: %lld at re-partitions, %lld by region "
-                "migration; %lld flyer particles changed rank; flyer mean x %.2f -> %.2f; max "
-                "|mass(t) - mass(0)| / mass(0) = %.1e; owned particles outside their rank's "
-                "region: %lld after re-partitions, %lld after migrations\n",
-                comm.size(), kSteps, rebuilds, rebalances, movedByRebalance,
-                ownerChangesAtRebalance, ownerChangesByRegion, flyersChanged, flyerX0, flyerX1,
-                worstMassRel, outsideAfterRebalance, outsideAfterMigration);
+    std::printf(
+        "[ Parallel ] %d ranks, %d steps, %lld rebuilds, %zu re-partitions (%lld "
+        "particles moved by them); owner changes: %lld at re-partitions, %lld by region "
+        "migration; %lld flyer particles changed rank; flyer mean x %.2f -> %.2f; max "
+        "|mass(t) - mass(0)| / mass(0) = %.1e; owned particles outside their rank's "
+        "region: %lld after re-partitions, %lld after migrations\n",
+        comm.size(), kSteps, rebuilds, rebalances, movedByRebalance, ownerChangesAtRebalance,
+        ownerChangesByRegion, flyersChanged, flyerX0, flyerX1, worstMassRel, outsideAfterRebalance,
+        outsideAfterMigration);
   if (comm.root()) {
     EXPECT_EQ(firstError, "");
     EXPECT_GT(flyerX1 - flyerX0, 25.0) << "the flyer flew through the domain";
@@ -378,11 +381,11 @@ TEST(Parallel, BalanceBySpeed) {
   const Comm& comm = Comm::world();
   if (comm.size() != 2) GTEST_SKIP() << "two ranks of different speeds";
   const ScratchDirectory dir("parallel-balance-time");
-  const std::string file = editedInput(
-      dir, "parallel_balance_time.xml", inputFile("parallel_balance.xml"),
-      {{"<Parameter name=\"Log\" type=\"bool\" value=\"false\"/>",
-        "<Parameter name=\"Log\" type=\"bool\" value=\"false\"/>"
-        "<Parameter name=\"Balance By\" type=\"string\" value=\"Time\"/>"}});
+  const std::string file =
+      editedInput(dir, "parallel_balance_time.xml", inputFile("parallel_balance.xml"),
+                  {{"<Parameter name=\"Log\" type=\"bool\" value=\"false\"/>",
+                    "<Parameter name=\"Log\" type=\"bool\" value=\"false\"/>"
+                    "<Parameter name=\"Balance By\" type=\"string\" value=\"Time\"/>"}});
   Simulation sim(file, quietRun(dir));
   sim.setup();
   Model& model = sim.model();
@@ -403,9 +406,10 @@ TEST(Parallel, BalanceBySpeed) {
   const double shareAfter = work() / comm.sumAll(work());
   const double timeAfter = exchange->imbalance(model, speeds);
   if (comm.root())
-    std::printf("[ Parallel ] speeds 1 : 3: rank 0's share of the work %.3f -> %.3f, time "
-                "imbalance %.3f -> %.3f\n",
-                shareBefore, shareAfter, timeBefore, timeAfter);
+    std::printf(
+        "[ Parallel ] speeds 1 : 3: rank 0's share of the work %.3f -> %.3f, time "
+        "imbalance %.3f -> %.3f\n",
+        shareBefore, shareAfter, timeBefore, timeAfter);
   if (comm.rank() == 0) {
     EXPECT_NEAR(shareBefore, 0.5, 0.03);
     EXPECT_NEAR(shareAfter, 0.25, 0.03) << "a quarter of the work for the slower rank";
@@ -436,13 +440,13 @@ namespace {
 
 struct HaloCheck {
   long long ghosts = 0, sent = 0, duplicates = 0, ownedAsGhost = 0;
-  long long missing = 0, extra = 0;          // against the bounding-box reference
+  long long missing = 0, extra = 0;             // against the bounding-box reference
   long long withinRange = 0, rangeMissing = 0;  // other ranks' particles within `range`
-  long long pairs = 0, pairsMissing = 0;     // cross-rank pairs inside the kernel support
+  long long pairs = 0, pairsMissing = 0;        // cross-rank pairs inside the kernel support
   void reduce() {
     const Comm& c = Comm::world();
-    for (long long* v : {&ghosts, &sent, &duplicates, &ownedAsGhost, &missing, &extra,
-                         &withinRange, &rangeMissing, &pairs, &pairsMissing})
+    for (long long* v : {&ghosts, &sent, &duplicates, &ownedAsGhost, &missing, &extra, &withinRange,
+                         &rangeMissing, &pairs, &pairsMissing})
       *v = c.sumAll(*v);
   }
 };
@@ -534,23 +538,24 @@ HaloRun haloRun(const std::string& input, int steps) {
     if (bad > 0 && run.firstBadStep < 0) {
       run.firstBadStep = s;
       if (comm.root())
-        std::printf("[ Parallel ] %s, halo at step %d: %lld ghosts (%lld sent), %lld duplicates, "
-                    "%lld owned also as ghosts, %lld missing and %lld extra against the "
-                    "bounding-box reference, %lld/%lld within the range and %lld/%lld "
-                    "interacting pairs missing\n",
-                    input.c_str(), s, hc.ghosts, hc.sent, hc.duplicates, hc.ownedAsGhost,
-                    hc.missing, hc.extra, hc.rangeMissing, hc.withinRange, hc.pairsMissing,
-                    hc.pairs);
+        std::printf(
+            "[ Parallel ] %s, halo at step %d: %lld ghosts (%lld sent), %lld duplicates, "
+            "%lld owned also as ghosts, %lld missing and %lld extra against the "
+            "bounding-box reference, %lld/%lld within the range and %lld/%lld "
+            "interacting pairs missing\n",
+            input.c_str(), s, hc.ghosts, hc.sent, hc.duplicates, hc.ownedAsGhost, hc.missing,
+            hc.extra, hc.rangeMissing, hc.withinRange, hc.pairsMissing, hc.pairs);
     }
     run.worstMismatch = std::max(run.worstMismatch, bad);
     run.total.ghosts += hc.ghosts, run.total.pairs += hc.pairs;
     run.total.withinRange += hc.withinRange;
   }
   if (comm.root())
-    std::printf("[ Parallel ] %s: halo checked at %lld states (%lld just after a rebuild): %lld "
-                "ghosts, %lld cross-rank particles within the range, %lld interacting\n",
-                input.c_str(), run.states, run.rebuilt, run.total.ghosts, run.total.withinRange,
-                run.total.pairs);
+    std::printf(
+        "[ Parallel ] %s: halo checked at %lld states (%lld just after a rebuild): %lld "
+        "ghosts, %lld cross-rank particles within the range, %lld interacting\n",
+        input.c_str(), run.states, run.rebuilt, run.total.ghosts, run.total.withinRange,
+        run.total.pairs);
   return run;
 }
 
@@ -641,10 +646,11 @@ void checkGhostFields(const std::string& file, bool withCorrection) {
   changedRho = comm.sumAll(changedRho), changedP = comm.sumAll(changedP);
   for (long long& b : bad) b = comm.sumAll(b);
   if (comm.root()) {
-    std::printf("[ Parallel ] %d steps (%lld with a rebuild, %lld refresh only), %lld ghost "
-                "states compared (rho changed %lld times, p %lld times between steps); "
-                "differing from the owner:",
-                kSteps, rebuilds, refreshOnly, ghostsSeen, changedRho, changedP);
+    std::printf(
+        "[ Parallel ] %d steps (%lld with a rebuild, %lld refresh only), %lld ghost "
+        "states compared (rho changed %lld times, p %lld times between steps); "
+        "differing from the owner:",
+        kSteps, rebuilds, refreshOnly, ghostsSeen, changedRho, changedP);
     for (int f = 0; f < kFields; ++f) std::printf(" %s %lld", names[f], bad[f]);
     std::printf("\n");
   }

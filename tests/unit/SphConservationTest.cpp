@@ -83,11 +83,12 @@ TEST(SphConservation, CollidingBlocks) {
   }
   Comm::world().sumAll(worst);  // only rank 0 holds non-zero values
   if (Comm::world().root())
-    std::printf("[ SphConservation ] %lld steps, %lld particles, momentum scale sum|mv| = %.6e: "
-                "max |p(t) - p(0)| / scale = %.2e %.2e %.2e (x y z); max |E(t) - E(0)| / E(0) = "
-                "%.3e; E(end)/E(0) - 1 = %.3e; min KE(t)/KE(0) = %.3f, max IE(t)/E(0) = %.3f\n",
-                steps, s1.particles, scale, worst[0], worst[1], worst[2], worst[3],
-                s1.total() / s0.total() - 1, worst[4], worst[5]);
+    std::printf(
+        "[ SphConservation ] %lld steps, %lld particles, momentum scale sum|mv| = %.6e: "
+        "max |p(t) - p(0)| / scale = %.2e %.2e %.2e (x y z); max |E(t) - E(0)| / E(0) = "
+        "%.3e; E(end)/E(0) - 1 = %.3e; min KE(t)/KE(0) = %.3f, max IE(t)/E(0) = %.3f\n",
+        steps, s1.particles, scale, worst[0], worst[1], worst[2], worst[3],
+        s1.total() / s0.total() - 1, worst[4], worst[5]);
   EXPECT_GT(steps, 100);
   for (int d = 0; d < 3; ++d) {
     EXPECT_LT(worst[size_t(d)], 1e-12) << "momentum component " << d;

@@ -23,7 +23,7 @@ using namespace shrike::verification;
 namespace {
 
 struct Expansion {
-  double minRho = 0;     // smallest density of an active particle at the end (kg/mm^3)
+  double minRho = 0;      // smallest density of an active particle at the end (kg/mm^3)
   long long atFloor = 0;  // particles at the floor (relative 1e-12)
   long long active = 0;
   double endTime = 0;
@@ -82,13 +82,15 @@ Expansion expand(const std::string& dir, double ratio, double k) {
 TEST(SphDensityFloor, FreeExpansionStopsAtTheFloor) {
   const ScratchDirectory dir("density-floor");
   const Expansion kept = expand(dir, 0.1, 30.0);
-  // The control: the same expansion with a floor far below: the density goes under 10 % (to 6 %, where the particles lose their last neighbours).
+  // The control: the same expansion with a floor far below: the density goes under 10 % (to 6 %,
+  // where the particles lose their last neighbours).
   const ScratchDirectory dir2("density-floor-control");
   const Expansion free = expand(dir2, 1e-9, 30.0);
   if (Comm::world().root())
-    std::printf("[ SphDensityFloor ] to t = %.3f ms: floor 0.1: min rho / rho0 = %.6g, %lld of "
-                "%lld at the floor; floor 1e-9: min rho / rho0 = %.3g\n",
-                kept.endTime, kept.minRho / 1e-6, kept.atFloor, kept.active, free.minRho / 1e-6);
+    std::printf(
+        "[ SphDensityFloor ] to t = %.3f ms: floor 0.1: min rho / rho0 = %.6g, %lld of "
+        "%lld at the floor; floor 1e-9: min rho / rho0 = %.3g\n",
+        kept.endTime, kept.minRho / 1e-6, kept.atFloor, kept.active, free.minRho / 1e-6);
   EXPECT_NEAR(kept.endTime, 0.08, 1e-12);
   EXPECT_EQ(kept.active, 216);
   EXPECT_GE(kept.minRho, 0.1e-6 * (1 - 1e-12));

@@ -96,9 +96,10 @@ TEST(SphFailure, DeactivatedParticlesDoNotInteract) {
   sim.run();
   const PartState t1 = partState(model, target), b1 = partState(model, bullet);
   if (Comm::world().root())
-    std::printf("[ SphFailure ] pass-through to t = %.3f ms: target %lld active, max speed %.3g, "
-                "max |S|, |p| %.3g; bullet %lld deactivated\n",
-                model.t.time, t1.active, t1.vmaxActive, t1.smax, b1.deactivated);
+    std::printf(
+        "[ SphFailure ] pass-through to t = %.3f ms: target %lld active, max speed %.3g, "
+        "max |S|, |p| %.3g; bullet %lld deactivated\n",
+        model.t.time, t1.active, t1.vmaxActive, t1.smax, b1.deactivated);
   EXPECT_EQ(t1.active, 216);
   EXPECT_EQ(t1.vmaxActive, 0.0) << "the target felt the deactivated bullet";
   EXPECT_EQ(t1.smax, 0.0) << "the target felt the deactivated bullet";
@@ -162,10 +163,12 @@ TEST(SphFailure, LimitCrossedDuringImpact) {
   }
   const PartState t = partState(model, target), b = partState(model, bullet);
   if (Comm::world().root())
-    std::printf("[ SphFailure ] impact, %lld steps: first deactivation at t = %.4f ms; %lld of 216 "
-                "target particles deactivated, fastest active target particle %.1f m/s; bullet %lld active, %lld "
-                "deactivated\n",
-                steps, firstTime, t.deactivated, vmaxTarget, b.active, b.deactivated);
+    std::printf(
+        "[ SphFailure ] impact, %lld steps: first deactivation at t = %.4f ms; %lld of 216 "
+        "target particles deactivated, fastest active target particle %.1f m/s; bullet %lld "
+        "active, %lld "
+        "deactivated\n",
+        steps, firstTime, t.deactivated, vmaxTarget, b.active, b.deactivated);
   EXPECT_GT(t.deactivated, 0) << "the impact deactivated no target particle";
   EXPECT_GT(t.active, 0);
   EXPECT_GT(t.smax, 0.0) << "the bullet did not strike the target";

@@ -61,7 +61,8 @@ std::vector<double> centreLineProfile(const Model& model, int nb, double halfWid
 double shockPosition(const std::vector<double>& prof, double pH) {
   for (size_t b = prof.size() - 1; b > 0; --b)
     if (prof[b - 1] >= 0.5 * pH && !(prof[b] >= 0.5 * pH))
-      return double(b - 1) + (prof[b - 1] - 0.5 * pH) / (prof[b - 1] - (std::isnan(prof[b]) ? 0 : prof[b]));
+      return double(b - 1) +
+             (prof[b - 1] - 0.5 * pH) / (prof[b - 1] - (std::isnan(prof[b]) ? 0 : prof[b]));
   return 0;
 }
 
@@ -78,9 +79,10 @@ TEST(SphHugoniot, EosOnTheHugoniot) {
   double p = 0, c = 0;
   mat.eos().pointValue(kRho0 * us / (us - kU), 0.5 * kU * kU, p, c);
   if (Comm::world().root())
-    std::printf("[ SphHugoniot ] Us = %.2f mm/ms, P_H = %.5f GPa; EOS at the Hugoniot state: %.5f "
-                "GPa (%+.2f %%), c = %.1f mm/ms\n",
-                us, pH, p, 100 * (p / pH - 1), c);
+    std::printf(
+        "[ SphHugoniot ] Us = %.2f mm/ms, P_H = %.5f GPa; EOS at the Hugoniot state: %.5f "
+        "GPa (%+.2f %%), c = %.1f mm/ms\n",
+        us, pH, p, 100 * (p / pH - 1), c);
   EXPECT_NEAR(p / pH, 1.0, 0.005);
 }
 
@@ -130,11 +132,12 @@ TEST(SphHugoniot, SlabOnRigidWall) {
   for (int b = 3; b <= int(zShock) - 4; ++b) wsum += wide[size_t(b)];
   const double widePlateau = wsum / n;
   if (Comm::world().root())
-    std::printf("[ SphHugoniot ] %lld steps; plateau z = 3..%d mm: mean p = %.5f GPa = %.4f P_H "
-                "(layers %.4f .. %.4f P_H; over |x|,|y| < 4 mm: %.4f P_H). Half-pressure point at "
-                "z = %.2f mm; a sharp shock would be at (Us - u) t = %.2f mm\n",
-                steps, int(zShock) - 4, plateau, plateau / pH, lo / pH, hi / pH, widePlateau / pH,
-                zShock, (us - kU) * model.t.time);
+    std::printf(
+        "[ SphHugoniot ] %lld steps; plateau z = 3..%d mm: mean p = %.5f GPa = %.4f P_H "
+        "(layers %.4f .. %.4f P_H; over |x|,|y| < 4 mm: %.4f P_H). Half-pressure point at "
+        "z = %.2f mm; a sharp shock would be at (Us - u) t = %.2f mm\n",
+        steps, int(zShock) - 4, plateau, plateau / pH, lo / pH, hi / pH, widePlateau / pH, zShock,
+        (us - kU) * model.t.time);
   EXPECT_NEAR(widePlateau / plateau, 1.0, 0.01) << "the side release reached the centre line";
   EXPECT_NEAR(plateau / pH, 1.0, 0.05);
 }

@@ -28,8 +28,7 @@ constexpr double kPi = 3.14159265358979323846;
 // A cubic lattice of n^3 particles of spacing dx, density rho, h = cslh dx, in a fresh model.
 // Returns the indices of the interior particles: at least `margin` lattice layers (so that
 // the whole support 2h lies inside the lattice) from every face.
-std::vector<int> makeLattice(Model& model, int n, double dx, double rho, double cslh,
-                             int margin) {
+std::vector<int> makeLattice(Model& model, int n, double dx, double rho, double cslh, int margin) {
   auto& P = model.particles;
   P.appendOwned(n * n * n);
   auto x = Kokkos::create_mirror_view(P.x);
@@ -170,7 +169,7 @@ TEST(SphKernel, LatticePartitionOfUnity) {
   }
   if (Comm::world().root())
     std::printf("[ SphKernel ] sum_k V_k W_ik on the lattice interior (h = 1.2 dx): %.6f .. %.6f\n",
-              lo, hi);
+                lo, hi);
 }
 
 namespace {
@@ -215,14 +214,14 @@ TEST(SphKernel, LinearVelocityGradient) {
     SphOptions o;
     o.gradientCorrection = correct;
     SphSolver solver(o);
-    model.t.dtPrev = 0;  // rates only: no density update
+    model.t.dtPrev = 0;              // rates only: no density update
     solver.noteInitialH(cslh * dx);  // sets the Verlet skin
     solver.buildNeighbours(model);
     solver.computeRates(model);
     const auto L = velocityGradients(P);
     double errInterior = 0, errAll = 0;
     const std::string f = verification::plotDataFile(correct ? "case1_gradient_corrected.csv"
-                                               : "case1_gradient_uncorrected.csv");
+                                                             : "case1_gradient_uncorrected.csv");
     std::FILE* out = f.empty() ? nullptr : std::fopen(f.c_str(), "w");
     if (out) std::fprintf(out, "depth,error\n");
     for (int i = 0; i < P.numOwned; ++i) {
@@ -240,9 +239,10 @@ TEST(SphKernel, LinearVelocityGradient) {
       errInterior = std::max(errInterior, e / gmax);
     }
     if (Comm::world().root())
-      std::printf("[ SphKernel ] linear field, gradient correction %s: max |L - G| / max |G| = "
-                "%.3e (interior), %.3e (all particles)\n",
-                correct ? "on " : "off", errInterior, errAll);
+      std::printf(
+          "[ SphKernel ] linear field, gradient correction %s: max |L - G| / max |G| = "
+          "%.3e (interior), %.3e (all particles)\n",
+          correct ? "on " : "off", errInterior, errAll);
     // Only the interior is asserted: the solver keeps the correction only where B^{-1} is
     // moderate (|B^{-1}|_F^2 < 27), which excludes the lattice's edges and corners.
     if (correct) {
@@ -298,7 +298,8 @@ TEST_P(SphKernelNeighbours, MatchesBruteForce) {
       std::vector<int> sa(al.data() + ao(i), al.data() + ao(i + 1));
       std::vector<int> sb(bl.data() + bo(i), bl.data() + bo(i + 1));
       std::sort(sa.begin(), sa.end()), std::sort(sb.begin(), sb.end());
-      EXPECT_TRUE(std::adjacent_find(sa.begin(), sa.end()) == sa.end()) << "duplicate, centre " << i;
+      EXPECT_TRUE(std::adjacent_find(sa.begin(), sa.end()) == sa.end())
+          << "duplicate, centre " << i;
       if (sa != sb && ++mismatches <= 5) ADD_FAILURE() << "centre " << i << ": lists differ";
       pairs += (long long)sa.size();
     }
@@ -309,14 +310,15 @@ TEST_P(SphKernelNeighbours, MatchesBruteForce) {
     std::vector<int> s12(al.data() + ao(12), al.data() + ao(13));
     EXPECT_NE(std::find(s12.begin(), s12.end(), 2700), s12.end());
     if (Comm::world().root())
-      std::printf("[ SphKernel ] neighbour list (margin %.2f, skin %.2f): %lld pairs, %d mismatches\n",
-                margin, skin, pairs, mismatches);
+      std::printf(
+          "[ SphKernel ] neighbour list (margin %.2f, skin %.2f): %lld pairs, %d mismatches\n",
+          margin, skin, pairs, mismatches);
     EXPECT_GT(pairs, (half ? 5LL : 10LL) * numCentres);  // a meaningful density of pairs
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, SphKernelNeighbours,
-                         ::testing::Values(NeighbourCase{0.15, 0.45, 3000, false},  // h ratio 3
+                         ::testing::Values(NeighbourCase{0.15, 0.45, 3000, false},    // h ratio 3
                                            NeighbourCase{0.300, 0.303, 3000, false},  // 1 %
                                            NeighbourCase{0.15, 0.45, 3000, true},
                                            NeighbourCase{0.300, 0.303, 20000, true}));

@@ -101,9 +101,10 @@ Errors report(const char* what, const Model& model, double p0, double rho0,
     const Errors e = compare(model, p0, rho0, turn, r);
     if (r == 0) interior = e;
     if (Comm::world().root())
-      std::printf("[ SphObjectivity ] %s, %-8s (%3d particles): |dvm|/vm %.2e, |dp|/p %.2e, "
-                  "|drho|/rho %.2e, |S - R S0 R^T|/vm %.2e\n",
-                  what, kRegion[r], e.count, e.vm, e.p, e.rho, e.S);
+      std::printf(
+          "[ SphObjectivity ] %s, %-8s (%3d particles): |dvm|/vm %.2e, |dp|/p %.2e, "
+          "|drho|/rho %.2e, |S - R S0 R^T|/vm %.2e\n",
+          what, kRegion[r], e.count, e.vm, e.p, e.rho, e.S);
   }
   return interior;
 }
@@ -138,7 +139,8 @@ TEST(SphObjectivity, RigidRotationSolverPhases) {
     const auto R = rotation(kAxis, n * kOmega * kDt);
     for (int i = 0; i < all; ++i)
       for (int a = 0; a < 3; ++a) {
-        x(i, a) = R[size_t(a)][0] * x0(i, 0) + R[size_t(a)][1] * x0(i, 1) + R[size_t(a)][2] * x0(i, 2);
+        x(i, a) =
+            R[size_t(a)][0] * x0(i, 0) + R[size_t(a)][1] * x0(i, 1) + R[size_t(a)][2] * x0(i, 2);
         v(i, a) = (x(i, a) - prev[size_t(3 * i + a)]) / kDt;
         prev[size_t(3 * i + a)] = x(i, a);
       }
@@ -270,11 +272,13 @@ TEST(SphObjectivity, UniformTranslation) {
   const Comm& c = Comm::world();
   smax = c.maxAll(smax), pmax = c.maxAll(pmax), dv = c.maxAll(dv);
   const Material& mat = materials(model)[0];
-  const double sref = mat.density() * mat.referenceWaveSpeed() * std::sqrt(30 * 30 + 40 * 40 + 120 * 120.0);
+  const double sref =
+      mat.density() * mat.referenceWaveSpeed() * std::sqrt(30 * 30 + 40 * 40 + 120 * 120.0);
   if (c.root())
-    std::printf("[ SphObjectivity ] translation, %lld steps: max|S| %.3e, max|p| %.3e GPa "
-                "(reference %.3f GPa), max|v - v0| %.3e mm/ms\n",
-                steps, smax, pmax, sref, dv);
+    std::printf(
+        "[ SphObjectivity ] translation, %lld steps: max|S| %.3e, max|p| %.3e GPa "
+        "(reference %.3f GPa), max|v - v0| %.3e mm/ms\n",
+        steps, smax, pmax, sref, dv);
   EXPECT_GT(steps, 100);
   EXPECT_LT(smax, 1e-12 * sref);
   EXPECT_LT(pmax, 1e-12 * sref);

@@ -60,8 +60,7 @@ struct Stats {
   long long n = 0;
 };
 template <class X, class View>
-Stats window(const X& x, int n, const View& f, int comp,
-             double lo, double hi) {
+Stats window(const X& x, int n, const View& f, int comp, double lo, double hi) {
   double sum = 0, mn = 1e300, mx = -1e300;
   long long cnt = 0;
   for (int i = 0; i < n; ++i) {
@@ -95,7 +94,7 @@ TEST(SphSod, ShockTube) {
   auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), P.p);
   auto u = Kokkos::create_mirror_view_and_copy(HostSpace(), P.vs);  // velocity at t^n
   // One-column views as (i, 0) accessors.
-  Kokkos::View<double* [1], Layout, HostSpace> r1("rho", n), p1("p", n);
+  Kokkos::View<double*[1], Layout, HostSpace> r1("rho", n), p1("p", n);
   for (int i = 0; i < n; ++i) r1(i, 0) = rho(i), p1(i, 0) = p(i);
 
   // Plateau windows, 0.03 inside the exact wave positions.
@@ -148,8 +147,9 @@ TEST(SphSod, ShockTube) {
   if (Comm::world().root()) {
     std::printf("[ SphSod ] %lld steps to t = %.4f\n", steps, t);
     auto line = [](const char* name, const Stats& s, double ref) {
-      std::printf("[ SphSod ] %-6s mean %.5f (%+.2f %% of %.5f), range %.5f .. %.5f, %lld particles\n",
-                  name, s.mean, 100 * (s.mean / ref - 1), ref, s.min, s.max, s.n);
+      std::printf(
+          "[ SphSod ] %-6s mean %.5f (%+.2f %% of %.5f), range %.5f .. %.5f, %lld particles\n",
+          name, s.mean, 100 * (s.mean / ref - 1), ref, s.min, s.max, s.n);
     };
     line("rho*L", rho3, kRhoStarL);
     line("rho*R", rho4, kRhoStarR);
@@ -157,10 +157,11 @@ TEST(SphSod, ShockTube) {
     line("p (4)", p4, kPStar);
     line("u (3)", u3, kUStar);
     line("u (4)", u4, kUStar);
-    std::printf("[ SphSod ] p* %.5f (%+.2f %%), u* %.5f (%+.2f %%); shock at x = %.4f, exact %.4f "
-                "(%+.4f = %+.2f spacings); L1 density error over [-0.4, 0.6): %.4f\n",
-                pStar, 100 * (pStar / kPStar - 1), uStar, 100 * (uStar / kUStar - 1), xShock, shock,
-                xShock - shock, (xShock - shock) / 0.01, l1);
+    std::printf(
+        "[ SphSod ] p* %.5f (%+.2f %%), u* %.5f (%+.2f %%); shock at x = %.4f, exact %.4f "
+        "(%+.4f = %+.2f spacings); L1 density error over [-0.4, 0.6): %.4f\n",
+        pStar, 100 * (pStar / kPStar - 1), uStar, 100 * (uStar / kUStar - 1), xShock, shock,
+        xShock - shock, (xShock - shock) / 0.01, l1);
   }
   EXPECT_NEAR(rho3.mean / kRhoStarL, 1.0, 0.05);
   EXPECT_NEAR(rho4.mean / kRhoStarR, 1.0, 0.05);

@@ -92,9 +92,10 @@ TEST(SphWaveSpeed, BarStruckAtOneEnd) {
   if (Comm::world().root()) {
     std::printf("[ SphWaveSpeed ] %lld steps; arrivals (x mm: t ms):", steps);
     for (size_t s = 0; s < ns; ++s) std::printf(" %.1f: %.6f", xs[s], arrival[s]);
-    std::printf("\n[ SphWaveSpeed ] fitted front speed %.1f mm/ms; bar speed sqrt(E/rho) = %.1f "
-                "(error %+.2f %%), dilatational speed %.1f\n",
-                c, c0, 100 * (c / c0 - 1), cL);
+    std::printf(
+        "\n[ SphWaveSpeed ] fitted front speed %.1f mm/ms; bar speed sqrt(E/rho) = %.1f "
+        "(error %+.2f %%), dilatational speed %.1f\n",
+        c, c0, 100 * (c / c0 - 1), cL);
   }
   EXPECT_NEAR(c / c0, 1.0, 0.03);
 }
