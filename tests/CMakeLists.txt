@@ -92,3 +92,20 @@ foreach(source ${SHRIKE_TEST_SOURCES})
     endif()
   endforeach()
 endforeach()
+
+# The C++ sources follow .clang-format (issue 21 §5): a test, so that CI fails on a file that
+# does not (`clang-format -i FILE` fixes it). clang-format comes with scripts/setup.
+find_program(SHRIKE_CLANG_FORMAT clang-format)
+file(GLOB_RECURSE SHRIKE_FORMATTED CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/*.hpp
+     ${PROJECT_SOURCE_DIR}/modules/*.cpp ${PROJECT_SOURCE_DIR}/modules/*.hpp
+     ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.hpp
+     ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+if(SHRIKE_CLANG_FORMAT)
+  add_test(NAME format.check COMMAND ${SHRIKE_CLANG_FORMAT} --dry-run --Werror
+                                     ${SHRIKE_FORMATTED})
+  set_tests_properties(format.check PROPERTIES LABELS unit)
+else()
+  message(WARNING "clang-format not found: the format check (format.check) is not registered; "
+                  "scripts/setup installs it")
+endif()
