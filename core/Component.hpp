@@ -1,6 +1,8 @@
 // What the scheduler runs. A component joins named phases of the step (theory.md §8) and may
 // bound the time step and add to the global sums. Components do not call MPI: the scheduler
-// refreshes halos and reduces across ranks between phases.
+// refreshes halos and reduces the global sums between phases. (Some still reduce through
+// Model::sumAll / maxAll / allGather, which core carries out: rigid bodies and the contacts;
+// issue 21 part 2 moves those into the scheduler too.)
 #pragma once
 
 #include <limits>
