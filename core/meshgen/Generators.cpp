@@ -181,8 +181,10 @@ void checkDx(double dx, const std::string& generator) {
   if (!(dx > 0)) fail(generator, "particle spacing dx must be positive, got " + str(dx));
 }
 
-// Builds a particle block from lattice points already in global coordinates.
-MeshData particleMesh(const std::string& name, const std::vector<Point3>& points, double dx) {
+// Builds a particle block from points already in global coordinates, each with its radius and
+// volume attributes.
+MeshData particleMesh(const std::string& name, const std::vector<Point3>& points,
+                      const std::vector<double>& radii, const std::vector<double>& volumes) {
   MeshData m;
   MeshBlock b;
   b.id = 1;
@@ -192,17 +194,23 @@ MeshData particleMesh(const std::string& name, const std::vector<Point3>& points
   NodeSetData all;
   all.id = 1;
   all.name = name + "_all";
-  for (const auto& p : points) {
+  for (size_t k = 0; k < points.size(); ++k) {
     b.connectivity.push_back(m.numNodes());
     all.nodes.push_back(m.numNodes());
-    addNode(m, p);
-    b.attributes.push_back(dx / 2);
-    b.attributes.push_back(dx * dx * dx);
+    addNode(m, points[k]);
+    b.attributes.push_back(radii[k]);
+    b.attributes.push_back(volumes[k]);
   }
   numberElements(b);
   m.blocks.push_back(std::move(b));
   m.nodeSets.push_back(std::move(all));
   return m;
+}
+
+// A lattice of spacing dx: every particle of radius dx/2 and volume dx^3.
+MeshData particleMesh(const std::string& name, const std::vector<Point3>& points, double dx) {
+  return particleMesh(name, points, std::vector<double>(points.size(), dx / 2),
+                      std::vector<double>(points.size(), dx * dx * dx));
 }
 
 // The cell centres (i + 1/2) dx, i in [-n, n), of a lattice symmetric about the local origin,
@@ -556,15 +564,8 @@ MeshData particlesFromHex(const MeshData& hexMesh, const std::string& block, int
   checkBlock(hexMesh, bi, ElementType::Hex8, g.c_str());
   const MeshBlock& b = hexMesh.blocks[bi];
   checkCount(double(b.numElements()) * perEdge * perEdge * perEdge, g, "particles");
-  MeshData m;
-  MeshBlock out;
-  out.id = 1;
-  out.name = name;
-  out.type = ElementType::Sphere;
-  out.attributeNames = {"radius", "volume"};
-  NodeSetData all;
-  all.id = 1;
-  all.name = name + "_all";
+  std::vector<Point3> points;
+  std::vector<double> radii, volumes;
   // Each sub-cell of the reference cube, [a, a + w] per direction with w = 2 / n: its volume
   // and first moment by 2 x 2 x 2 Gauss points, exact for the trilinear map (det J is of degree
   // 2 and x det J of degree 3 in each reference coordinate), so the particles' volumes sum to
@@ -593,17 +594,12 @@ MeshData particlesFromHex(const MeshData& hexMesh, const std::string& block, int
             vol += dv;
             for (int c = 0; c < 3; ++c) moment[c] += dv * x[c];
           }
-          out.connectivity.push_back(m.numNodes());
-          all.nodes.push_back(m.numNodes());
-          addNode(m, {moment[0] / vol, moment[1] / vol, moment[2] / vol});
-          out.attributes.push_back(0.5 * std::cbrt(vol));
-          out.attributes.push_back(vol);
+          points.push_back({moment[0] / vol, moment[1] / vol, moment[2] / vol});
+          radii.push_back(0.5 * std::cbrt(vol));
+          volumes.push_back(vol);
         }
   }
-  numberElements(out);
-  m.blocks.push_back(std::move(out));
-  m.nodeSets.push_back(std::move(all));
-  return m;
+  return particleMesh(name, points, radii, volumes);
 }
 
 // --- Checks and tools ---------------------------------------------------------------------------
