@@ -3,6 +3,7 @@
 // *MAT_PIECEWISE_LINEAR_PLASTICITY (024, its bilinear form), *EOS_GRUNEISEN,
 // *EOS_LINEAR_POLYNOMIAL, *EOS_TABULATED, *DEFINE_CURVE (core/io/LsDynaModel.hpp).
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -338,14 +339,19 @@ void eosTabulated(Model& s, const DeckKeyword& k, size_t first) {
       const size_t card = first + 1 + size_t(2 * t + half);
       std::vector<std::string> names;
       for (int a = 1; a <= 5; ++a) names.push_back(what[t] + std::to_string(5 * half + a));
+      const bool given = card < k.cards.size();  // a card left out is blank
+      const std::optional<DeckCard> read =
+          given ? std::optional<DeckCard>(std::in_place, *s.deck, k, card, std::vector<int>(5, 16),
+                                          names)
+                : std::nullopt;
       for (int a = 0; a < 5; ++a) {
         const int i = 5 * half + a;
-        if (card >= k.cards.size()) {  // a card left out: blank
+        if (!given) {
           if (t == 0 && i > 0 && points == 10) points = i;
           if (i < points) v[t].push_back(0);
           continue;
         }
-        const DeckCard d(*s.deck, k, card, std::vector<int>(5, 16), names);
+        const DeckCard& d = *read;
         if (t == 0 && i > 0 && d.blank(a) && points == 10) points = i;
         if (i >= points) {
           if (!d.blank(a))
