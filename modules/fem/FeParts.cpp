@@ -508,6 +508,7 @@ void finishRigidPart(Model& model, const Params& p, FeBlockOptions& o) {
       b.L[size_t(i)] = 0;
       for (int j = 0; j < 3; ++j) b.L[size_t(i)] += b.inertia0[size_t(i)][size_t(j)] * w[size_t(j)];
     }
+    for (int d = 0; d < 3; ++d) b.momentum[size_t(d)] = b.mass * b.vcom[size_t(d)];
     b.kinetic =
         0.5 * b.mass * (b.vcom[0] * b.vcom[0] + b.vcom[1] * b.vcom[1] + b.vcom[2] * b.vcom[2]) +
         0.5 * (w[0] * b.L[0] + w[1] * b.L[1] + w[2] * b.L[2]);

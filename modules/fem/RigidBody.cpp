@@ -261,6 +261,7 @@ void RigidBodies::run(Phase, Model& model) {
       }
       const V3 w1 = angularVelocity(b, b.R, L1);
       b.kinetic = 0.5 * b.mass * dot(v1, v1) + 0.5 * dot(w1, L1);
+      for (int d = 0; d < 3; ++d) b.momentum[size_t(d)] = b.mass * v1[size_t(d)];
     }
   }
   // Node velocities towards their targets; the work of prescribed drives (exact sums of the
@@ -320,7 +321,7 @@ void RigidBodies::addSums(const Model& model, LocalSums& s) const {
         s.external += b.externalWork;
       } else {
         s.kinetic += b.kinetic;
-        for (int d = 0; d < 3; ++d) s.momentum[size_t(d)] += b.mass * b.vcom[size_t(d)];
+        for (int d = 0; d < 3; ++d) s.momentum[size_t(d)] += b.momentum[size_t(d)];
         s.mass += b.mass;
       }
     }
@@ -340,7 +341,7 @@ void RigidBodies::addSums(const Model& model, LocalSums& s) const {
 namespace {
 std::vector<double> packBody(const RigidBodyState& b) {
   std::vector<double> v = {b.mass, b.externalWork, b.kinetic};
-  for (const auto* a : {&b.com, &b.vcom, &b.L, &b.force, &b.moment})
+  for (const auto* a : {&b.com, &b.vcom, &b.L, &b.force, &b.moment, &b.momentum})
     v.insert(v.end(), a->begin(), a->end());
   for (const auto& row : b.R) v.insert(v.end(), row.begin(), row.end());
   return v;
@@ -359,7 +360,7 @@ void RigidBodies::loadState(const StateReader& r, Model&) {
       r.fail("rigid body '" + b.name + "' has another mass than in the input: another model");
     size_t k = 1;
     b.externalWork = v[k++], b.kinetic = v[k++];
-    for (auto* a : {&b.com, &b.vcom, &b.L, &b.force, &b.moment})
+    for (auto* a : {&b.com, &b.vcom, &b.L, &b.force, &b.moment, &b.momentum})
       for (auto& x : *a) x = v[k++];
     for (auto& row : b.R)
       for (auto& x : row) x = v[k++];

@@ -39,6 +39,9 @@ struct RigidBodyState {
   std::array<double, 3> force{0, 0, 0}, moment{0, 0, 0};
   double externalWork = 0;  // prescribed bodies: work done by the drive
   double kinetic = 0;       // free bodies: at t^n
+  // Free bodies: the momentum at t^n, from the extrapolated velocity (as the kinetic energy and
+  // the nodes' momentum; v^{n-1/2} lags it by half a step's impulse while forces act).
+  std::array<double, 3> momentum{0, 0, 0};
 };
 
 // Where a body is at time t: a point X of the reference (t = 0) placement is at c + R (X - c0).
