@@ -554,7 +554,9 @@ class NodeSurfaceContact : public ContactInterface {
     // the end time, must not make the soft stiffness s m / dt^2 of the next steps (and of the
     // final history row) larger.
     const double dt = model.t.dtStable > 0 ? model.t.dtStable : (model.t.dt > 0 ? model.t.dt : 0.0);
-    if (dt > 0 && !keepSchedule) stiffnessDt_ = dt;
+    // The soft stiffness's step: the largest so far (theory.md §5.4): a spring that stiffens
+    // while a node is loaded puts 1/2 dk g^2 into the model when the step falls.
+    if (dt > 0 && !keepSchedule) stiffnessDt_ = std::max(stiffnessDt_, dt);
     // The relative motion over the search interval (2x allowance for a growing step), and the
     // depth to which a solid face takes penetrations (a node at rest inside a face's element
     // must stay listed: nodes have no thickness of their own to cover it).
@@ -610,7 +612,9 @@ class NodeSurfaceContact : public ContactInterface {
             q[3] += -(halfDt * (pF(s, 0) * vrel[0] + pF(s, 1) * vrel[1] + pF(s, 2) * vrel[2]));
             pface(s) = -1;
           }
-          if (cs(s) == cs(s + 1) || !live(s)) return;
+          // A node without mass (its elements turned into particles, theory.md §4.6) has
+          // nothing to push: a force on it would have no reaction in its motion.
+          if (cs(s) == cs(s + 1) || !live(s) || !(m(i) > 0)) return;
           const double p[3] = {nx(i, 0), nx(i, 1), nx(i, 2)};
           const FaceHit hit = findPenetratedFace(F, nx, cf, cs(s), cs(s + 1), p, sr(s), true);
           if (hit.face < 0) return;
