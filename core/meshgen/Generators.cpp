@@ -181,8 +181,8 @@ void checkDx(double dx, const std::string& generator) {
   if (!(dx > 0)) fail(generator, "particle spacing dx must be positive, got " + str(dx));
 }
 
-// Builds a particle block from points already in global coordinates, each with its radius and
-// volume attributes.
+}  // namespace
+
 MeshData particleMesh(const std::string& name, const std::vector<Point3>& points,
                       const std::vector<double>& radii, const std::vector<double>& volumes) {
   MeshData m;
@@ -207,10 +207,12 @@ MeshData particleMesh(const std::string& name, const std::vector<Point3>& points
   return m;
 }
 
+namespace {
+
 // A lattice of spacing dx: every particle of radius dx/2 and volume dx^3.
 MeshData particleMesh(const std::string& name, const std::vector<Point3>& points, double dx) {
-  return particleMesh(name, points, std::vector<double>(points.size(), dx / 2),
-                      std::vector<double>(points.size(), dx * dx * dx));
+  return shrike::particleMesh(name, points, std::vector<double>(points.size(), dx / 2),
+                              std::vector<double>(points.size(), dx * dx * dx));
 }
 
 // The cell centres (i + 1/2) dx, i in [-n, n), of a lattice symmetric about the local origin,
@@ -552,6 +554,47 @@ MeshData particleFillHex(const MeshData& hexMesh, const std::string& block, doub
   return particleMesh(name, pts, dx);
 }
 
+std::array<double, 8> hexShape(const Point3& xi) {
+  std::array<double, 8> N{};
+  for (int a = 0; a < 8; ++a)
+    N[size_t(a)] =
+        (1 + kCorner[a][0] * xi[0]) * (1 + kCorner[a][1] * xi[1]) * (1 + kCorner[a][2] * xi[2]) / 8;
+  return N;
+}
+
+// Each sub-cell of the reference cube, [a, a + w] per direction with w = 2 / n: its volume and
+// first moment by 2 x 2 x 2 Gauss points, exact for the trilinear map (det J is of degree 2 and
+// x det J of degree 3 in each reference coordinate), so the sub-cells' volumes sum to the
+// element's and their centroids to its centre, to round-off.
+bool hexSubCells(const std::array<Point3, 8>& p, int n, std::vector<HexSubCell>& out) {
+  out.clear();
+  const double w = 2.0 / n, q = 1 / std::sqrt(3.0);
+  bool ok = true;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        HexSubCell c;
+        c.xi = {-1 + (i + 0.5) * w, -1 + (j + 0.5) * w, -1 + (k + 0.5) * w};
+        double vol = 0;
+        Point3 moment{0, 0, 0};
+        for (int a = 0; a < 8; ++a) {
+          const Point3 xi{c.xi[0] + 0.5 * w * q * kCorner[a][0],
+                          c.xi[1] + 0.5 * w * q * kCorner[a][1],
+                          c.xi[2] + 0.5 * w * q * kCorner[a][2]};
+          const auto J = hexJacobian(p, xi);
+          const double dv = det3(J[0], J[1], J[2]) * (0.125 * w * w * w);
+          ok = ok && dv > 0;
+          const Point3 x = hexMap(p, xi);
+          vol += dv;
+          for (int d = 0; d < 3; ++d) moment[d] += dv * x[d];
+        }
+        c.volume = vol;
+        c.centroid = {moment[0] / vol, moment[1] / vol, moment[2] / vol};
+        out.push_back(c);
+      }
+  return ok;
+}
+
 MeshData particlesFromHex(const MeshData& hexMesh, const std::string& block, int perEdge,
                           const std::string& name) {
   const std::string g = "particlesFromHex '" + name + "'";
@@ -566,38 +609,16 @@ MeshData particlesFromHex(const MeshData& hexMesh, const std::string& block, int
   checkCount(double(b.numElements()) * perEdge * perEdge * perEdge, g, "particles");
   std::vector<Point3> points;
   std::vector<double> radii, volumes;
-  // Each sub-cell of the reference cube, [a, a + w] per direction with w = 2 / n: its volume
-  // and first moment by 2 x 2 x 2 Gauss points, exact for the trilinear map (det J is of degree
-  // 2 and x det J of degree 3 in each reference coordinate), so the particles' volumes sum to
-  // the element's and their centroids to its centre, to round-off.
-  const double w = 2.0 / perEdge, q = 1 / std::sqrt(3.0);
+  std::vector<HexSubCell> cells;
   for (int e = 0; e < b.numElements(); ++e) {
-    const auto p = hexNodes(hexMesh, b, e);
-    for (int k = 0; k < perEdge; ++k)
-      for (int j = 0; j < perEdge; ++j)
-        for (int i = 0; i < perEdge; ++i) {
-          const Point3 mid{-1 + (i + 0.5) * w, -1 + (j + 0.5) * w, -1 + (k + 0.5) * w};
-          double vol = 0;
-          Point3 moment{0, 0, 0};
-          for (int a = 0; a < 8; ++a) {
-            const Point3 xi{mid[0] + 0.5 * w * q * kCorner[a][0],
-                            mid[1] + 0.5 * w * q * kCorner[a][1],
-                            mid[2] + 0.5 * w * q * kCorner[a][2]};
-            const auto J = hexJacobian(p, xi);
-            const double dv = det3(J[0], J[1], J[2]) * (0.125 * w * w * w);
-            if (!(dv > 0))
-              fail(g, "element " +
-                          std::to_string(b.elementIds.empty() ? e + 1 : b.elementIds[size_t(e)]) +
-                          " of block '" + block +
-                          "' is inverted or degenerate (det J <= 0 inside it)");
-            const Point3 x = hexMap(p, xi);
-            vol += dv;
-            for (int c = 0; c < 3; ++c) moment[c] += dv * x[c];
-          }
-          points.push_back({moment[0] / vol, moment[1] / vol, moment[2] / vol});
-          radii.push_back(0.5 * std::cbrt(vol));
-          volumes.push_back(vol);
-        }
+    if (!hexSubCells(hexNodes(hexMesh, b, e), perEdge, cells))
+      fail(g, "element " + std::to_string(b.elementIds.empty() ? e + 1 : b.elementIds[size_t(e)]) +
+                  " of block '" + block + "' is inverted or degenerate (det J <= 0 inside it)");
+    for (const auto& c : cells) {
+      points.push_back(c.centroid);
+      radii.push_back(0.5 * std::cbrt(c.volume));
+      volumes.push_back(c.volume);
+    }
   }
   return particleMesh(name, points, radii, volumes);
 }

@@ -67,6 +67,25 @@ double birdVolume(double diameter, double totalLength);
 MeshData particleFillHex(const MeshData& hexMesh, const std::string& block, double dx,
                          const std::string& name);
 
+// A SPHERE block of particles at `points` (global coordinates), each with its radius and
+// volume attributes.
+MeshData particleMesh(const std::string& name, const std::vector<Point3>& points,
+                      const std::vector<double>& radii, const std::vector<double>& volumes);
+
+// One of the n x n x n sub-cells of a hex8 element's reference cube: its centroid and volume in
+// the element's configuration (2 x 2 x 2 Gauss points, exact for the trilinear map) and its
+// centre in reference coordinates.
+struct HexSubCell {
+  Point3 centroid;
+  double volume = 0;
+  Point3 xi;
+};
+// The sub-cells of the element with corners p (Exodus HEX8 order), i fastest; false when
+// det J <= 0 at a Gauss point (inverted or degenerate).
+bool hexSubCells(const std::array<Point3, 8>& p, int n, std::vector<HexSubCell>& out);
+// The trilinear shape functions N_a(xi) of the Exodus HEX8.
+std::array<double, 8> hexShape(const Point3& xi);
+
 // A HEX8 block turned into particles (issue 20 part 1, LS-DYNA *DEFINE_ADAPTIVE_SOLID_TO_SPH at
 // t = 0): each element's reference cube split into n x n x n sub-cells, one particle per
 // sub-cell at its centroid with its volume (the "volume" attribute; "radius" half its cube
