@@ -49,6 +49,11 @@ class Component {
   // True when this component's neighbour data no longer cover the particles' motion (the
   // Verlet skin is used up): the scheduler then migrates, re-sorts and rebuilds on all ranks.
   virtual bool needsRebuild(const Model&) const { return false; }
+  // Between two steps, before the neighbour search (theory.md §4.6): turns items into others
+  // (failed solid elements into particles). Called on every rank at once, so it may gather
+  // through the Model; returns true (the same on every rank) when particles were woken or
+  // moved, and the scheduler then migrates, re-sorts and rebuilds. Not called in the pre-load.
+  virtual bool convertItems(Model&) { return false; }
   // The distance within which this component's items interact (halo width, sort cell size).
   virtual double interactionRange(const Model&) const { return 0; }
   // Adds this rank's share of energies and other history quantities: each item's term (or a
@@ -76,6 +81,9 @@ class Part {
   static constexpr const char* kKind = "Part";
   virtual ~Part() = default;
   virtual void build(Model& model) = 0;
+  // True for a part built from another part's items (particles converted from a Solid part):
+  // it is built after all the others.
+  virtual bool buildsOnOtherParts() const { return false; }
 };
 
 // A boundary condition, initial condition or other component selected by Type in the input.

@@ -11,8 +11,16 @@ namespace shrike {
 
 // Particle status: active particles interact; eroded (failed at the material's plastic strain)
 // and deactivated (faster than their part's maximum velocity) ones do not, and stay in the
-// output with their status.
-enum ParticleStatus : int { kActive = 0, kEroded = 1, kDeactivated = 2 };
+// output with their status. A dormant particle (no mass, at rest) waits for its parent solid
+// element to fail and turn into particles (theory.md §4.6); elements so converted take the
+// status kConverted (the same value: for elements, eroded and given to particles).
+enum ParticleStatus : int {
+  kActive = 0,
+  kEroded = 1,
+  kDeactivated = 2,
+  kDormant = 3,
+  kConverted = 3
+};
 
 // Groups of fields that move together when ghosts are refreshed (theory.md §6): each is sent
 // just before the phase that reads it on ghosts.

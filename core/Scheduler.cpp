@@ -198,6 +198,8 @@ double Scheduler::stableTimeStep(const Model& model) {
 // theory.md §8, phases 1-6: the state at x^n, v^{n-1/2} gives a^n.
 void Scheduler::computeForces(Model& model) {
   bool stale = model.t.step == 0 && model.t.dtPrev == 0;
+  if (!model.preload)
+    for (const auto& c : components_) stale = c->convertItems(model) || stale;
   for (const auto& c : components_)
     stale = stale || ((!model.preload || c->preload()) && c->needsRebuild(model));
   model.rebuild = false;

@@ -293,8 +293,16 @@ void Simulation::setup() {
   const Params parts = in.sublist("Parts");
   if (parts.sublistNames().empty())
     in.fail("the input defines no parts: add a 'Parts' list with at least one part");
-  for (const auto& name : parts.sublistNames())
-    Factory<Part>::create(parts.sublist(name))->build(model_);
+  // Parts built on other parts' items (converted particles) come last.
+  std::vector<std::unique_ptr<Part>> later;
+  for (const auto& name : parts.sublistNames()) {
+    auto part = Factory<Part>::create(parts.sublist(name));
+    if (part->buildsOnOtherParts())
+      later.push_back(std::move(part));
+    else
+      part->build(model_);
+  }
+  for (const auto& part : later) part->build(model_);
 
   // The contacts, created before the decomposition: what they ask of it (prepare).
   const Params contacts = in.sublist("Contacts");

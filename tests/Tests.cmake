@@ -207,6 +207,10 @@ shrike_gtest(ErodingContact LABELS verification)
 # busy 2-core machine, and ranks.eroding_rigid_perforation.bits has the run's bits at 1-4 ranks).
 shrike_gtest(ErodingNodes LABELS verification)
 shrike_gtest(ErodingNodesMeshStudy LABELS verification RANKS 1)
+# Solid elements turned into particles during the run (issue 20 part 2, theory.md §4.6): the
+# plate's failed elements as debris particles; mass and momentum exact, the energy balance with
+# the conversion's term, bad inputs.
+shrike_gtest(SolidToSph LABELS verification)
 # The blade monitor (issue 17 part 5, theory.md §7.1): per-blade tip deflection and root loads of
 # a pre-stressed three-blade rotor against the rotating bar's static solution; the material
 # columns against the element fields; 1, 2 and 3 ranks (the blades' roots tied to the hub).
@@ -234,6 +238,16 @@ foreach(ranks "2;1" "1;2")
             --work ${CMAKE_CURRENT_BINARY_DIR}/restart/eroding_rigid_perforation.${a}to${b}
             --end-time 0.02 --every 50 --np-first ${a} --np-second ${b} --exact)
   set_tests_properties(restart.eroding_rigid_perforation.np${a}to${b} PROPERTIES
+    LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
+  # ... and with the failed elements turned into particles (issue 20 part 2): the checkpoint at
+  # step 150 holds 100-odd woken particles and their elements' shares gone from the nodes.
+  add_test(NAME restart.solid_to_sph_perforation.np${a}to${b}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py --shrike $<TARGET_FILE:shrike>
+            "--mpiexec=${eroding_mpiexec}"
+            --input ${PROJECT_SOURCE_DIR}/input/verification/solid_to_sph_perforation.xml
+            --work ${CMAKE_CURRENT_BINARY_DIR}/restart/solid_to_sph_perforation.${a}to${b}
+            --end-time 0.012 --every 150 --np-first ${a} --np-second ${b} --exact)
+  set_tests_properties(restart.solid_to_sph_perforation.np${a}to${b} PROPERTIES
     LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
 endforeach()
 
@@ -334,7 +348,8 @@ set(ranks_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks_check.py
 foreach(case sph_collision verification/sod verification/fe_cantilever verification/shell_cantilever
         verification/bird_shell verification/contact_sphere verification/contact_fe_block fan_birdstrike
         verification/preload_bar verification/preload_shell_bar verification/eroding_perforation
-        verification/eroding_rigid_perforation verification/blade_monitor)
+        verification/eroding_rigid_perforation verification/blade_monitor
+        verification/solid_to_sph_perforation)
   get_filename_component(name ${case} NAME)
   if(name STREQUAL "sod")
     set(args --end-time 0.03
@@ -356,6 +371,8 @@ foreach(case sph_collision verification/sod verification/fe_cantilever verificat
     set(args --end-time 0.1)
   elseif(name STREQUAL "blade_monitor")
     set(args)  # its whole run: pre-load, 0.1 ms spinning; blade roots tied to the hub
+  elseif(name STREQUAL "solid_to_sph_perforation")
+    set(args --end-time 0.012)  # 145 conversions, the debris in contact
   elseif(name MATCHES "^eroding_")
     set(args)  # its whole run (0.03 ms): the perforation with the surface changing
   else()

@@ -125,7 +125,7 @@ void SolidSolver::computeRates(Model& model) {
           if (!(Vm > 0) && (st(el) != 0 || erodeInverted)) {
             // Inverted (or collapsed) and eroded, or erosion on: no rates, the last positive
             // volume and density kept (an eroded element carries no stress).
-            st(el) = 1, pst(el) = 1;
+            st(el) = st(el) == kActive ? kEroded : st(el), pst(el) = 1;
             SHRIKE_UNROLL
             for (int k = 0; k < 6; ++k) D(el, k) = 0;
             W(el, 0) = W(el, 1) = W(el, 2) = 0;
@@ -151,7 +151,7 @@ void SolidSolver::computeRates(Model& model) {
           W(el, 2) = 0.5 * (L[0][1] - L[1][0]);
           const double Vn = hex8::volumeGradient(xn, yn, zn, bx, by, bz);
           if (!(Vn > 0) && (st(el) != 0 || erodeInverted)) {
-            st(el) = 1, pst(el) = 1;
+            st(el) = st(el) == kActive ? kEroded : st(el), pst(el) = 1;
             return;
           }
           SHRIKE_UNROLL
@@ -205,7 +205,7 @@ void SolidSolver::updateMaterials(Model& model) {
     Kokkos::parallel_reduce(
         "shrike::hex8_state", RangePolicy(0, E.numElements()),
         KOKKOS_LAMBDA(int el, double& mn) {
-          if (pst(el) != 0) st(el) = 1;
+          if (pst(el) != 0 && st(el) == kActive) st(el) = kEroded;
           double xe[8], ye[8], ze[8];
           SHRIKE_UNROLL
           for (int a = 0; a < 8; ++a) {
@@ -232,7 +232,7 @@ void SolidSolver::updateMaterials(Model& model) {
           const double t = l / (Q + kmath::sqrt(Q * Q + c(el) * c(el)));
           if (erosionStep > 0 && !(t >= erosionStep)) {
             // Erosion by the time step (LS-DYNA TSMIN): from the next step on, no stress.
-            st(el) = 1, pst(el) = 1;
+            st(el) = st(el) == kActive ? kEroded : st(el), pst(el) = 1;
             SHRIKE_UNROLL
             for (int k = 0; k < 6; ++k) S(el, k) = 0;
             p(el) = 0, q(el) = 0;
@@ -504,10 +504,15 @@ void SolidSolver::addSums(const Model& model, LocalSums& s) const {
     if (!isSolid(E)) continue;
     auto mass = E.mass;
     auto e = E.e;
+    auto st = E.status;
     ExactSum sum;
+    // A converted element's energy went to its particles (theory.md §4.6).
     Kokkos::parallel_reduce(
         "shrike::hex8_internal_energy", RangePolicy(0, E.numElements()),
-        KOKKOS_LAMBDA(int el, ExactSum& u) { u += mass(el) * e(el); }, ExactReducer<ExactSum>(sum));
+        KOKKOS_LAMBDA(int el, ExactSum& u) {
+          if (st(el) != kConverted) u += mass(el) * e(el);
+        },
+        ExactReducer<ExactSum>(sum));
     s.internal += sum;
   }
   // theory.md eqs. (73), (74): the eroded elements' mass, internal energy and the kinetic energy of
@@ -526,7 +531,7 @@ void SolidSolver::addSums(const Model& model, LocalSums& s) const {
     Kokkos::parallel_reduce(
         "shrike::hex8_eroded_sums", RangePolicy(0, E.numElements()),
         KOKKOS_LAMBDA(int el, ExactSums<3>& u) {
-          if (st(el) == 0) return;
+          if (st(el) == kActive || st(el) == kConverted) return;
           double v2 = 0;
           for (int a = 0; a < 8; ++a)
             for (int d = 0; d < 3; ++d) v2 += v(conn(el, a), d) * v(conn(el, a), d);

@@ -494,8 +494,21 @@ SHRIKE_REGISTER(Material, Rigid, "Rigid",
 // --------------------------------------------------------------------------- library ---
 
 MaterialLibrary::MaterialLibrary(const Params& list) {
-  for (const auto& name : list.sublistNames())
-    materials_.push_back(Factory<Material>::create(list.sublist(name)));
+  for (const auto& name : list.sublistNames()) {
+    params_.push_back(list.sublist(name));
+    materials_.push_back(Factory<Material>::create(params_.back()));
+  }
+}
+
+int MaterialLibrary::withoutFailure(int id) {
+  for (const auto& [m, copy] : noFail_)
+    if (m == id) return copy;
+  auto copy = Factory<Material>::create(params_[size_t(id)]);
+  copy->disableFailure(materials_[size_t(id)]->name() + " (converted: no failure)");
+  materials_.push_back(std::move(copy));
+  params_.push_back(params_[size_t(id)]);
+  noFail_.emplace_back(id, size() - 1);
+  return size() - 1;
 }
 
 int MaterialLibrary::id(const std::string& name, const Params& where) const {

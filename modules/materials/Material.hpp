@@ -52,6 +52,12 @@ class Material {
   double erosionStrain() const { return erosionStrain_; }
   // True when points fail by accumulated damage (Johnson-Cook with D1..D5, theory.md §3.3).
   bool hasDamage() const { return damage_; }
+  // Takes the failure criteria away (erosion strain, failure at damage 1; the damage still
+  // accumulates): the material of particles converted from failed elements, which do not fail
+  // again (theory.md §4.6).
+  void disableFailure(const std::string& name) {
+    erosionStrain_ = 0, damage_ = false, name_ = name;
+  }
   // The plane-stress form of this model for shells; false when it has none (fluids, rigid).
   virtual bool planeStress(PlaneStressConstants&) const { return false; }
 
@@ -82,9 +88,13 @@ class MaterialLibrary {
   int id(const std::string& name, const Params& where) const;  // InputError when unknown
   const Material& operator[](int id) const { return *materials_[size_t(id)]; }
   int size() const { return int(materials_.size()); }
+  // Material `id` without its failure criteria (Material::disableFailure), added on first use.
+  int withoutFailure(int id);
 
  private:
   std::vector<std::unique_ptr<Material>> materials_;
+  std::vector<Params> params_;               // each material's input
+  std::vector<std::pair<int, int>> noFail_;  // (material, its copy without failure)
 };
 
 // The library of the model's input, built on first use.

@@ -3,5 +3,6 @@ shrike_library(shrike_sph
   SphSolver.cpp
   SphPart.cpp
   ParticleConditions.cpp
+  SolidToSph.cpp
 )
 shrike_link(shrike_sph shrike_materials)

@@ -9,8 +9,10 @@
 #include "core/InitialState.hpp"
 #include "core/InitialVelocity.hpp"
 #include "core/Registry.hpp"
+#include "core/Scheduler.hpp"
 #include "core/meshgen/Generators.hpp"
 #include "modules/materials/Material.hpp"
+#include "modules/sph/SolidToSph.hpp"
 #include "modules/sph/SphSolver.hpp"
 
 namespace shrike {
@@ -29,16 +31,26 @@ class SphPart : public Part {
              "generate the particles instead: on a simple-cubic lattice ('Box', 'Sphere', "
              "'Cylinder', 'Bird', 'Fill Block': the lattice points inside a HEX8 block), or from "
              "the elements of a HEX8 block ('Hex Block': n^3 particles per element, each with "
-             "its sub-cell's volume, at its centroid)")
-        .oneOf({"None", "Box", "Sphere", "Cylinder", "Bird", "Fill Block", "Hex Block"});
+             "its sub-cell's volume, at its centroid), or from a Solid part's elements as they "
+             "fail during the run ('Converted', see 'Source Part')")
+        .oneOf(
+            {"None", "Box", "Sphere", "Cylinder", "Bird", "Fill Block", "Hex Block", "Converted"});
+    s.string("Source Part", "",
+             "Generate = 'Converted': the Solid part whose hex8 elements turn into this part's "
+             "particles when they fail (its material's erosion strain or Johnson-Cook damage, "
+             "FE/'Erosion Time Step', inversion; theory.md §4.6, LS-DYNA "
+             "*DEFINE_ADAPTIVE_SOLID_TO_SPH). n^3 dormant particles per element ('Particles Per "
+             "Edge') wait without mass until their element fails, then take its mass, momentum, "
+             "stress, plastic strain, damage and internal energy; 'Material' must be the Solid "
+             "part's");
     s.boolean("Scale To Nominal Mass", false,
               "generated particles: scale every particle's mass so that the part's mass is the "
               "density times the shape's nominal volume (the lattice's volume differs from it by "
               "the cells cut by the surface; set-up reports both). Not with a clip");
     s.integer("Particles Per Edge", 1,
-              "Hex Block: n, the particles along each edge of an element (n^3 per element; h0 = "
-              "CSLH x the cube root of each particle's volume, so it follows the local element "
-              "size)")
+              "Hex Block, Converted: n, the particles along each edge of an element (n^3 per "
+              "element; h0 = CSLH x the cube root of each particle's volume, so it follows the "
+              "local element size)")
         .min(1)
         .max(10);
     s.real("Spacing", 0, "mm",
@@ -83,6 +95,8 @@ class SphPart : public Part {
     return s;
   }
 
+  bool buildsOnOtherParts() const override { return p_.string("Generate") == "Converted"; }
+
   explicit SphPart(const Params& p) : p_(p) {
     if (p.real("HMIN") > 1 || p.real("HMAX") < 1)
       p.fail("need HMIN <= 1 <= HMAX (got HMIN = " + std::to_string(p.real("HMIN")) +
@@ -99,6 +113,13 @@ class SphPart : public Part {
     auto needSpacing = [&] {
       if (dx <= 0) p.fail("Generate = '" + gen + "' needs a positive 'Spacing'");
     };
+    if (gen != "Converted" && p.given("Source Part"))
+      p.fail("'Source Part' applies to Generate = 'Converted' only (this part has Generate = '" +
+             gen + "')");
+    if (gen == "Converted") {
+      buildConverted(model);
+      return;
+    }
     if (gen == "None") {
       const std::string name = p.string("Block");
       if (name.empty())
@@ -123,7 +144,7 @@ class SphPart : public Part {
       p.fail("'Scale To Nominal Mass' applies to generated particles (this part reads block '" +
              p.string("Block") + "', whose particles carry their own volumes)");
     if (gen != "Hex Block" && p.given("Particles Per Edge"))
-      p.fail("'Particles Per Edge' applies to Generate = 'Hex Block' only");
+      p.fail("'Particles Per Edge' applies to Generate = 'Hex Block' or 'Converted' only");
     // The generators' messages name the shape; the part's path says where it came from.
     try {
       generate(model, gen, dx, lattice);
@@ -241,8 +262,124 @@ class SphPart : public Part {
     return {a[0] / n, a[1] / n, a[2] / n};
   }
 
-  void addParticles(Model& model, const MeshData& mesh, const MeshBlock& b, const std::string& what,
-                    double massScale) {
+  // Generate = 'Converted' (theory.md §4.6): n^3 dormant particles per element of the source
+  // part's hex8 block, at its sub-cells' centroids, and the component that wakes them.
+  void buildConverted(Model& model) {
+    const Params& p = p_;
+    const std::string src = p.string("Source Part");
+    const Params parts = model.input.sublist("Parts");
+    std::vector<std::string> solids;
+    for (const auto& n : parts.sublistNames())
+      if (parts.sublist(n).string("Type") == "Solid") solids.push_back(n);
+    const std::string choices = solids.empty() ? std::string("this input has no Solid part")
+                                               : "the Solid parts: " + joinQuoted(solids);
+    if (src.empty())
+      p.fail(
+          "Generate = 'Converted' needs 'Source Part', the Solid part whose failing elements "
+          "become this part's particles (" +
+          choices + ")");
+    if (!parts.hasSublist(src))
+      p.fail("'Source Part' = '" + src + "' is not a part of this input (" + choices + ")");
+    const Params sp = parts.sublist(src);
+    if (sp.string("Type") != "Solid")
+      p.fail("'Source Part' = '" + src + "' is a '" + sp.string("Type") +
+             "' part: only the hex8 elements of a Solid part turn into particles (" + choices +
+             ")");
+    for (const char* k : {"Block", "Spacing", "Initial Velocity", "Initial Specific Energy",
+                          "Scale To Nominal Mass", "Clip Lower Corner", "Clip Upper Corner"})
+      if (p.given(k))
+        p.fail(std::string("'") + k +
+               "' does not apply to Generate = 'Converted': the particles take their place, "
+               "size, velocity and state from their element when it fails");
+    const InitialStateFields state(p, model, -1, false);
+    if (InitialVelocityField(p, model, false).active() || state.hasDensity() || state.hasEnergy() ||
+        state.hasPlasticStrain())
+      p.fail(
+          "'Initial Velocity Field' and 'Initial State Fields' do not apply to Generate = "
+          "'Converted': the particles take their velocity and state from their element");
+    MaterialLibrary& lib = materials(model);
+    if (sp.string("Material") != p.string("Material"))
+      p.fail("particles converted from part '" + src + "' take its material '" +
+             sp.string("Material") + "': set 'Material' = '" + sp.string("Material") +
+             "' (it is '" + p.string("Material") + "')");
+    const int sourcePart = model.partId(src);
+    int block = -1;
+    for (size_t b = 0; b < model.elements.size(); ++b)
+      if (model.elements[b].part == sourcePart && model.elements[b].type == ElementType::Hex8)
+        block = int(b);
+    if (block < 0 || model.elements[size_t(block)].body >= 0)
+      p.fail("'Source Part' = '" + src + "' has no deformable hex8 elements (" +
+             (block < 0 ? std::string("none were built") : std::string("its material is Rigid")) +
+             ")");
+    const Material& mat = lib[lib.id(p.string("Material"), p)];
+    const double erosionStep = model.input.sublist("FE").real("Erosion Time Step");
+    if (!(mat.erosionStrain() > 0) && !mat.hasDamage() && !(erosionStep > 0))
+      p.fail("part '" + src +
+             "' has no failure criterion, so none of its elements would ever turn into "
+             "particles: give its material '" +
+             mat.name() +
+             "' an 'Erosion Plastic Strain' or Johnson-Cook damage constants (D1-D5), or set "
+             "FE/'Erosion Time Step'");
+    for (const auto& c : model.scheduler->components())
+      if (auto* other = dynamic_cast<const SolidToSph*>(c.get()))
+        if (other->sourcePart() == sourcePart)
+          p.fail("part '" + src +
+                 "' is already the 'Source Part' of another SPH part: its "
+                 "elements can turn into one part's particles only");
+    // The dormant particles, from the elements' reference geometry (every rank holds every
+    // element before the decomposition).
+    const ElementBlockData& E = model.elements[size_t(block)];
+    const int n = p.integer("Particles Per Edge");
+    auto conn = Kokkos::create_mirror_view_and_copy(HostSpace(), E.connectivity);
+    auto x0 = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x0);
+    auto egid = Kokkos::create_mirror_view_and_copy(HostSpace(), E.gid);
+    std::vector<Point3> points;
+    std::vector<double> radii, volumes;
+    std::vector<HexSubCell> cells;
+    for (int el = 0; el < E.numElements(); ++el) {
+      std::array<Point3, 8> c;
+      for (int a = 0; a < 8; ++a)
+        for (int d = 0; d < 3; ++d) c[size_t(a)][size_t(d)] = x0(conn(el, a), d);
+      if (!hexSubCells(c, n, cells))
+        p.fail("element " + std::to_string(egid(el)) + " of part '" + src +
+               "' is inverted or degenerate (det J <= 0 inside it)");
+      for (const auto& cell : cells) {
+        points.push_back(cell.centroid);
+        radii.push_back(0.5 * std::cbrt(cell.volume));
+        volumes.push_back(cell.volume);
+      }
+    }
+    const MeshData lattice = particleMesh(p.name(), points, radii, volumes);
+    const int first = model.particles.numOwned;
+    const long long firstGid = addParticles(model, lattice, lattice.blocks[0], p.name(), 1.0);
+    // Dormant: no mass, at rest, not interacting, until the element fails.
+    auto& P = model.particles;
+    const auto range = std::make_pair(first, P.numOwned);
+    Kokkos::deep_copy(Kokkos::subview(P.status, range), int(kDormant));
+    Kokkos::deep_copy(Kokkos::subview(P.m, range), 0.0);
+    Kokkos::deep_copy(Kokkos::subview(P.v, range, Kokkos::ALL), 0.0);
+    // A converted particle does not fail again: its material is the element's without the
+    // failure criteria that converted it.
+    SolidToSphOptions o;
+    o.material = lib.withoutFailure(lib.id(p.string("Material"), p));
+    Kokkos::deep_copy(Kokkos::subview(P.material, range), o.material);
+    o.sourcePart = sourcePart;
+    o.targetPart = model.partId(p.name());
+    o.perEdge = n;
+    o.cslh = p.real("CSLH");
+    const int n3 = n * n * n;
+    for (int el = 0; el < E.numElements(); ++el)
+      o.firstParticle[egid(el)] = firstGid + GlobalId(el) * n3;
+    model.scheduler->add(std::make_shared<SolidToSph>(std::move(o)));
+    if (model.rootRank())
+      std::printf(
+          "part '%s': %d dormant particles for the %d elements of part '%s' (%d per element)\n",
+          p.name().c_str(), lattice.blocks[0].numElements(), E.numElements(), src.c_str(), n3);
+  }
+
+  // Adds the particles of block b; returns the global id of the first.
+  long long addParticles(Model& model, const MeshData& mesh, const MeshBlock& b,
+                         const std::string& what, double massScale) {
     const Params& p = p_;
     MaterialLibrary& lib = materials(model);
     const int mat = lib.id(p.string("Material"), p);
@@ -393,6 +530,7 @@ class SphPart : public Part {
                       Kokkos::subview(P.h, std::make_pair(first, first + n)));
     Kokkos::deep_copy(Kokkos::subview(P.x0, std::make_pair(first, first + n), Kokkos::ALL),
                       Kokkos::subview(P.x, std::make_pair(first, first + n), Kokkos::ALL));
+    return firstGid;
   }
 
   Params p_;

@@ -190,7 +190,7 @@ TEST(HexToSph, MassAndCentreOfTheMesh) {
             "<Parameter name=\"Upper Corner\" type=\"Array(double)\" value=\"{1, 1, 1}\"/>"
             "<Parameter name=\"Spacing\" type=\"double\" value=\"0.5\"/>"
             "<Parameter name=\"Particles Per Edge\" type=\"int\" value=\"2\"/>");
-  EXPECT_NE(e.find("'Particles Per Edge' applies to Generate = 'Hex Block' only"),
+  EXPECT_NE(e.find("'Particles Per Edge' applies to Generate = 'Hex Block' or 'Converted' only"),
             std::string::npos)
       << e;
 }
