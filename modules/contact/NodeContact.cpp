@@ -540,12 +540,15 @@ class NodeSurfaceContact : public ContactInterface {
     double vmax = 0, rmax = 0, hmax = 0;
     std::vector<double> pts(3 * size_t(n));
     std::vector<char> active(static_cast<size_t>(n));
+    // Massless nodes (their elements turned into particles) take no force (computeForces).
+    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), N.m);
     for (int s = 0; s < n; ++s) {
       const int i = sn(s);
-      vmax = std::max(vmax, std::sqrt(v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2)));
       rmax = std::max(rmax, sr(s));
       for (int d = 0; d < 3; ++d) pts[3 * size_t(s) + size_t(d)] = x(i, d);
-      active[size_t(s)] = treated_[size_t(s)] && hl(s);
+      active[size_t(s)] = treated_[size_t(s)] && hl(s) && m(i) > 0;
+      if (m(i) > 0)
+        vmax = std::max(vmax, std::sqrt(v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2)));
     }
     for (int k = 0; k < F_.count; ++k) hmax = std::max(hmax, fh(k));
     std::vector<double> g = {vmax, largestFaceNodeSpeed(F_, N.v)};

@@ -221,9 +221,13 @@ class ParticleSurfaceContact : public ContactInterface {
     const double margin = 2 * rmax + hmax + 2.0 * (vmax + vnode) * dt * opt_.interval;
     std::vector<double> pts(3 * size_t(n));
     std::vector<char> active(static_cast<size_t>(n));
+    // Only active particles are searched: eroded and deactivated ones never touch again, and a
+    // dormant one (theory.md §4.6) is woken at a conversion, which is followed by a re-sort and
+    // so by a search.
+    auto st = Kokkos::create_mirror_view_and_copy(HostSpace(), P.status);
     for (int i = 0; i < n; ++i) {
       for (int d = 0; d < 3; ++d) pts[3 * size_t(i) + size_t(d)] = x(i, d);
-      active[size_t(i)] = slavePart_[size_t(part(i))];
+      active[size_t(i)] = slavePart_[size_t(part(i))] && st(i) == kActive;
     }
     bucketCandidates(F_, model.nodes.x, pts, active, margin, {}, candStart_, candFace_);
     numSlaves_ = n;
