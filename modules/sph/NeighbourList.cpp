@@ -55,7 +55,7 @@ namespace {
 // no ghost-ghost pairs); otherwise the plain or half list by index.
 NeighbourList buildList(const Vec3View& x, const ScalarView& h, int numCentres, int numItems,
                         double hMargin, double skin, bool half, const GidView* keyed, int numOwned,
-                        const NeighbourList* previous) {
+                        const NeighbourList* previous, const IntView* status) {
   double hmax = 0, hmin = 0;
   Kokkos::parallel_reduce(
       "shrike::neighbour_hrange", RangePolicy(0, numItems),
@@ -162,6 +162,8 @@ NeighbourList buildList(const Vec3View& x, const ScalarView& h, int numCentres, 
   const int n = numCentres;
   const bool ordered = keyed != nullptr;
   const GidView key = ordered ? *keyed : GidView();
+  const bool filtered = status != nullptr;
+  const IntView st = filtered ? *status : IntView();
   constexpr int kChunk = 8192;
   NeighbourList nl;
   nl.numCentres = n;
@@ -203,9 +205,14 @@ NeighbourList buildList(const Vec3View& x, const ScalarView& h, int numCentres, 
           const double hi = h(i);
           const GlobalId ki = ordered ? key(i) : 0;
           const bool ghostCentre = i >= numOwned;
+          if (filtered && st(i) != kActive) {
+            counts(j) = 0;
+            return;
+          }
           rows(i, [&](int s0, int s1) {
             for (int s = s0; s < s1; ++s) {
               const int k = items(s);
+              if (filtered && st(k) != kActive) continue;
               if (ordered) {
                 // (key, index): ties (duplicate ids, in tests) still list a pair once.
                 if (key(k) < ki || (key(k) == ki && k <= i) || (ghostCentre && k >= numOwned))
@@ -249,15 +256,15 @@ NeighbourList buildList(const Vec3View& x, const ScalarView& h, int numCentres, 
 
 NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
                                  int numItems, double hMargin, double skin, bool half,
-                                 const NeighbourList* previous) {
-  return buildList(x, h, numCentres, numItems, hMargin, skin, half, nullptr, 0, previous);
+                                 const NeighbourList* previous, const IntView* status) {
+  return buildList(x, h, numCentres, numItems, hMargin, skin, half, nullptr, 0, previous, status);
 }
 
 NeighbourList buildOrderedHalfList(const Vec3View& x, const ScalarView& h, const GidView& key,
                                    int numOwned, int numItems, double hMargin, double skin,
-                                   const NeighbourList* previous) {
+                                   const NeighbourList* previous, const IntView* status) {
   NeighbourList nl =
-      buildList(x, h, numItems, numItems, hMargin, skin, true, &key, numOwned, previous);
+      buildList(x, h, numItems, numItems, hMargin, skin, true, &key, numOwned, previous, status);
   // Each row by ascending key (rows are short: insertion sort).
   auto off = nl.offsets;
   auto list = nl.list;

@@ -24,10 +24,13 @@ struct NeighbourList {
 // |x_i - x_k| < 2 max(h_i, h_k) (1 + hMargin) + skin.
 // With `half`, a pair of two centres is listed once (at the smaller index); pairs of a centre
 // and a non-centre (a ghost) are always listed, at the centre.
-// `previous`: the list this one replaces, whose workspace is reused.
+// `previous`: the list this one replaces, whose workspace is reused. With `status`, only items
+// of status kActive are listed (centres and neighbours): the others interact with nothing until
+// a rebuild (a dormant particle is woken only at a conversion, which is followed by one).
 NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
                                  int numItems, double hMargin, double skin, bool half = false,
-                                 const NeighbourList* previous = nullptr);
+                                 const NeighbourList* previous = nullptr,
+                                 const IntView* status = nullptr);
 
 // The ordered half list of rank-independent pair sums (theory.md §6.4): every item (owned or
 // ghost) is a centre; a pair is listed once, at the item of the smaller `key` (a global order:
@@ -38,7 +41,8 @@ NeighbourList buildNeighbourList(const Vec3View& x, const ScalarView& h, int num
 // key order, then its own row's — whatever the decomposition.
 NeighbourList buildOrderedHalfList(const Vec3View& x, const ScalarView& h, const GidView& key,
                                    int numOwned, int numItems, double hMargin, double skin,
-                                   const NeighbourList* previous = nullptr);
+                                   const NeighbourList* previous = nullptr,
+                                   const IntView* status = nullptr);
 
 // The same pairs by testing every pair: the reference for tests.
 NeighbourList bruteForceNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,

@@ -181,11 +181,11 @@ NeighbourList SphSolver::pairList(const Vec3View& x, const ScalarView& h, const 
           KOKKOS_LAMBDA(int i) { key(i) = ParticleSet::orderKey(gid(i)); });
     }
     return buildOrderedHalfList(x, h, key, P.numOwned, P.size(), opt_.hMargin, skinFactor * skin_,
-                                &list_);
+                                &list_, &P.status);
   }
   NeighbourList nl =
       buildNeighbourList(x, h, P.numOwned, P.size(), opt_.hMargin, skinFactor * skin_,
-                         /*half=*/true, &list_);
+                         /*half=*/true, &list_, &P.status);
   nl.order = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neighbours.order"),
                      size_t(P.numOwned));
   auto order = nl.order;
