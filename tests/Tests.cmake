@@ -215,40 +215,29 @@ shrike_gtest(SolidToSph LABELS verification)
 # a pre-stressed three-blade rotor against the rotating bar's static solution; the material
 # columns against the element fields; 1, 2 and 3 ranks (the blades' roots tied to the hub).
 shrike_gtest(BladeMonitor LABELS verification RANKS 1 2 3)
-# Its restart: the eroded set and the exposed faces' offsets are in the checkpoint (step 300,
-# while the plate erodes), so the continued run is the uninterrupted one bit for bit.
+# Their restarts, each checkpointed while the plate erodes, continued bit for bit on the other
+# rank count: eroding_perforation at step 300 (the eroded set and the exposed faces' offsets),
+# eroding_rigid_perforation at step 50 (the slaves' forces on the rebuilt surface),
+# solid_to_sph_perforation at step 150 (issue 20 part 2: 100-odd woken particles, their
+# elements' shares gone from the nodes). Each case: name, end time, checkpoint interval.
 string(JOIN " " eroding_mpiexec ${SHRIKE_MPIEXEC})
-foreach(ranks "2;1" "1;2")
-  list(GET ranks 0 a)
-  list(GET ranks 1 b)
-  add_test(NAME restart.eroding_perforation.np${a}to${b}
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py --shrike $<TARGET_FILE:shrike>
-            "--mpiexec=${eroding_mpiexec}"
-            --input ${PROJECT_SOURCE_DIR}/input/verification/eroding_perforation.xml
-            --work ${CMAKE_CURRENT_BINARY_DIR}/restart/eroding_perforation.${a}to${b}
-            --end-time 0.012 --every 300 --np-first ${a} --np-second ${b} --exact)
-  set_tests_properties(restart.eroding_perforation.np${a}to${b} PROPERTIES LABELS "verification;np2"
-    PROCESSORS 2 TIMEOUT 300)
-  # ... and the rigid projectile's eroding Nodes to Surface (the eroded set, the slaves' forces
-  # on the rebuilt surface), checkpointed at step 50 while the plate erodes.
-  add_test(NAME restart.eroding_rigid_perforation.np${a}to${b}
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py --shrike $<TARGET_FILE:shrike>
-            "--mpiexec=${eroding_mpiexec}"
-            --input ${PROJECT_SOURCE_DIR}/input/verification/eroding_rigid_perforation.xml
-            --work ${CMAKE_CURRENT_BINARY_DIR}/restart/eroding_rigid_perforation.${a}to${b}
-            --end-time 0.02 --every 50 --np-first ${a} --np-second ${b} --exact)
-  set_tests_properties(restart.eroding_rigid_perforation.np${a}to${b} PROPERTIES
-    LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
-  # ... and with the failed elements turned into particles (issue 20 part 2): the checkpoint at
-  # step 150 holds 100-odd woken particles and their elements' shares gone from the nodes.
-  add_test(NAME restart.solid_to_sph_perforation.np${a}to${b}
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py --shrike $<TARGET_FILE:shrike>
-            "--mpiexec=${eroding_mpiexec}"
-            --input ${PROJECT_SOURCE_DIR}/input/verification/solid_to_sph_perforation.xml
-            --work ${CMAKE_CURRENT_BINARY_DIR}/restart/solid_to_sph_perforation.${a}to${b}
-            --end-time 0.012 --every 150 --np-first ${a} --np-second ${b} --exact)
-  set_tests_properties(restart.solid_to_sph_perforation.np${a}to${b} PROPERTIES
-    LABELS "verification;np2" PROCESSORS 2 TIMEOUT 300)
+foreach(spec "eroding_perforation;0.012;300" "eroding_rigid_perforation;0.02;50"
+        "solid_to_sph_perforation;0.012;150")
+  list(GET spec 0 name)
+  list(GET spec 1 end)
+  list(GET spec 2 every)
+  foreach(ranks "2;1" "1;2")
+    list(GET ranks 0 a)
+    list(GET ranks 1 b)
+    add_test(NAME restart.${name}.np${a}to${b}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py --shrike $<TARGET_FILE:shrike>
+              "--mpiexec=${eroding_mpiexec}"
+              --input ${PROJECT_SOURCE_DIR}/input/verification/${name}.xml
+              --work ${CMAKE_CURRENT_BINARY_DIR}/restart/${name}.${a}to${b}
+              --end-time ${end} --every ${every} --np-first ${a} --np-second ${b} --exact)
+    set_tests_properties(restart.${name}.np${a}to${b} PROPERTIES LABELS "verification;np2"
+      PROCESSORS 2 TIMEOUT 300)
+  endforeach()
 endforeach()
 
 # Checkpoint and restart (issue 8; docs/architecture.md): the continued run against the

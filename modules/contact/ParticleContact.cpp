@@ -250,6 +250,7 @@ class ParticleSurfaceContact : public ContactInterface {
     auto cs = candStart_;
     auto cf = candFace_;
     auto rho0 = rho0_;
+    auto nm = N.m;
     const double dt = model.t.dt > 0 ? model.t.dt : 0.0;
     const PenaltyOptions opt = opt_;
     const double thick = thick_;
@@ -318,7 +319,18 @@ class ParticleSurfaceContact : public ContactInterface {
           if (!(g < 0)) return leave();
           double Nq[4];
           quadShape(hit.xi, hit.eta, Nq);
-          const double k = penaltyStiffness(opt, F, nx, best, m(i), dtk);
+          // The soft term, the cap and the damping with the reduced mass of the particle and
+          // the face point (theory.md eq. (55)): a heavy particle on a light face (the nodes of a
+          // converting solid that lost most of their elements' shares) must not make the pair's
+          // spring faster than the step on the face's side.
+          double inv = 0;
+          if (F.bulk(best) > 0)
+            for (int q = 0; q < 4; ++q) {
+              const double ma = nm(F.nodes(best, q));
+              inv += ma > 0 ? Nq[q] * Nq[q] / ma : 0.0;
+            }
+          const double mu = m(i) / (1 + m(i) * inv);
+          const double k = penaltyStiffness(opt, F, nx, best, mu, dtk);
           // Relative velocity of the particle against the face point (integer time and half
           // step).
           const double vp[3] = {vs(i, 0), vs(i, 1), vs(i, 2)};
@@ -346,7 +358,7 @@ class ParticleSurfaceContact : public ContactInterface {
             g -= o;
             if (!(g < 0)) return;
           }
-          const double fn = normalForce(opt, k, g, m(i), hit.n, vr);  // >= 0
+          const double fn = normalForce(opt, k, g, mu, hit.n, vr);  // >= 0
           double Fp[3] = {fn * hit.n[0], fn * hit.n[1], fn * hit.n[2]};
           addFriction(opt, fn, hit.n, vr, m(i), dt, Fp);
           for (int d = 0; d < 3; ++d) a(i, d) += Fp[d] / m(i);
