@@ -358,6 +358,21 @@ KOKKOS_INLINE_FUNCTION void addFriction(const PenaltyOptions& o, double fn, cons
   for (int d = 0; d < 3; ++d) F[d] -= ft * vt[d] / lt;
 }
 
+// theory.md eq. (55): the reduced mass of a slave of mass ms and the point Nq of face f (the face
+// point's mass 1 / sum N_a^2 / m_a of the nodes' lumped masses; infinite on a rigid face), for
+// the soft term, the cap and the damping: a light face under a heavy slave must not make the
+// pair's spring faster than the step.
+KOKKOS_INLINE_FUNCTION double reducedMass(double ms, const ScalarView& nodeMass, const FaceSet& F,
+                                          int f, const double Nq[4]) {
+  double inv = 0;
+  if (F.bulk(f) > 0)
+    for (int q = 0; q < 4; ++q) {
+      const double ma = nodeMass(F.nodes(f, q));
+      inv += ma > 0 ? Nq[q] * Nq[q] / ma : 0.0;
+    }
+  return ms / (1 + ms * inv);
+}
+
 // The velocity of the slave (vs) relative to the face point with shape functions Nq.
 KOKKOS_INLINE_FUNCTION void relativeVelocity(const double vs[3], const Vec3View& nodeV,
                                              const FaceSet& F, int f, const double Nq[4],

@@ -624,16 +624,7 @@ class NodeSurfaceContact : public ContactInterface {
           const int best = hit.face;
           double Nq[4];
           quadShape(hit.xi, hit.eta, Nq);
-          // The soft term and the cap with the reduced mass of the slave node and the face point
-          // (mass 1 / sum N_a^2 / m_a; infinite on a rigid face): a light face under a heavy
-          // node must not make the pair's spring faster than the step (theory.md eq. (55)).
-          double inv = 0;
-          if (F.bulk(best) > 0)
-            for (int q = 0; q < 4; ++q) {
-              const double ma = m(F.nodes(best, q));
-              inv += ma > 0 ? Nq[q] * Nq[q] / ma : 0.0;
-            }
-          const double mu = m(i) / (1 + m(i) * inv);
+          const double mu = reducedMass(m(i), m, F, best, Nq);  // theory.md eq. (55)
           const double k = penaltyStiffness(opt, F, nx, best, mu, dtk);
           // Relative velocity of the slave node against the face point (damping, friction).
           const double vi[3] = {nvs(i, 0), nvs(i, 1), nvs(i, 2)};

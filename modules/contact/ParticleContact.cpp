@@ -319,17 +319,9 @@ class ParticleSurfaceContact : public ContactInterface {
           if (!(g < 0)) return leave();
           double Nq[4];
           quadShape(hit.xi, hit.eta, Nq);
-          // The soft term, the cap and the damping with the reduced mass of the particle and
-          // the face point (theory.md eq. (55)): a heavy particle on a light face (the nodes of a
-          // converting solid that lost most of their elements' shares) must not make the pair's
-          // spring faster than the step on the face's side.
-          double inv = 0;
-          if (F.bulk(best) > 0)
-            for (int q = 0; q < 4; ++q) {
-              const double ma = nm(F.nodes(best, q));
-              inv += ma > 0 ? Nq[q] * Nq[q] / ma : 0.0;
-            }
-          const double mu = m(i) / (1 + m(i) * inv);
+          // The reduced mass of the particle and the face point (theory.md eq. (55)): a heavy
+          // particle on the light face nodes of a converting solid.
+          const double mu = reducedMass(m(i), nm, F, best, Nq);
           const double k = penaltyStiffness(opt, F, nx, best, mu, dtk);
           // Relative velocity of the particle against the face point (integer time and half
           // step).
