@@ -20,14 +20,14 @@ int countFailed(const ElementBlockData& E) {
       KOKKOS_LAMBDA(int el, int& c) { c += st(el) == kEroded ? 1 : 0; }, n);
   return n;
 }
+}  // namespace
 
-int findSourceBlock(const Model& model, int part) {
+int SolidToSph::sourceBlock(const Model& model, int part) {
   for (size_t b = 0; b < model.elements.size(); ++b)
     if (model.elements[b].part == part && model.elements[b].type == ElementType::Hex8)
       return int(b);
   return -1;
 }
-}  // namespace
 
 std::vector<double> SolidToSph::collect(Model& model) {
   std::vector<double> rec;
@@ -209,7 +209,7 @@ void SolidToSph::wake(ParticleSet& P, const std::vector<double>& records) {
 }
 
 bool SolidToSph::convertItems(Model& model) {
-  if (block_ == -2) block_ = findSourceBlock(model, opt_.sourcePart);
+  if (block_ == -2) block_ = sourceBlock(model, opt_.sourcePart);
   const std::vector<double> all = model.allGather(collect(model));
   if (all.empty()) return false;
   removeNodeMasses(model, all);

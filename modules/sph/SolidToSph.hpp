@@ -32,6 +32,8 @@ class SolidToSph : public Component {
   void run(Phase, Model&) override {}
   bool convertItems(Model& model) override;
   int sourcePart() const { return opt_.sourcePart; }
+  // The index in Model::elements of part `part`'s hex8 block, or -1.
+  static int sourceBlock(const Model& model, int part);
   void addSums(const Model& model, LocalSums& s) const override;
   void saveState(StateWriter& w, const Model& model) const override;
   void loadState(const StateReader& r, Model& model) override;

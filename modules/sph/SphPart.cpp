@@ -303,10 +303,7 @@ class SphPart : public Part {
              sp.string("Material") + "': set 'Material' = '" + sp.string("Material") +
              "' (it is '" + p.string("Material") + "')");
     const int sourcePart = model.partId(src);
-    int block = -1;
-    for (size_t b = 0; b < model.elements.size(); ++b)
-      if (model.elements[b].part == sourcePart && model.elements[b].type == ElementType::Hex8)
-        block = int(b);
+    const int block = SolidToSph::sourceBlock(model, sourcePart);
     if (block < 0 || model.elements[size_t(block)].body >= 0)
       p.fail("'Source Part' = '" + src + "' has no deformable hex8 elements (" +
              (block < 0 ? std::string("none were built") : std::string("its material is Rigid")) +
