@@ -31,6 +31,7 @@ void ElementBlockData::allocate(int n, int nodesPerElement, int points) {
   mass = ScalarView(name + ".mass", n);
   volume = ScalarView(name + ".volume", n);
   hourglassState = HourglassStateView(name + ".hourglass_state", n);
+  step0 = ScalarView(name + ".step0", n);
   const int np = n * points;
   S = SymTensorView(name + ".S", np);
   D = SymTensorView(name + ".D", np);

@@ -70,9 +70,12 @@ struct ElementBlockData {
   int body = -1;           // rigid body index (rigid blocks have no stress)
   double hourglass = 0.1;  // Flanagan-Belytschko coefficient
   HourglassType hourglassType = HourglassType::Viscous;
-  double thickness = 0;    // shells
-  int layers = 0;          // shells: through-thickness integration points
-  int failedLayers = 1;    // shells: the element erodes when this many layers have failed
+  double thickness = 0;  // shells
+  int layers = 0;        // shells: through-thickness integration points
+  int failedLayers = 1;  // shells: the element erodes when this many layers have failed
+  // Hex8 distortion erosion (theory.md eqs. (83)-(84)); 0: off.
+  double erosionStepRatio = 0;  // fail when the element step falls below this share of step0
+  double erosionJacobian = 0;   // fail when the smallest corner scaled Jacobian falls below this
   double density = 0;      // the material's reference density (shells: the nodes' inertia share)
   Int2DView connectivity;  // (element, local node) -> index into NodeData
   // (element, local node) -> row of NodeData::slots where the element puts its contribution to
@@ -83,6 +86,7 @@ struct ElementBlockData {
   IntView status;           // kActive / kEroded
   ScalarView mass, volume;  // element mass (constant), current volume (or area for shells)
   HourglassStateView hourglassState;  // stiffness hourglass forces (zero with the viscous form)
+  ScalarView step0;  // hex8: the element's time step at its first update (eq. (83)); 0 before
   // Material point state (one per element for hex8; per layer for shells, element-major).
   SymTensorView S, D;
   Vec3View W;
@@ -111,7 +115,7 @@ struct ElementBlockData {
   // Per-element views, then per-point views (pointsPerElement() entries per element).
   template <class F>
   void forEachElementField(F&& f) {
-    f(connectivity), f(gid), f(status), f(mass), f(volume), f(hourglassState);
+    f(connectivity), f(gid), f(status), f(mass), f(volume), f(hourglassState), f(step0);
   }
   template <class F>
   void forEachPointField(F&& f) {

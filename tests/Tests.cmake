@@ -219,10 +219,12 @@ shrike_gtest(BladeMonitor LABELS verification RANKS 1 2 3)
 # rank count: eroding_perforation at step 300 (the eroded set and the exposed faces' offsets),
 # eroding_rigid_perforation at step 50 (the slaves' forces on the rebuilt surface),
 # solid_to_sph_perforation at step 150 (issue 20 part 2: 100-odd woken particles, their
-# elements' shares gone from the nodes). Each case: name, end time, checkpoint interval.
+# elements' shares gone from the nodes), distortion_step_ratio at step 60 (the element's first
+# step, which its 'Erosion Time Step Ratio' compares with at step 131). Each case: name, end
+# time, checkpoint interval.
 string(JOIN " " eroding_mpiexec ${SHRIKE_MPIEXEC})
 foreach(spec "eroding_perforation;0.012;300" "eroding_rigid_perforation;0.02;50"
-        "solid_to_sph_perforation;0.012;150")
+        "solid_to_sph_perforation;0.012;150" "distortion_step_ratio;0.8;60")
   list(GET spec 0 name)
   list(GET spec 1 end)
   list(GET spec 2 every)
@@ -562,6 +564,10 @@ endforeach()
 # hex8 and one shell (one element, also at 2 ranks) fail at the analytic failure strain in
 # tension, shear and biaxial tension.
 shrike_gtest(JohnsonCookDamage LABELS verification)
+# Distortion erosion of hex8 (issue 20 part 2, theory.md eqs. (83)-(84)): one element sheared
+# to the 'Erosion Jacobian' (and turned into particles) or compressed to the 'Erosion Time Step
+# Ratio' fails in the step that crosses the analytic time.
+shrike_gtest(DistortionErosion LABELS verification)
 # 'Failed Layers' (issue 17): a Johnson-Cook shell bent while stretched, its layers failing from
 # the top fibre, erodes at the failure of its 1st, 2nd, 3rd layer as asked.
 shrike_gtest(ShellFailedLayers LABELS verification)

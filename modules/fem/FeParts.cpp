@@ -135,6 +135,8 @@ int addFeBlock(Model& model, const MeshData& mesh, int blockIndex, const std::st
   E.thickness = o.thickness;
   E.layers = o.layers;
   E.failedLayers = o.failedLayers;
+  E.erosionStepRatio = o.erosionStepRatio;
+  E.erosionJacobian = o.erosionJacobian;
   const int points = mb.type == ElementType::Shell4 ? std::max(1, o.layers) : 1;
   E.allocate(ne, npe, points);
   auto hconn = Kokkos::create_mirror_view(E.connectivity);

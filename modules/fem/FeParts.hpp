@@ -27,9 +27,10 @@ struct FeBlockOptions {
   double thickness = 0;  // shells
   int layers = 0;        // shells
   int failedLayers = 1;  // shells: failed layers that erode the element (LS-DYNA NUMFIP)
-  std::array<double, 3> velocity{0, 0, 0};  // initial velocity
-  std::array<double, 3> omega{0, 0, 0};     // initial angular velocity (rad/ms)
-  std::array<double, 3> center{0, 0, 0};    // of the initial rotation
+  double erosionStepRatio = 0, erosionJacobian = 0;  // hex8 distortion erosion; 0: off
+  std::array<double, 3> velocity{0, 0, 0};           // initial velocity
+  std::array<double, 3> omega{0, 0, 0};              // initial angular velocity (rad/ms)
+  std::array<double, 3> center{0, 0, 0};             // of the initial rotation
   bool shiftIds = false;  // generated mesh: number its nodes and elements after the existing ones
   // 'Initial Velocity Field' (core/InitialVelocity.hpp), added to the nodes' initial velocity.
   std::shared_ptr<const InitialVelocityField> field;

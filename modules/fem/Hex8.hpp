@@ -124,4 +124,30 @@ KOKKOS_INLINE_FUNCTION double largestFaceArea(const double x[8], const double y[
   return 0.5 * kmath::sqrt(a2max);
 }
 
+// The smallest corner scaled Jacobian (theory.md eq. (84); Cubit's and Verdict's hex "Scaled
+// Jacobian"): at each corner, det[e1 e2 e3] / (|e1| |e2| |e3|) of its three edges, ordered so
+// that a right-handed element gives +1 for a cube; <= 0 where a corner is folded.
+KOKKOS_INLINE_FUNCTION double scaledJacobian(const double x[8], const double y[8],
+                                             const double z[8]) {
+  static constexpr int C[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
+                                  {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+  double jmin = 1;
+  for (int a = 0; a < 8; ++a) {
+    double e[3][3];
+    for (int k = 0; k < 3; ++k) {
+      const int b = C[a][k];
+      e[k][0] = x[b] - x[a], e[k][1] = y[b] - y[a], e[k][2] = z[b] - z[a];
+    }
+    const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                       e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                       e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    double l2 = 1;
+    for (int k = 0; k < 3; ++k) l2 *= e[k][0] * e[k][0] + e[k][1] * e[k][1] + e[k][2] * e[k][2];
+    // A collapsed edge (zero length) is as bad as a folded corner.
+    const double j = l2 > 0 ? det / kmath::sqrt(l2) : -1;
+    jmin = j < jmin ? j : jmin;
+  }
+  return jmin;
+}
+
 }  // namespace shrike::hex8

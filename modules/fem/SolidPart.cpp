@@ -35,6 +35,20 @@ class SolidPart : public Part {
     s.real("Diameter", 0, "mm", "Bird: diameter D").nonNegative();
     s.real("Length", 0, "mm", "Bird: total length L >= D").nonNegative();
     s.real("Element Size", 0, "mm", "Bird: target element edge length").nonNegative();
+    s.real("Erosion Time Step Ratio", 0, "",
+           "distortion erosion: an element whose time step falls below this fraction of its "
+           "step at the start fails (theory.md eq. (83); LS-DYNA *CONTROL_TERMINATION DTMIN "
+           "with *CONTROL_TIMESTEP ERODE = 1, OpenRadioss /DT/BRICK/DEL). Like every failure, it "
+           "erodes the element or, named by a 'Converted' SPH part, turns it into particles. "
+           "0: never; below 1")
+        .nonNegative()
+        .max(1, true);
+    s.real("Erosion Jacobian", 0, "",
+           "distortion erosion: an element whose smallest corner scaled Jacobian (Cubit's hex "
+           "'Scaled Jacobian' quality, 1 for a cube, <= 0 folded) falls below this fails "
+           "(theory.md eq. (84)). 0: never; below 1")
+        .nonNegative()
+        .max(1, true);
     addTieSpec(s);
     addHourglassSpec(
         s, "Flanagan-Belytschko viscous forces on the 12 hourglass modes (theory.md eq. (33))",
@@ -52,6 +66,13 @@ class SolidPart : public Part {
     FeBlockOptions o = feBlockOptions(model, p);
     const Material& mat = lib[o.material];
     const bool rigid = mat.rigid();
+    for (const char* k : {"Erosion Time Step Ratio", "Erosion Jacobian"})
+      if (rigid && p.real(k) > 0)
+        p.fail(std::string("'") + k + "' is given but the part's material '" + mat.name() +
+               "' is Rigid: a rigid part does not distort (remove it, or give a deformable "
+               "material)");
+    o.erosionStepRatio = p.real("Erosion Time Step Ratio");
+    o.erosionJacobian = p.real("Erosion Jacobian");
     beginRigidPart(model, p, mat, o);
     const std::string gen = p.string("Generate");
     int index;

@@ -106,7 +106,8 @@ void SolidSolver::computeRates(Model& model) {
     auto p = E.p;
     auto q = E.q;
     auto pst = E.pointStatus;
-    const bool erodeInverted = opt_.erosionStep > 0;
+    const bool erodeInverted =
+        opt_.erosionStep > 0 || E.erosionStepRatio > 0 || E.erosionJacobian > 0;
     Kokkos::parallel_for(
         "shrike::hex8_rates", RangePolicy(0, E.numElements()), KOKKOS_LAMBDA(int el) {
           double xm[8], ym[8], zm[8], xn[8], yn[8], zn[8], vv[8][3];
@@ -199,6 +200,8 @@ void SolidSolver::updateMaterials(Model& model) {
     auto S = E.S;
     auto p = E.p;
     auto q = E.q;
+    auto step0 = E.step0;
+    const double stepRatio = E.erosionStepRatio, minJacobian = E.erosionJacobian;
     // Bulk viscosity q = rho l (C_Q l (tr D)^2 - C_L c tr D) in compression (theory.md eq.
     // (36)), the second half of the energy increment, and the element time step (eq. (35)).
     double bmin = 1e30;
@@ -230,8 +233,12 @@ void SolidSolver::updateMaterials(Model& model) {
           }
           const double Q = cl * c(el) + cq * l * (tr < 0 ? -tr : 0.0);
           const double t = l / (Q + kmath::sqrt(Q * Q + c(el) * c(el)));
-          if (erosionStep > 0 && !(t >= erosionStep)) {
-            // Erosion by the time step (LS-DYNA TSMIN): from the next step on, no stress.
+          if (!(step0(el) > 0)) step0(el) = t;
+          // Erosion by the time step (LS-DYNA TSMIN), by its fall against the first one (eq.
+          // (83)) or by the corners' distortion (eq. (84)): from the next step on, no stress.
+          if ((erosionStep > 0 && !(t >= erosionStep)) ||
+              (stepRatio > 0 && !(t >= stepRatio * step0(el))) ||
+              (minJacobian > 0 && !(hex8::scaledJacobian(xe, ye, ze) >= minJacobian))) {
             st(el) = st(el) == kActive ? kEroded : st(el), pst(el) = 1;
             SHRIKE_UNROLL
             for (int k = 0; k < 6; ++k) S(el, k) = 0;

@@ -310,12 +310,15 @@ class SphPart : public Part {
              ")");
     const Material& mat = lib[lib.id(p.string("Material"), p)];
     const double erosionStep = model.input.sublist("FE").real("Erosion Time Step");
-    if (!(mat.erosionStrain() > 0) && !mat.hasDamage() && !(erosionStep > 0))
+    const ElementBlockData& source = model.elements[size_t(block)];
+    if (!(mat.erosionStrain() > 0) && !mat.hasDamage() && !(erosionStep > 0) &&
+        !(source.erosionStepRatio > 0) && !(source.erosionJacobian > 0))
       p.fail("part '" + src +
              "' has no failure criterion, so none of its elements would ever turn into "
              "particles: give its material '" +
              mat.name() +
-             "' an 'Erosion Plastic Strain' or Johnson-Cook damage constants (D1-D5), or set "
+             "' an 'Erosion Plastic Strain' or Johnson-Cook damage constants (D1-D5), give the "
+             "part an 'Erosion Time Step Ratio' or an 'Erosion Jacobian', or set "
              "FE/'Erosion Time Step'");
     for (const auto& c : model.scheduler->components())
       if (auto* other = dynamic_cast<const SolidToSph*>(c.get()))
@@ -325,7 +328,7 @@ class SphPart : public Part {
                  "elements can turn into one part's particles only");
     // The dormant particles, from the elements' reference geometry (every rank holds every
     // element before the decomposition).
-    const ElementBlockData& E = model.elements[size_t(block)];
+    const ElementBlockData& E = source;
     const int n = p.integer("Particles Per Edge");
     auto conn = Kokkos::create_mirror_view_and_copy(HostSpace(), E.connectivity);
     auto x0 = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x0);
