@@ -371,8 +371,11 @@ class NodeSurfaceContact : public ContactInterface {
     auto hf = Kokkos::create_mirror_view(prevFace_);
     auto hN = Kokkos::create_mirror_view(prevN_);
     auto hF = Kokkos::create_mirror_view(prevF_);
+    auto hg = Kokkos::create_mirror_view(lastGap_);
+    auto ho = Kokkos::create_mirror_view(offset_);
     Kokkos::deep_copy(hf, -1);
     Kokkos::deep_copy(hN, 0.0), Kokkos::deep_copy(hF, 0.0);
+    Kokkos::deep_copy(hg, 0.0), Kokkos::deep_copy(ho, 0.0);
     for (size_t k = 0; k < keys.size(); ++k) {
       const double* row = rows.data() + k * kHistory;
       const int slave = countedSlaves_[k];
@@ -383,8 +386,10 @@ class NodeSurfaceContact : public ContactInterface {
       hf(slave) = int(f);
       for (int q = 0; q < 4; ++q) hN(slave, q) = row[1 + q];
       for (int d = 0; d < 3; ++d) hF(slave, d) = row[5 + d];
+      hg(slave) = row[8], ho(slave) = row[9];
     }
     Kokkos::deep_copy(prevFace_, hf), Kokkos::deep_copy(prevN_, hN), Kokkos::deep_copy(prevF_, hF);
+    Kokkos::deep_copy(lastGap_, hg), Kokkos::deep_copy(offset_, ho);
     initialised_ = true;  // no initial-penetration report, no reset of the energy
   }
 
@@ -420,7 +425,8 @@ class NodeSurfaceContact : public ContactInterface {
   }
 
  private:
-  static constexpr int kHistory = 8;  // face, 4 shape functions, 3 force components
+  // face, 4 shape functions, 3 force components, the gap and offset of eq. (52b)
+  static constexpr int kHistory = 10;
 
   // The slaves this rank treats (treated_), by slave index into countedSlaves_, with their
   // nodes' mesh ids; with `rows`, their history rows.
@@ -432,6 +438,8 @@ class NodeSurfaceContact : public ContactInterface {
     auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), prevFace_);
     auto hN = Kokkos::create_mirror_view_and_copy(HostSpace(), prevN_);
     auto hF = Kokkos::create_mirror_view_and_copy(HostSpace(), prevF_);
+    auto hg = Kokkos::create_mirror_view_and_copy(HostSpace(), lastGap_);
+    auto ho = Kokkos::create_mirror_view_and_copy(HostSpace(), offset_);
     countedSlaves_.clear();
     keys.clear();
     if (rows) rows->clear();
@@ -444,6 +452,7 @@ class NodeSurfaceContact : public ContactInterface {
       rows->push_back(have ? double(hf(s)) : -1.0);
       for (int q = 0; q < 4; ++q) rows->push_back(have ? hN(s, q) : 0.0);
       for (int d = 0; d < 3; ++d) rows->push_back(have ? hF(s, d) : 0.0);
+      rows->push_back(have ? hg(s) : 0.0), rows->push_back(have ? ho(s) : 0.0);
     }
   }
 
@@ -451,6 +460,8 @@ class NodeSurfaceContact : public ContactInterface {
     prevFace_ = IntView("contact.prev_face", size_t(numSlaves_));
     prevN_ = Kokkos::View<double* [4], Layout, MemSpace>("contact.prev_shape", size_t(numSlaves_));
     prevF_ = Vec3View("contact.prev_force", size_t(numSlaves_));
+    lastGap_ = ScalarView("contact.last_gap", size_t(numSlaves_));
+    offset_ = ScalarView("contact.offset", size_t(numSlaves_));
     Kokkos::deep_copy(prevFace_, -1);
   }
 
@@ -601,6 +612,10 @@ class NodeSurfaceContact : public ContactInterface {
     auto pface = prevFace_;
     auto pN = prevN_;
     auto pF = prevF_;
+    auto lastGap = lastGap_;
+    auto offset = offset_;
+    // At t = 0 an initial penetration is pushed out ('Initial Penetration'), not absorbed.
+    const bool history = !first;
     auto nv = N.v;  // v^{n-1/2}: the velocity that moved the nodes over the step just ended
     Kokkos::parallel_reduce(
         "shrike::contact_nodes_to_surface", RangePolicy(0, n),
@@ -617,10 +632,11 @@ class NodeSurfaceContact : public ContactInterface {
           }
           // A node without mass (its elements turned into particles, theory.md §4.6) has
           // nothing to push: a force on it would have no reaction in its motion.
-          if (cs(s) == cs(s + 1) || !live(s) || !(m(i) > 0)) return;
+          const auto leave = [&]() { lastGap(s) = 0, offset(s) = 0; };
+          if (cs(s) == cs(s + 1) || !live(s) || !(m(i) > 0)) return leave();
           const double p[3] = {nx(i, 0), nx(i, 1), nx(i, 2)};
           const FaceHit hit = findPenetratedFace(F, nx, cf, cs(s), cs(s + 1), p, sr(s), true);
-          if (hit.face < 0) return;
+          if (hit.face < 0) return leave();
           const int best = hit.face;
           double Nq[4];
           quadShape(hit.xi, hit.eta, Nq);
@@ -630,7 +646,26 @@ class NodeSurfaceContact : public ContactInterface {
           const double vi[3] = {nvs(i, 0), nvs(i, 1), nvs(i, 2)};
           double vr[3];
           relativeVelocity(vi, nvs, F, best, Nq, vr);
-          const double fn = normalForce(opt, k, hit.g, mu, hit.n, vr);  // >= 0
+          // ... and at the half step, v^{n-1/2} (the contact history and the work).
+          const double vh[3] = {nv(i, 0), nv(i, 1), nv(i, 2)};
+          double vrel[3];
+          relativeVelocity(vh, nv, F, best, Nq, vrel);
+          // theory.md eq. (52b): a gap that deepened beyond twice the relative approach over
+          // the step (a node met by a face it was already behind) is kept out of the spring as
+          // an offset, which rises with the gap as the node leaves.
+          double g = hit.g, o = offset(s);
+          if (history) {
+            const double an = -(vr[0] * hit.n[0] + vr[1] * hit.n[1] + vr[2] * hit.n[2]);
+            const double ah = -(vrel[0] * hit.n[0] + vrel[1] * hit.n[1] + vrel[2] * hit.n[2]);
+            const double vn = an > ah ? an : ah;  // the approach speed (> 0 approaching)
+            const double allow = 2 * (vn > 0 ? vn : 0.0) * dt;
+            if (g - lastGap(s) < -allow) o += g - lastGap(s) + allow;
+          }
+          o = o > g ? o : g;
+          lastGap(s) = g, offset(s) = o;
+          g -= o;
+          if (!(g < 0)) return;
+          const double fn = normalForce(opt, k, g, mu, hit.n, vr);  // >= 0
           double Fs[3] = {fn * hit.n[0], fn * hit.n[1], fn * hit.n[2]};
           addFriction(opt, fn, hit.n, vr, m(i), dt, Fs);
           // F on the slave node, -N_a F on the face's nodes: added from the records below, in
@@ -639,14 +674,11 @@ class NodeSurfaceContact : public ContactInterface {
           const double w = double(smas(s)) - double(fmas(best));
           for (int d = 0; d < 3; ++d) q[d] += w * Fs[d];
           // ... and the work of this force over the same step (eq. (56)).
-          const double vh[3] = {nv(i, 0), nv(i, 1), nv(i, 2)};
-          double vrel[3];
-          relativeVelocity(vh, nv, F, best, Nq, vrel);
           q[3] += -(halfDt * (Fs[0] * vrel[0] + Fs[1] * vrel[1] + Fs[2] * vrel[2]));
           pface(s) = best;
           for (int q = 0; q < 4; ++q) pN(s, q) = Nq[q];
           for (int d = 0; d < 3; ++d) pF(s, d) = Fs[d];
-          mx = -hit.g > mx ? -hit.g : mx;
+          mx = -g > mx ? -g : mx;
           cnt += 1;
         },
         ExactReducer<ExactSums<4>>(sums), count, Kokkos::Max<double>(maxPen));
@@ -684,6 +716,7 @@ class NodeSurfaceContact : public ContactInterface {
   IntView prevFace_;
   Kokkos::View<double* [4], Layout, MemSpace> prevN_;
   Vec3View prevF_;
+  ScalarView lastGap_, offset_;  // theory.md eq. (52b): per slave, g^{n-1} (0 out of contact), o
   IntView candStart_, candFace_;
   mutable std::vector<int> countedSlaves_;  // historyRows: the slaves of its keys
   int numSlaves_ = 0, stepsSinceSearch_ = 0;

@@ -526,6 +526,52 @@ TEST(ContactEdges, FaceMetFromBehindGivesNoKick) {
   EXPECT_LT(b.energyDrift, 1e-9);
 }
 
+// The same for FE nodes ('Nodes to Surface', contact_inside_nodes.xml): a free one-element hex8
+// block inside the rigid block's middle column, its nodes met by the end face 5 mm behind it,
+// leaves at its speed (reference: no force; tolerances as above, the energy balance to 1e-9).
+// Without the history the spring throws the nodes back and the element is torn apart.
+TEST(ContactNodes, FaceMetFromBehindGivesNoKick) {
+  const ScratchDirectory dir("contact-inside-nodes");
+  Simulation sim(inputFile("contact_inside_nodes.xml"), quietRun(dir));
+  sim.setup();
+  Model& model = sim.model();
+  const GlobalSums s0 = sim.sums();
+  double maxActive = 0, xFront = -1e9;
+  stepToEnd(sim, [&](Model&) {
+    maxActive = std::max(maxActive, historyColumn(sim.sums(), "contact_inside_active"));
+  });
+  const GlobalSums s = sim.sums();
+  const int ball = model.partId("ball");
+  std::array<double, 3> v{};
+  for (int d = 0; d < 3; ++d) {
+    std::array<double, 3> e{};
+    e[size_t(d)] = 1;
+    v[size_t(d)] = meanVelocity(model, ball, true, e);
+  }
+  {
+    auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
+    auto pp = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.part);
+    double lo = 1e9;
+    for (int i = 0; i < model.nodes.count; ++i)
+      if (pp(i) == ball) lo = std::min(lo, x(i, 0));
+    xFront = Comm::world().minAll(lo);
+  }
+  const double drift = std::fabs(s.total() - s0.total()) / s0.total();
+  const double left = std::fabs(s.contact) / s0.total();
+  if (Comm::world().root())
+    std::printf(
+        "[ ContactNodes ] contact_inside_nodes.xml: up to %.0f contact(s) with a force, the "
+        "block's "
+        "last node at x = %.3f mm (past the end face at 0), leaves at (%.9f, %.2e, %.2e) m/s "
+        "(moved at 20 along x), contact energy left %.2e, energy drift %.2e\n",
+        maxActive, xFront, v[0], v[1], v[2], left, drift);
+  EXPECT_GT(xFront, 0.0) << "the block never went through the end face";
+  EXPECT_NEAR(v[0], 20.0, 20e-9);
+  EXPECT_LT(std::fabs(v[1]) + std::fabs(v[2]), 1e-9);
+  EXPECT_LT(left, 1e-9);
+  EXPECT_LT(drift, 1e-9);
+}
+
 namespace {
 // A block sliding on a held shell plate under gravity with mu = 0.3: the slope of its velocity
 // over [1, 14] ms (the deceleration) and its velocity at the end.
