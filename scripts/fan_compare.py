@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Compares the loads on the fan of several bird-strike runs (issue 7: the SPH bird against the
 Lagrangian bird, as the LS-DYNA reference studies did): the contact force on the fan (axial x
-and tangential z at the aim point y = 600 mm, z = 0 on a +x rotation) and the moment about the
-fan axis (the sum of the rigid bodies' moment_x columns), in one PNG; prints a Markdown table
+and tangential z at the aim point y = 600 mm, z = 0 on a +x rotation; summed over the
+interfaces named "... on fan") and the moment about the fan axis (the sum of the rigid bodies' moment_x columns), in one PNG; prints a Markdown table
 of first contact, peaks and impulses.
 
     scripts/fan_compare.py -o docs/img/fan_sph_vs_lagrangian.png \
@@ -20,6 +20,8 @@ import matplotlib.pyplot as plt
 
 
 def load(path):
+    """Time, the force on the fan (the sum over the contact interfaces named '... on fan': the
+    hybrid bird has one for its nodes and one for its particles) and the moment about the axis."""
     rows = list(csv.DictReader(open(path)))
     if not rows:
         sys.exit(path + ": no rows")
@@ -27,9 +29,10 @@ def load(path):
     force = [c for c in rows[0] if c.startswith("contact_") and c.endswith("_force_x")]
     if not force:
         sys.exit(path + ": no contact force columns")
-    base = force[0][: -len("_force_x")]
+    onFan = [c for c in force if c.endswith(" on fan_force_x")]
+    bases = [c[: -len("_force_x")] for c in (onFan or force[:1])]
     col = lambda n: [float(r[n]) for r in rows]
-    f = {c: col(base + "_force_" + c) for c in "xyz"}
+    f = {c: [sum(v) for v in zip(*(col(b + "_force_" + c) for b in bases))] for c in "xyz"}
     m = [0.0] * len(t)
     for c in rows[0]:
         if c.startswith("rigid_") and c.endswith("_moment_x"):
