@@ -21,9 +21,10 @@
        particle of the SPH part 'bird particles' (Generate = 'Converted'), which meets the fan
        and the remaining bird elements through 'Particles to Surface' (on the bird, 'Eroding':
        the faces the conversions expose join the surface).
-       STATUS (2026-12-24): NOT YET A WORKING CASE. To 0.5 ms it converts 783 elements with the
-       balance within 0.54 %, but the contacts' energies are negative and growing (particles on
-       the bird -35 kJ at 0.5 ms against the bird's 20 kJ): see docs/status.md, issue 20. -->
+       STATUS (2026-12-25): RUNS TO 3.3 ms, NOT YET VERIFIED. 4,175 elements convert, the
+       balance holds within 0.30 %, and the fan gets the SPH bird's impulse within 2-10 %
+       (docs/fan_birdstrike.md), but the 'particles on bird' contact puts energy in from about
+       1.4 ms on (-5.9 kJ by 3.3 ms, 29 % of the bird's energy): see docs/status.md, issue 20. -->
   <ParameterList name="Mesh">
     <Parameter name="File" type="string" value="meshes/fan.e"/>
   </ParameterList>
@@ -117,6 +118,11 @@
       <Parameter name="Slave Parts" type="Array(string)" value="{bird particles}"/>
       <Parameter name="Master Parts" type="Array(string)" value="{bird}"/>
       <Parameter name="Eroding" type="bool" value="true"/>
+      <!-- A particle is born at a crushed element's centre, a fraction of the 5.5 mm element
+           from the faces of the elements left around it, while its nominal contact radius is
+           1/2 (m/rho0)^(1/3) = 2.75 mm: at 1 every new particle starts deep in those faces.
+           Measured to 0.35 ms (2 ranks): this contact's energy -2.3 kJ at 1, +30 J at 0.3. -->
+      <Parameter name="Thickness Scale" type="double" value="0.3"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="FE">

@@ -19,6 +19,8 @@ from paraview.simple import (ExodusIIReader, ExtractBlock, Threshold, Clip, Calc
                              Render, GetActiveViewOrCreate, ColorBy, GetColorTransferFunction,
                              GetScalarBar, SaveScreenshot)
 
+from sheet import assemble, render_frames
+
 
 def keepLive(source):
     """The cells of `source` with STATUS = 0 (ParaView 5.10+ and the older Threshold API)."""
@@ -119,30 +121,12 @@ def main():
     view.CameraParallelScale = 13
 
     out_dir = os.path.dirname(os.path.abspath(args.output))
-    os.makedirs(out_dir, exist_ok=True)
-    frames = []
-    for k, t in enumerate(times):
-        tt = min(available, key=lambda a: abs(a - t)) if available else t
-        view.ViewTime = tt
-        Render(view)
-        name = os.path.join(out_dir, ".debris_%d.png" % k)
-        SaveScreenshot(name, view, ImageResolution=[640, 560])
-        frames.append((name, tt))
-
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.image as mpimg
-    import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, len(frames), figsize=(4.6 * len(frames), 4.4))
-    for ax, (name, tt) in zip(axes if len(frames) > 1 else [axes], frames):
-        ax.imshow(mpimg.imread(name))
-        ax.set_title("t = %.3f ms" % tt, fontsize=11)
-        ax.axis("off")
-        os.remove(name)
-    fig.suptitle("Rigid projectile through an aluminium plate: failed elements become debris "
-                 "particles (section at y = 0)", fontsize=12)
-    fig.tight_layout()
-    fig.savefig(args.output, dpi=100)
+    frames = render_frames(view, available, times, out_dir, "debris", [640, 560], Render,
+                           SaveScreenshot)
+    assemble(frames, args.output,
+             "Rigid projectile through an aluminium plate: failed elements become debris "
+             "particles (section at y = 0)", 1, len(frames), (4.6 * len(frames), 4.4),
+             "t = %.3f ms")
     print("debris view: " + args.output)
 
 

@@ -17,6 +17,8 @@ from paraview.simple import (ExodusIIReader, ExtractBlock, Clip, Show, Hide, Ren
                              GetActiveViewOrCreate, ColorBy, GetColorTransferFunction,
                              GetScalarBar, SaveScreenshot, UpdatePipeline)
 
+from sheet import assemble, render_frames
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -102,32 +104,13 @@ def main():
     view.CameraParallelProjection = 1
     view.CameraParallelScale = 300
 
-    frames = []
     out_dir = os.path.dirname(os.path.abspath(args.output))
-    os.makedirs(out_dir, exist_ok=True)
-    for k, t in enumerate(times):
-        # The frame at or nearest to t.
-        tt = min(available, key=lambda a: abs(a - t)) if available else t
-        view.ViewTime = tt
-        Render(view)
-        name = os.path.join(out_dir, ".kinogram_%d.png" % k)
-        SaveScreenshot(name, view, ImageResolution=[700, 560])
-        frames.append((name, tt))
-
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import matplotlib.image as mpimg
-    fig, axes = plt.subplots(3, 3, figsize=(12, 9.8))
-    for ax, (name, tt) in zip(axes.flat, frames):
-        ax.imshow(mpimg.imread(name))
-        ax.set_title("t = %.1f ms" % tt, fontsize=11)
-        ax.axis("off")
-        os.remove(name)
+    frames = render_frames(view, available, times, out_dir, "kinogram", [700, 560], Render,
+                           SaveScreenshot)
     what = ("blades coloured by " + args.blade_field.lower().replace("_", " ") + " " + args.blade_range.replace(",", "-")) if args.blade_field else "nearby blades"
-    fig.suptitle("Bird strike on a fan at 3500 rpm: SPH bird (pressure 0-0.05 GPa) and " + what, fontsize=12)
-    fig.tight_layout()
-    fig.savefig(args.output, dpi=100)
+    assemble(frames, args.output,
+             "Bird strike on a fan at 3500 rpm: SPH bird (pressure 0-0.05 GPa) and " + what,
+             3, 3, (12, 9.8))
     print("kinogram: " + args.output)
 
 

@@ -213,9 +213,11 @@ class ParticleSurfaceContact : public ContactInterface {
     const double vnode = g[2];
     // The stable step, not the step just taken: the last step of a run, shortened to land on
     // the end time, must not make the soft stiffness s m / dt^2 of the next steps (and of the
-    // final history row) larger.
+    // final history row) larger. The largest of the searches so far (theory.md §5.4, as for
+    // nodes): a spring that stiffens while a particle is loaded puts ½ Δk g² into the model
+    // (the hybrid bird's step falls 5 times once its particles set it).
     const double dt = model.t.dtStable > 0 ? model.t.dtStable : (model.t.dt > 0 ? model.t.dt : 0.0);
-    if (dt > 0 && !keepSchedule) stiffnessDt_ = dt;
+    if (dt > 0 && !keepSchedule) stiffnessDt_ = std::max(stiffnessDt_, dt);
     // Fast projectiles: the relative motion over the search interval (with a 2x allowance for
     // a growing step) is inside the margin, so a particle cannot cross a face unlisted.
     const double margin = 2 * rmax + hmax + 2.0 * (vmax + vnode) * dt * opt_.interval;
