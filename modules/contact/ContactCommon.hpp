@@ -328,6 +328,25 @@ KOKKOS_INLINE_FUNCTION double penaltyStiffness(const PenaltyOptions& o, const Fa
   return k < kcap ? k : kcap;
 }
 
+// theory.md eq. (52b): the slave's offset o <= 0 after this step, from its raw gap g < 0, its
+// gap of the last step `base` (0 when it was not in contact) and its offset `o`: a gap that
+// deepened beyond twice the relative approach over the step (the more approaching of the
+// integer-time and half-step normal velocities vr, vrh against the normal n) is kept out of the
+// spring; the offset rises with the gap as the slave leaves. `history` false (t = 0): initial
+// penetrations are pushed out. The spring then acts on g - o.
+KOKKOS_INLINE_FUNCTION double contactHistoryOffset(double g, double base, double o,
+                                                   const double n[3], const double vr[3],
+                                                   const double vrh[3], double dt, bool history) {
+  if (history) {
+    const double an = -(vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2]);
+    const double ah = -(vrh[0] * n[0] + vrh[1] * n[1] + vrh[2] * n[2]);
+    const double vn = an > ah ? an : ah;  // the approach speed (> 0 approaching)
+    const double allow = 2 * (vn > 0 ? vn : 0.0) * dt;
+    if (g - base < -allow) o += g - base + allow;
+  }
+  return o > g ? o : g;
+}
+
 // theory.md eq. (52a): the normal force magnitude on a slave of mass m at gap g < 0 with
 // stiffness k, moving at vr relative to the face (unit normal n): the spring -k g plus viscous
 // damping at the fraction o.damping of critical, 2 sqrt(k m), on the normal speed; never pulling.

@@ -653,15 +653,9 @@ class NodeSurfaceContact : public ContactInterface {
           // theory.md eq. (52b): a gap that deepened beyond twice the relative approach over
           // the step (a node met by a face it was already behind) is kept out of the spring as
           // an offset, which rises with the gap as the node leaves.
-          double g = hit.g, o = offset(s);
-          if (history) {
-            const double an = -(vr[0] * hit.n[0] + vr[1] * hit.n[1] + vr[2] * hit.n[2]);
-            const double ah = -(vrel[0] * hit.n[0] + vrel[1] * hit.n[1] + vrel[2] * hit.n[2]);
-            const double vn = an > ah ? an : ah;  // the approach speed (> 0 approaching)
-            const double allow = 2 * (vn > 0 ? vn : 0.0) * dt;
-            if (g - lastGap(s) < -allow) o += g - lastGap(s) + allow;
-          }
-          o = o > g ? o : g;
+          double g = hit.g;
+          const double o =
+              contactHistoryOffset(g, lastGap(s), offset(s), hit.n, vr, vrel, dt, history);
           lastGap(s) = g, offset(s) = o;
           g -= o;
           if (!(g < 0)) return;

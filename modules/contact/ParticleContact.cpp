@@ -338,16 +338,9 @@ class ParticleSurfaceContact : public ContactInterface {
             // (twice it, for the step's change); a deeper jump (a particle met by a face it was
             // already behind) is not loaded into the spring but kept as an offset, which rises
             // with the gap as the particle leaves.
-            double o = cOwner(i) == me ? cOff(i) : 0.0;
-            if (history) {
-              const double base = cOwner(i) == me ? cGap(i) : 0.0;
-              const double an = -(vr[0] * hit.n[0] + vr[1] * hit.n[1] + vr[2] * hit.n[2]);
-              const double ah = -(vrh[0] * hit.n[0] + vrh[1] * hit.n[1] + vrh[2] * hit.n[2]);
-              const double vn = an > ah ? an : ah;  // the approach speed (> 0 approaching)
-              const double allow = 2 * (vn > 0 ? vn : 0.0) * dt;
-              if (g - base < -allow) o += g - base + allow;
-            }
-            o = o > g ? o : g;
+            const bool held = cOwner(i) == me;
+            const double o = contactHistoryOffset(g, held ? cGap(i) : 0.0, held ? cOff(i) : 0.0,
+                                                  hit.n, vr, vrh, dt, history);
             cOwner(i) = me, cGap(i) = g, cOff(i) = o;
             g -= o;
             if (!(g < 0)) return;

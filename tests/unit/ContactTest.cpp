@@ -50,6 +50,17 @@ double meanVelocity(Model& model, int part, bool fe, const std::array<double, 3>
   return s[0] / s[1];
 }
 
+// The mass-weighted mean velocity of a part, all three components.
+std::array<double, 3> meanVelocityVector(Model& model, int part, bool fe) {
+  std::array<double, 3> v{};
+  for (int d = 0; d < 3; ++d) {
+    std::array<double, 3> e{};
+    e[size_t(d)] = 1;
+    v[size_t(d)] = meanVelocity(model, part, fe, e);
+  }
+  return v;
+}
+
 // Runs `input` (a path) step by step and records the checks. `iface` names the contact interface's
 // history columns; `masterPart` (empty: every node) the nodes whose CONTACT_FORCE must sum to
 // the interface's force; `fePart` (empty: the SPH particles) the part whose mean vertical
@@ -460,12 +471,7 @@ EdgeBounce bounceOffEdge(const std::string& input, const std::string& scratch,
   const GlobalSums s = sim.sums();
   b.energyDrift = std::fabs(s.total() - s0.total()) / s0.total();
   b.contactLeft = std::fabs(s.contact) / s0.total();
-  const int ball = model.partId("ball");
-  for (int d = 0; d < 3; ++d) {
-    std::array<double, 3> e{};
-    e[size_t(d)] = 1;
-    b.v[size_t(d)] = meanVelocity(model, ball, false, e);
-  }
+  b.v = meanVelocityVector(model, model.partId("ball"), false);
   return b;
 }
 }  // namespace
@@ -542,12 +548,7 @@ TEST(ContactNodes, FaceMetFromBehindGivesNoKick) {
   });
   const GlobalSums s = sim.sums();
   const int ball = model.partId("ball");
-  std::array<double, 3> v{};
-  for (int d = 0; d < 3; ++d) {
-    std::array<double, 3> e{};
-    e[size_t(d)] = 1;
-    v[size_t(d)] = meanVelocity(model, ball, true, e);
-  }
+  const std::array<double, 3> v = meanVelocityVector(model, ball, true);
   {
     auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
     auto pp = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.part);
