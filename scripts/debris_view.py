@@ -19,7 +19,7 @@ from paraview.simple import (ExodusIIReader, ExtractBlock, Threshold, Clip, Calc
                              Render, GetActiveViewOrCreate, ColorBy, GetColorTransferFunction,
                              GetScalarBar, SaveScreenshot)
 
-from sheet import assemble, render_frames
+from sheet import assemble, render_frames, white_view
 
 
 def keepLive(source):
@@ -71,14 +71,7 @@ def main():
     reader.UpdatePipelineInformation()
     available = list(reader.TimestepValues)
 
-    view = GetActiveViewOrCreate("RenderView")
-    view.ViewSize = [640, 560]
-    view.OrientationAxesVisibility = 0
-    view.Background = [1, 1, 1]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
+    view = white_view(GetActiveViewOrCreate, [640, 560])
     projectile = Show(farHalf(block(reader, "projectile", 1)), view)
     projectile.DiffuseColor = projectile.AmbientColor = [0.45, 0.47, 0.52]
     projectile.ColorArrayName = ["POINTS", ""]

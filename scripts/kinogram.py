@@ -17,7 +17,7 @@ from paraview.simple import (ExodusIIReader, ExtractBlock, Clip, Show, Hide, Ren
                              GetActiveViewOrCreate, ColorBy, GetColorTransferFunction,
                              GetScalarBar, SaveScreenshot, UpdatePipeline)
 
-from sheet import assemble, render_frames
+from sheet import assemble, render_frames, white_view
 
 
 def main():
@@ -42,14 +42,7 @@ def main():
     reader.UpdatePipelineInformation()
     available = list(reader.TimestepValues)
     names = list(reader.GetProperty("ElementBlocks").Available) if hasattr(reader.GetProperty("ElementBlocks"), "Available") else []
-    view = GetActiveViewOrCreate("RenderView")
-    view.ViewSize = [700, 560]
-    view.OrientationAxesVisibility = 0
-    view.Background = [1, 1, 1]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
+    view = white_view(GetActiveViewOrCreate, [700, 560])
 
     bird = ExtractBlock(Input=reader)
     blades = ExtractBlock(Input=reader)

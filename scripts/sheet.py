@@ -3,6 +3,20 @@ debris_view.py, run with pvpython; no ParaView import here)."""
 import os
 
 
+def white_view(get_view, size):
+    """A render view of `size` pixels on a white background without the orientation axes;
+    `get_view` is ParaView's GetActiveViewOrCreate."""
+    view = get_view("RenderView")
+    view.ViewSize = size
+    view.OrientationAxesVisibility = 0
+    view.Background = [1, 1, 1]
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    return view
+
+
 def render_frames(view, available, times, out_dir, prefix, size, render, save):
     """Renders `view` at the frame nearest each of `times` (of the reader's `available` ones)
     into hidden PNGs in out_dir; returns [(file, time)]. `render` and `save` are ParaView's
