@@ -51,6 +51,17 @@ void MirrorGhosts::markKeys(const GidView& key) const {
 }
 
 namespace {
+// f(first + m) = f(src(m)) for m in [begin, end), every component. A function template, not
+// the body of forEachFieldOf's generic lambda: CUDA takes no device lambda inside one.
+template <class V>
+void copyRows(const V& f, const IntView& src, int first, int begin, int end) {
+  const int nc = int(V::rank) == 1 ? 1 : int(f.extent(1));
+  Kokkos::parallel_for(
+      "shrike::mirror_copy", RangePolicy(begin, end), KOKKOS_LAMBDA(int m) {
+        for (int c = 0; c < nc; ++c) component(f, first + m, c) = component(f, src(m), c);
+      });
+}
+
 // v' = M v, M = I - 2 n n^T.
 KOKKOS_INLINE_FUNCTION void reflect(double* v, const double* n) {
   const double d = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
@@ -67,21 +78,7 @@ void MirrorGhosts::refresh(FieldGroup g, ParticleSet& P) const {
     const int first = first_;
     auto src = source_;
     // Plain copies first: every field of the group, component by component...
-    P.forEachFieldOf(g, [&](auto& view) {
-      using V = std::decay_t<decltype(view)>;
-      auto f = view;
-      if constexpr (V::rank == 1) {
-        Kokkos::parallel_for(
-            "shrike::mirror_copy", RangePolicy(begin, end),
-            KOKKOS_LAMBDA(int m) { f(first + m) = f(src(m)); });
-      } else {
-        const int nc = int(f.extent(1));
-        Kokkos::parallel_for(
-            "shrike::mirror_copy", RangePolicy(begin, end), KOKKOS_LAMBDA(int m) {
-              for (int c = 0; c < nc; ++c) f(first + m, c) = f(src(m), c);
-            });
-      }
-    });
+    P.forEachFieldOf(g, [&](auto& view) { copyRows(view, src, first, begin, end); });
     // ...then the geometric fields reflected: positions, velocities, the deviatoric stress.
     const bool kin = g == FieldGroup::Kinematics || g == FieldGroup::All;
     const bool stress = g == FieldGroup::Stress || g == FieldGroup::All;

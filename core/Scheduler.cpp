@@ -234,6 +234,19 @@ void Scheduler::computeForces(Model& model) {
 }
 
 namespace {
+// Whether every component of item i of a floating-point view is finite. A function, not inline
+// in the kernel: CUDA's device lambdas cannot first capture a variable inside `if constexpr`.
+template <class V>
+KOKKOS_INLINE_FUNCTION bool isFiniteItem(const V& view, int i) {
+  bool ok = true;
+  if constexpr (int(V::rank) == 1) {
+    ok = kmath::isfinite(view(i));
+  } else {
+    for (size_t k = 0; k < view.extent(1); ++k) ok = ok && kmath::isfinite(view(i, k));
+  }
+  return ok;
+}
+
 // The first of items 0..n-1 with a non-finite component in `view`, or -1 (integer views: -1).
 template <class V>
 int firstNonFinite(const V& view, int n) {
@@ -247,13 +260,7 @@ int firstNonFinite(const V& view, int n) {
     Kokkos::parallel_reduce(
         "shrike::check_finite", RangePolicy(0, m),
         KOKKOS_LAMBDA(int i, int& b) {
-          bool ok = true;
-          if constexpr (int(V::rank) == 1) {
-            ok = kmath::isfinite(view(i));
-          } else {
-            for (size_t k = 0; k < view.extent(1); ++k) ok = ok && kmath::isfinite(view(i, k));
-          }
-          if (!ok && i < b) b = i;
+          if (!isFiniteItem(view, i) && i < b) b = i;
         },
         Kokkos::Min<int>(first));
     return first == INT_MAX ? -1 : first;
@@ -306,6 +313,114 @@ std::string where(const Model& model) {
 std::string partName(const Model& model, int part) {
   return part >= 0 && size_t(part) < model.partNames.size() ? model.partNames[size_t(part)]
                                                             : std::string("?");
+}
+
+// The first of items 0..n-1 (active ones, when `status` is given) outside the box lo - hi, or -1.
+int firstOutside(const Vec3View& x, int n, const IntView& status, const double (&box0)[3],
+                 const double (&box1)[3]) {
+  const double lo[3] = {box0[0], box0[1], box0[2]};
+  const double hi[3] = {box1[0], box1[1], box1[2]};
+  int first = INT_MAX;
+  const bool all = status.extent(0) == 0;
+  Kokkos::parallel_reduce(
+      "shrike::check_bounding_box", RangePolicy(0, n),
+      KOKKOS_LAMBDA(int i, int& b) {
+        if (!all && status(i) != kActive) return;
+        bool in = true;
+        for (int d = 0; d < 3; ++d) in = in && x(i, d) >= lo[d] && x(i, d) <= hi[d];
+        if (!in && i < b) b = i;
+      },
+      Kokkos::Min<int>(first));
+  return first == INT_MAX ? -1 : first;
+}
+
+// The step's kernels are free functions, not the Scheduler's private members: CUDA takes no
+// device lambda in a private or protected member function (issue 21 §3).
+
+// theory.md §4.1: f = (f_e + f_x) + f_c, a = f / m (massless nodes: a = 0).
+void nodeAccelerations(NodeData& N) {
+  auto f = N.f;
+  auto fx = N.fx;
+  auto fc = N.fc;
+  auto a = N.a;
+  auto m = N.m;
+  Kokkos::parallel_for(
+      "shrike::node_acceleration", RangePolicy(0, N.count), KOKKOS_LAMBDA(int i) {
+        const double inv = m(i) > 0 ? 1 / m(i) : 0.0;
+        for (int d = 0; d < 3; ++d) {
+          f(i, d) = (f(i, d) + fx(i, d)) + fc(i, d);
+          a(i, d) = f(i, d) * inv;
+        }
+      });
+}
+
+// theory.md eq. 20, the velocity half: v^{n+1/2} = v^{n-1/2} + dt^n a^n for the first `owned`
+// particles (v^{n-1/2} kept in vs for the extrapolation); the nodes alike, and
+// w^{n+1/2} = w^{n-1/2} + dt^n mt^n / Im where they have a rotational inertia (§4.3).
+void kickVelocities(ParticleSet& P, int owned, NodeData& N, double dtMid) {
+  auto v = P.v;
+  auto vs = P.vs;
+  auto a = P.a;
+  auto status = P.status;
+  Kokkos::parallel_for(
+      "shrike::integrate_velocities", RangePolicy(0, owned), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < 3; ++d) vs(i, d) = v(i, d);  // v^{n-1/2}, kept for the extrapolation
+        if (status(i) != kActive) return;
+        for (int d = 0; d < 3; ++d) v(i, d) += dtMid * a(i, d);
+      });
+  if (N.count == 0) return;
+  auto nv = N.v;
+  auto nvs = N.vs;
+  auto na = N.a;
+  auto nw = N.w;
+  auto nws = N.ws;
+  auto mt = N.mt;
+  auto Im = N.Im;
+  Kokkos::parallel_for(
+      "shrike::integrate_node_velocities", RangePolicy(0, N.count), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < 3; ++d) {
+          nvs(i, d) = nv(i, d);
+          nv(i, d) += dtMid * na(i, d);
+        }
+        if (Im(i) > 0) {
+          const double inv = 1 / Im(i);
+          for (int d = 0; d < 3; ++d) {
+            nws(i, d) = nw(i, d);
+            nw(i, d) += dtMid * mt(i, d) * inv;
+          }
+        }
+      });
+}
+
+// theory.md eq. 20, the position half: x^{n+1} = x^n + dt v^{n+1/2}, and vs becomes
+// v^{n+1} = v^{n+1/2} + f (v^{n+1/2} - v^{n-1/2}) with f = (dt/2) / dt^n (the nodes' w alike).
+void drift(ParticleSet& P, int owned, NodeData& N, double dt, double f) {
+  auto x = P.x;
+  auto v = P.v;
+  auto vs = P.vs;
+  Kokkos::parallel_for(
+      "shrike::integrate_positions", RangePolicy(0, owned), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < 3; ++d) {
+          vs(i, d) = v(i, d) + f * (v(i, d) - vs(i, d));
+          x(i, d) += dt * v(i, d);
+        }
+      });
+  if (N.count == 0) return;
+  auto nx = N.x;
+  auto nv = N.v;
+  auto nvs = N.vs;
+  auto nw = N.w;
+  auto nws = N.ws;
+  auto Im = N.Im;
+  Kokkos::parallel_for(
+      "shrike::integrate_node_positions", RangePolicy(0, N.count), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < 3; ++d) {
+          nvs(i, d) = nv(i, d) + f * (nv(i, d) - nvs(i, d));
+          nx(i, d) += dt * nv(i, d);
+        }
+        if (Im(i) > 0)
+          for (int d = 0; d < 3; ++d) nws(i, d) = nw(i, d) + f * (nw(i, d) - nws(i, d));
+      });
 }
 }  // namespace
 
@@ -416,18 +531,7 @@ void Scheduler::checkState(const Model& model) const {
     const double lo[3] = {boxLo_[0], boxLo_[1], boxLo_[2]};
     const double hi[3] = {boxHi_[0], boxHi_[1], boxHi_[2]};
     auto outside = [&](const Vec3View& x, int n, const IntView& status) {
-      int first = INT_MAX;
-      const bool all = status.extent(0) == 0;
-      Kokkos::parallel_reduce(
-          "shrike::check_bounding_box", RangePolicy(0, n),
-          KOKKOS_LAMBDA(int i, int& b) {
-            if (!all && status(i) != kActive) return;
-            bool in = true;
-            for (int d = 0; d < 3; ++d) in = in && x(i, d) >= lo[d] && x(i, d) <= hi[d];
-            if (!in && i < b) b = i;
-          },
-          Kokkos::Min<int>(first));
-      return first == INT_MAX ? -1 : first;
+      return firstOutside(x, n, status, lo, hi);
     };
     auto box = [&] {
       return "the bounding box " + vec(lo) + " - " + vec(hi) +
@@ -468,19 +572,7 @@ void Scheduler::assembleNodes(Model& model) {
     ScopedTimer t(timer("halo"));
     nodeExchange_->assembleSlots(model);  // fc: every copy has all of it (Model::addNodeLoads)
   }
-  auto f = N.f;
-  auto fx = N.fx;
-  auto fc = N.fc;
-  auto a = N.a;
-  auto m = N.m;
-  Kokkos::parallel_for(
-      "shrike::node_acceleration", RangePolicy(0, N.count), KOKKOS_LAMBDA(int i) {
-        const double inv = m(i) > 0 ? 1 / m(i) : 0.0;
-        for (int d = 0; d < 3; ++d) {
-          f(i, d) = (f(i, d) + fx(i, d)) + fc(i, d);
-          a(i, d) = f(i, d) * inv;
-        }
-      });
+  nodeAccelerations(N);
 }
 
 void Scheduler::initialise(Model& model) {
@@ -520,80 +612,19 @@ void Scheduler::advancePositions(Model& model) {
 
 void Scheduler::integrateVelocities(Model& model, double dtMid) {
   ScopedTimer t(timer("integrate"));
-  auto& P = model.particles;
-  auto v = P.v;
-  auto vs = P.vs;
-  auto a = P.a;
-  auto status = P.status;
   // The pre-load stage moves FE nodes only: the particles wait for the impact stage.
-  const int owned = model.preload ? 0 : P.numOwned;
-  Kokkos::parallel_for(
-      "shrike::integrate_velocities", RangePolicy(0, owned), KOKKOS_LAMBDA(int i) {
-        for (int d = 0; d < 3; ++d) vs(i, d) = v(i, d);  // v^{n-1/2}, kept for the extrapolation
-        if (status(i) != kActive) return;
-        for (int d = 0; d < 3; ++d) v(i, d) += dtMid * a(i, d);
-      });
-  auto& N = model.nodes;
-  if (N.count == 0) return;
-  auto nv = N.v;
-  auto nvs = N.vs;
-  auto na = N.a;
-  auto nw = N.w;
-  auto nws = N.ws;
-  auto mt = N.mt;
-  auto Im = N.Im;
-  // Rotations (theory.md §4.3): w^{n+1/2} = w^{n-1/2} + dt^n mt^n / Im on nodes with an inertia.
-  Kokkos::parallel_for(
-      "shrike::integrate_node_velocities", RangePolicy(0, N.count), KOKKOS_LAMBDA(int i) {
-        for (int d = 0; d < 3; ++d) {
-          nvs(i, d) = nv(i, d);
-          nv(i, d) += dtMid * na(i, d);
-        }
-        if (Im(i) > 0) {
-          const double inv = 1 / Im(i);
-          for (int d = 0; d < 3; ++d) {
-            nws(i, d) = nw(i, d);
-            nw(i, d) += dtMid * mt(i, d) * inv;
-          }
-        }
-      });
+  const int owned = model.preload ? 0 : model.particles.numOwned;
+  kickVelocities(model.particles, owned, model.nodes, dtMid);
 }
 
 void Scheduler::integratePositions(Model& model, double dt) {
   ScopedTimer t(timer("integrate"));
-  auto& P = model.particles;
-  auto x = P.x;
-  auto v = P.v;
-  auto vs = P.vs;
   // v^{n+1} = v^{n+1/2} + (dt/2) (v^{n+1/2} - v^{n-1/2}) / dt^n: linear in the constrained
   // half-step velocities, so it honours boundary conditions and conserves momentum.
   const double dtMid = 0.5 * (model.t.dtPrev + dt);
   const double f = dtMid > 0 ? 0.5 * dt / dtMid : 0;
-  const int owned = model.preload ? 0 : P.numOwned;
-  Kokkos::parallel_for(
-      "shrike::integrate_positions", RangePolicy(0, owned), KOKKOS_LAMBDA(int i) {
-        for (int d = 0; d < 3; ++d) {
-          vs(i, d) = v(i, d) + f * (v(i, d) - vs(i, d));
-          x(i, d) += dt * v(i, d);
-        }
-      });
-  auto& N = model.nodes;
-  if (N.count == 0) return;
-  auto nx = N.x;
-  auto nv = N.v;
-  auto nvs = N.vs;
-  auto nw = N.w;
-  auto nws = N.ws;
-  auto Im = N.Im;
-  Kokkos::parallel_for(
-      "shrike::integrate_node_positions", RangePolicy(0, N.count), KOKKOS_LAMBDA(int i) {
-        for (int d = 0; d < 3; ++d) {
-          nvs(i, d) = nv(i, d) + f * (nv(i, d) - nvs(i, d));
-          nx(i, d) += dt * nv(i, d);
-        }
-        if (Im(i) > 0)
-          for (int d = 0; d < 3; ++d) nws(i, d) = nw(i, d) + f * (nw(i, d) - nws(i, d));
-      });
+  const int owned = model.preload ? 0 : model.particles.numOwned;
+  drift(model.particles, owned, model.nodes, dt, f);
 }
 
 LocalSums Scheduler::localSums(const Model& model) const {

@@ -56,6 +56,16 @@ using HostMirror = typename V::HostMirror;
 
 using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
 
+// Component c of item i of a per-item view, of rank 1 (c = 0) or 2: one kernel for both ranks,
+// with no `if constexpr` in the kernel (CUDA's device lambdas cannot first capture inside one).
+template <class V>
+KOKKOS_INLINE_FUNCTION typename V::reference_type component(const V& f, int i, int c) {
+  if constexpr (int(V::rank) == 1)
+    return f(i);
+  else
+    return f(i, c);
+}
+
 // Fully unrolls a short loop of known trip count (the 8 nodes of an element, the 3 components of
 // a vector): a kernel then compiles to straight-line code with the constant tables folded in.
 // GCC, Clang and NVCC all honour it.

@@ -109,3 +109,25 @@ else()
   message(WARNING "clang-format not found: the format check (format.check) is not registered; "
                   "scripts/setup installs it")
 endif()
+
+# The kernels compile for CUDA (issue 21 §3): every kernel translation unit through nvcc's front
+# end with Kokkos's CUDA macros (tests/cuda/check_kernels). Debian's Kokkos has no CUDA backend,
+# so this is the check that a CUDA build elsewhere would not stop on our device lambdas. nvcc is
+# not a Debian package: where it is missing the check is not registered.
+find_program(SHRIKE_NVCC nvcc PATHS /usr/local/cuda/bin)
+if(SHRIKE_NVCC)
+  set(SHRIKE_NVCC_FLAGS -I${PROJECT_SOURCE_DIR} -I${PROJECT_BINARY_DIR}/generated)
+  set(dirs ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS} ${EXODUS_INC} ${NETCDF_INC}
+           ${MPI_CXX_INCLUDE_DIRS} ${HDF5_MPI_INC})
+  list(REMOVE_DUPLICATES dirs)
+  list(REMOVE_ITEM dirs /usr/include)  # the compiler's own: -isystem would reorder it
+  foreach(dir ${dirs})
+    list(APPEND SHRIKE_NVCC_FLAGS -isystem ${dir})
+  endforeach()
+  add_test(NAME cuda.kernels COMMAND ${PROJECT_SOURCE_DIR}/tests/cuda/check_kernels ${SHRIKE_NVCC}
+                                     ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR} ${SHRIKE_NVCC_FLAGS})
+  set_tests_properties(cuda.kernels PROPERTIES LABELS unit)
+else()
+  message(STATUS "nvcc not found: the CUDA compile check of the kernels (cuda.kernels) is not "
+                 "registered")
+endif()

@@ -76,6 +76,30 @@ int perItem(ParticleSet& P, FieldGroup g) {
   return per;
 }
 
+// Packs field f of the items idx(0..n-1) into buf at `offset` of each item's record of `per`
+// doubles. A function template, not the body of forEachFieldOf's generic lambda: CUDA takes no
+// device lambda inside a generic lambda.
+template <class V>
+void packField(const V& f, const IntView& idx, int n, const ScalarView& buf, int per, int o) {
+  const int nc = componentsOf(f);
+  Kokkos::parallel_for(
+      "shrike::halo_pack", RangePolicy(0, n), KOKKOS_LAMBDA(int j) {
+        const int i = idx(j);
+        for (int c = 0; c < nc; ++c) buf(size_t(j) * per + o + c) = double(component(f, i, c));
+      });
+}
+
+// Unpacks field f of n items of buf (packField's layout) into rows first .. first + n - 1.
+template <class V>
+void unpackField(const V& f, const ScalarView& buf, int first, int n, int per, int o) {
+  using T = typename V::non_const_value_type;
+  const int nc = componentsOf(f);
+  Kokkos::parallel_for(
+      "shrike::halo_unpack", RangePolicy(0, n), KOKKOS_LAMBDA(int j) {
+        for (int c = 0; c < nc; ++c) component(f, first + j, c) = T(buf(size_t(j) * per + o + c));
+      });
+}
+
 // Packs group g's fields of the items idx(0..n-1) into buf, item-major (item j's record of `per`
 // doubles from j * per, g's fields from `offset` within it, in forEachFieldOf's order): items
 // grouped by destination give one contiguous block per destination. One kernel per field;
@@ -83,18 +107,8 @@ int perItem(ParticleSet& P, FieldGroup g) {
 int packGroup(ParticleSet& P, FieldGroup g, const IntView& idx, int n, const ScalarView& buf,
               int per, int offset = 0) {
   P.forEachFieldOf(g, [&](auto& view) {
-    using V = std::decay_t<decltype(view)>;
-    const V f = view;
-    const int nc = componentsOf(view), o = offset;
-    Kokkos::parallel_for(
-        "shrike::halo_pack", RangePolicy(0, n), KOKKOS_LAMBDA(int j) {
-          const int i = idx(j);
-          if constexpr (V::rank == 1)
-            buf(size_t(j) * per + o) = double(f(i));
-          else
-            for (int c = 0; c < nc; ++c) buf(size_t(j) * per + o + c) = double(f(i, c));
-        });
-    offset += nc;
+    packField(view, idx, n, buf, per, offset);
+    offset += componentsOf(view);
   });
   return offset;
 }
@@ -103,18 +117,8 @@ int packGroup(ParticleSet& P, FieldGroup g, const IntView& idx, int n, const Sca
 int unpackGroup(ParticleSet& P, FieldGroup g, const ScalarView& buf, int first, int n, int per,
                 int offset = 0) {
   P.forEachFieldOf(g, [&](auto& view) {
-    using V = std::decay_t<decltype(view)>;
-    using T = typename V::non_const_value_type;
-    const V f = view;
-    const int nc = componentsOf(view), o = offset;
-    Kokkos::parallel_for(
-        "shrike::halo_unpack", RangePolicy(0, n), KOKKOS_LAMBDA(int j) {
-          if constexpr (V::rank == 1)
-            f(first + j) = T(buf(size_t(j) * per + o));
-          else
-            for (int c = 0; c < nc; ++c) f(first + j, c) = T(buf(size_t(j) * per + o + c));
-        });
-    offset += nc;
+    unpackField(view, buf, first, n, per, offset);
+    offset += componentsOf(view);
   });
   return offset;
 }

@@ -580,6 +580,7 @@ class NodeSurfaceContact : public ContactInterface {
         candFace_);
   }
 
+ public:  // the functions that hold kernels: CUDA takes no device lambda in a private member
   // theory.md eqs. (50)-(53), (55), (56): gap, penalty force on the slave node, its reaction on the
   // face nodes, friction, diagnostics.
   void computeForces(Model& model, bool first) {
@@ -690,6 +691,7 @@ class NodeSurfaceContact : public ContactInterface {
     if (first) diag_.reportInitial(model, p_, name_, "node(s)");
   }
 
+ private:
   Params p_;
   std::string name_;
   PenaltyOptions opt_;

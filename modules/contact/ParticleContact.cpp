@@ -235,6 +235,7 @@ class ParticleSurfaceContact : public ContactInterface {
     numSlaves_ = n;
   }
 
+ public:  // the functions that hold kernels: CUDA takes no device lambda in a private member
   // theory.md eqs. (50)-(54): gap, penalty force, friction, reaction on the face nodes.
   void computeForces(Model& model, bool first) {
     auto& P = model.particles;
@@ -433,6 +434,7 @@ class ParticleSurfaceContact : public ContactInterface {
     diag_.energy += work;
   }
 
+ private:
   // theory.md §5.5: the surface after new erosions; the faces' identities and exposure.
   void rebuildSurface(Model& model) {
     F_ = erosion_.faces(model);

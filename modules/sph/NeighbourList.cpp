@@ -51,6 +51,63 @@ NeighbourList listFrom(const Visit& visit, int numCentres) {
 }  // namespace
 
 namespace {
+// The rows of cells particle i searches (theory.md §2.6): operator()(i, run) calls
+// run(first, end) for each row of cells within its range, the row's ends trimmed by their
+// distance. A functor, not a lambda: CUDA takes no generic device lambdas.
+struct CellRows {
+  CellGrid g;
+  IntView cellOf, start;
+  Vec3View x;
+  ScalarView h, hBox;
+  double f, skin, cell, slack;
+  int rb;
+
+  template <class Run>
+  KOKKOS_INLINE_FUNCTION void operator()(int i, Run&& run) const {
+    const int c = cellOf(i);
+    const int cx = c % g.n[0], cy = (c / g.n[0]) % g.n[1], cz = c / (g.n[0] * g.n[1]);
+    const double xi[3] = {x(i, 0), x(i, 1), x(i, 2)};
+    // Distance from x_i to the slab of cells j along axis d (0 inside it).
+    auto slab = [&](int d, int j) {
+      const double a = g.lo[d] + j * cell, b = a + cell;
+      const double t = xi[d] < a ? a - xi[d] : (xi[d] > b ? xi[d] - b : 0.0);
+      return t > slack ? t - slack : 0.0;
+    };
+    const double H = hBox(c) > h(i) ? hBox(c) : h(i);
+    const int need = int(kmath::ceil((f * H + skin) / cell));
+    const int r = need < 1 ? 1 : (need > rb ? rb : need);
+    const double R = f * H + skin;
+    const double R2 = R * R;
+    const int x0 = cx - r > 0 ? cx - r : 0, x1 = cx + r < g.n[0] - 1 ? cx + r : g.n[0] - 1;
+    for (int z = cz - r; z <= cz + r; ++z) {
+      if (z < 0 || z >= g.n[2]) continue;
+      const double dz = slab(2, z);
+      if (dz * dz >= R2) continue;
+      for (int y = cy - r; y <= cy + r; ++y) {
+        if (y < 0 || y >= g.n[1]) continue;
+        const double dy = slab(1, y);
+        const double ryz = dz * dz + dy * dy;
+        if (ryz >= R2) continue;
+        // The row's cells within range: trimmed from both ends.
+        int a = x0, b = x1;
+        while (a < cx) {
+          const double d = slab(0, a);
+          if (ryz + d * d < R2) break;
+          ++a;
+        }
+        while (b > cx) {
+          const double d = slab(0, b);
+          if (ryz + d * d < R2) break;
+          --b;
+        }
+        run(start(g.code(a, y, z)), start(g.code(b, y, z) + 1));
+      }
+    }
+  }
+};
+}  // namespace
+
+namespace {
 // `key`, when given: the ordered half list (every item a centre, a pair at its smaller key,
 // no ghost-ghost pairs); otherwise the plain or half list by index.
 NeighbourList buildList(const Vec3View& x, const ScalarView& h, int numCentres, int numItems,
@@ -113,47 +170,7 @@ NeighbourList buildList(const Vec3View& x, const ScalarView& h, int numCentres, 
 
   // The runs of items particle i tests: rows(i, run) calls run(first, end) for each row of
   // cells in its range.
-  auto rows = [=] KOKKOS_FUNCTION(int i, auto&& run) {
-    const int c = cellOf(i);
-    const int cx = c % g.n[0], cy = (c / g.n[0]) % g.n[1], cz = c / (g.n[0] * g.n[1]);
-    const double xi[3] = {x(i, 0), x(i, 1), x(i, 2)};
-    // Distance from x_i to the slab of cells j along axis d (0 inside it).
-    auto slab = [&](int d, int j) {
-      const double a = g.lo[d] + j * cell, b = a + cell;
-      const double t = xi[d] < a ? a - xi[d] : (xi[d] > b ? xi[d] - b : 0.0);
-      return t > slack ? t - slack : 0.0;
-    };
-    const double H = hBox(c) > h(i) ? hBox(c) : h(i);
-    const int need = int(kmath::ceil((f * H + skin) / cell));
-    const int r = need < 1 ? 1 : (need > rb ? rb : need);
-    const double R = f * H + skin;
-    const double R2 = R * R;
-    const int x0 = cx - r > 0 ? cx - r : 0, x1 = cx + r < g.n[0] - 1 ? cx + r : g.n[0] - 1;
-    for (int z = cz - r; z <= cz + r; ++z) {
-      if (z < 0 || z >= g.n[2]) continue;
-      const double dz = slab(2, z);
-      if (dz * dz >= R2) continue;
-      for (int y = cy - r; y <= cy + r; ++y) {
-        if (y < 0 || y >= g.n[1]) continue;
-        const double dy = slab(1, y);
-        const double ryz = dz * dz + dy * dy;
-        if (ryz >= R2) continue;
-        // The row's cells within range: trimmed from both ends.
-        int a = x0, b = x1;
-        while (a < cx) {
-          const double d = slab(0, a);
-          if (ryz + d * d < R2) break;
-          ++a;
-        }
-        while (b > cx) {
-          const double d = slab(0, b);
-          if (ryz + d * d < R2) break;
-          --b;
-        }
-        run(start(g.code(a, y, z)), start(g.code(b, y, z) + 1));
-      }
-    }
-  };
+  const CellRows rows{g, cellOf, start, x, h, hBox, f, skin, cell, slack, rb};
 
   // One pass of distance tests (no counting pass that repeats them), in chunks of centres:
   // an upper bound of each list (the items in its rows), the lists written at those bounds
@@ -294,18 +311,32 @@ NeighbourList buildOrderedHalfList(const Vec3View& x, const ScalarView& h, const
   return nl;
 }
 
-NeighbourList bruteForceNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
-                                      int numItems, double hMargin, double skin, bool half) {
-  const double f = CubicSpline::kSupport * (1 + hMargin);
-  auto visit = [=] KOKKOS_FUNCTION(int i, auto&& emit) {
+namespace {
+// Every item within range of centre i, by testing all of them (the brute-force reference):
+// operator()(i, emit) calls emit(k) for each neighbour k.
+struct AllPairs {
+  Vec3View x;
+  ScalarView h;
+  int numItems;
+  double f, skin;
+  bool half;
+
+  template <class Emit>
+  KOKKOS_INLINE_FUNCTION void operator()(int i, Emit&& emit) const {
     for (int k = 0; k < numItems; ++k) {
       if (k == i || (half && k < i)) continue;
       const double rx = x(i, 0) - x(k, 0), ry = x(i, 1) - x(k, 1), rz = x(i, 2) - x(k, 2);
       const double cut = f * (h(i) > h(k) ? h(i) : h(k)) + skin;
       if (rx * rx + ry * ry + rz * rz < cut * cut) emit(k);
     }
-  };
-  return listFrom(visit, numCentres);
+  }
+};
+}  // namespace
+
+NeighbourList bruteForceNeighbourList(const Vec3View& x, const ScalarView& h, int numCentres,
+                                      int numItems, double hMargin, double skin, bool half) {
+  const double f = CubicSpline::kSupport * (1 + hMargin);
+  return listFrom(AllPairs{x, h, numItems, f, skin, half}, numCentres);
 }
 
 }  // namespace shrike
