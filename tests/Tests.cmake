@@ -335,12 +335,15 @@ set(ranks_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ranks_check.py
 # sphere perforating an eroding plate (the surface rebuilt from the eroded set on every rank);
 # the rigid projectile through it by eroding Nodes to Surface (the slaves' liveness too); the
 # three-blade rotor (the forces of nodes tied to a rigid body summed on every rank's copy, as
-# the hub's resultant, its drive's work and the blade monitor's root loads need them).
+# the hub's resultant, its drive's work and the blade monitor's root loads need them); the
+# Lagrangian bird on the fan to 0.4 ms (Nodes to Surface with every bird node a slave: before
+# 2026-12-25 the ranks held different lists of the bird's inner nodes, so 2 ranks lost a third
+# of the slaves, contact energy 42 J against 104 J at 1 rank, and 3 ranks stopped in MPI).
 foreach(case sph_collision verification/sod verification/fe_cantilever verification/shell_cantilever
         verification/bird_shell verification/contact_sphere verification/contact_fe_block fan_birdstrike
         verification/preload_bar verification/preload_shell_bar verification/eroding_perforation
         verification/eroding_rigid_perforation verification/blade_monitor
-        verification/solid_to_sph_perforation)
+        verification/solid_to_sph_perforation fan_birdstrike_lagrangian)
   get_filename_component(name ${case} NAME)
   if(name STREQUAL "sod")
     set(args --end-time 0.03
@@ -358,6 +361,8 @@ foreach(case sph_collision verification/sod verification/fe_cantilever verificat
         --replace "{-4.7, -4.8, 0.5}" "{-4.7, -4.8, 0.05}" --replace "{5.3, 5.2, 6.5}" "{5.3, 5.2, 6.05}")
   elseif(name STREQUAL "fan_birdstrike")
     set(args --end-time 0.6)
+  elseif(name STREQUAL "fan_birdstrike_lagrangian")
+    set(args --end-time 0.4)  # erosion has exposed inner bird nodes to the blades
   elseif(name MATCHES "^preload")
     set(args --end-time 0.1)
   elseif(name STREQUAL "blade_monitor")

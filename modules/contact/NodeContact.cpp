@@ -62,7 +62,8 @@ class NodeSurfaceContact : public ContactInterface {
                    "(LS-DYNA SOFT = 1, SOFSCL); the only term for rigid masters");
     s.string("Slave Nodes", "Exterior",
              "'Exterior': the nodes of the slave parts' exterior faces; 'All': every node of the "
-             "slave parts (an eroding part, e.g. a Lagrangian bird, exposes its inner nodes: "
+             "slave parts' deformable blocks (an eroding part, e.g. a Lagrangian bird, exposes its "
+             "inner nodes: "
              "LS-DYNA's ERODING_NODES_TO_SURFACE)")
         .oneOf({"Exterior", "All"});
     s.boolean("Eroding", false,
@@ -102,9 +103,17 @@ class NodeSurfaceContact : public ContactInterface {
                "or set 'Eroding' to false)");
   }
 
-  // theory.md §5.5: every node of the eroding parts' blocks is held by every rank.
+  // theory.md §5.5: every node of the eroding parts' blocks is held by every rank; with
+  // `Slave Nodes` = All, every node of the slave parts' blocks (the slave list is the same on
+  // every rank: 3 ranks split the Lagrangian bird, and the ranks' lists of its nodes differed).
   void prepare(Model& model) override {
     if (eroding_) ErodingSurface::prepare(model, interfaceParts(model));
+    if (p_.string("Slave Nodes") == "All") {
+      std::vector<int> slaves;
+      for (const auto& n : p_.strings("Slave Parts"))
+        slaves.push_back(partIndex(model, n, p_, "Slave Parts"));
+      ErodingSurface::prepare(model, slaves);
+    }
   }
 
   std::string name() const override { return "contact " + name_; }
@@ -209,11 +218,13 @@ class NodeSurfaceContact : public ContactInterface {
       }
     }
     if (p_.string("Slave Nodes") == "All") {
-      // Every node of the slave parts, inner ones too (erosion exposes them).
-      auto hp = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.part);
-      for (int i = 0; i < model.nodes.count; ++i) {
-        if (hp(i) < 0 || size_t(hp(i)) >= np || !isSlave[size_t(hp(i))]) continue;
-        addNode(i, 0.0, true);
+      // Every node of the slave parts' deformable blocks, inner ones too (erosion exposes
+      // them), in the blocks' face order: the same list on every rank (each holds them all,
+      // prepare()). A rigid body's inner nodes are never exposed.
+      for (const auto& E : model.elements) {
+        if (E.body >= 0 || !isSlave[size_t(E.part)]) continue;
+        for (const auto& f : E.allFaces)
+          for (int a = 0; a < 4; ++a) addNode(f[size_t(a)], 0.0, true);
       }
     }
     if (symmetric_) addNodes(other, false);
