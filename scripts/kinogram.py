@@ -26,6 +26,8 @@ def main():
     ap.add_argument("-o", "--output", default="kinogram.png")
     ap.add_argument("--times", default="0.3,0.6,0.9,1.5,1.8,2.1,2.7,3.0,3.3")
     ap.add_argument("--bird", default="bird")
+    ap.add_argument("--bird-label", default="SPH bird",
+                    help="the bird in the sheet's title (a hex8 bird: 'Lagrangian bird')")
     ap.add_argument("--blades", default="fan_blades")
     ap.add_argument("--aim", default="0,600,0", help="the bird's aim point x,y,z (mm)")
     ap.add_argument("--blade-field", default="", help="element field colouring the blades")
@@ -102,7 +104,8 @@ def main():
                            SaveScreenshot)
     what = ("blades coloured by " + args.blade_field.lower().replace("_", " ") + " " + args.blade_range.replace(",", "-")) if args.blade_field else "nearby blades"
     assemble(frames, args.output,
-             "Bird strike on a fan at 3500 rpm: SPH bird (pressure 0-0.05 GPa) and " + what,
+             "Bird strike on a fan at 3500 rpm: " + args.bird_label + " (pressure 0-0.05 GPa) and "
+             + what,
              3, 3, (12, 9.8))
     print("kinogram: " + args.output)
 
