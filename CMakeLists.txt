@@ -77,7 +77,7 @@ target_include_directories(shrike_stack SYSTEM INTERFACE ${Trilinos_INCLUDE_DIRS
 target_link_libraries(shrike_stack INTERFACE ${Trilinos_LIBRARIES} ${EXODUS_LIB} ${NETCDF_LIB}
                       MPI::MPI_CXX)
 
-set(SHRIKE_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+set(SHRIKE_WARNINGS -Wall -Wextra -Wshadow -Wno-unused-parameter)
 
 # One library target per part. Components register themselves from static initialisers, so the
 # apps link the module libraries whole (see shrike_all below).

@@ -7,11 +7,11 @@
 namespace shrike {
 
 void NodeData::resize(int n) {
-  int count = 0;
-  forEachField([&](auto&) { ++count; });
+  int fields = 0;
+  forEachField([&](auto&) { ++fields; });
   constexpr int names = int(sizeof(kFieldNames) / sizeof(kFieldNames[0]));
-  if (count != names)
-    throw std::logic_error("NodeData: forEachField has " + std::to_string(count) +
+  if (fields != names)
+    throw std::logic_error("NodeData: forEachField has " + std::to_string(fields) +
                            " fields but kFieldNames " + std::to_string(names) + " names");
   int k = 0;
   forEachField([&](auto& view) {

@@ -75,17 +75,17 @@ int Model::addNodeSet(const std::string& name) {
 
 namespace shrike {
 void Model::sumAll(std::vector<double>& values) const {
-  const ScopedTimer t(reductions_);
+  const ScopedTimer timed(reductions_);
   Comm::world().sumAll(values);
 }
 void Model::sumAll(std::vector<ExactSum>& values) const {
-  const ScopedTimer t(reductions_);
+  const ScopedTimer timed(reductions_);
   Comm::world().sumAll(values);
 }
 void Model::addNodeLoads(const NodeLoads& loads, const Vec3View& target) const {
   std::vector<double> gathered;
   if (Comm::world().size() > 1) {
-    const ScopedTimer t(reductions_);
+    const ScopedTimer timed(reductions_);
     gathered = Comm::world().allGather(loads.data);
   }
   const std::vector<double>& all = Comm::world().size() > 1 ? gathered : loads.data;
@@ -117,11 +117,11 @@ void Model::addNodeLoads(const NodeLoads& loads, const Vec3View& target) const {
   Kokkos::deep_copy(target, f);
 }
 std::vector<double> Model::allGather(const std::vector<double>& values) const {
-  const ScopedTimer t(reductions_);
+  const ScopedTimer timed(reductions_);
   return Comm::world().allGather(values);
 }
 void Model::maxAll(std::vector<double>& values) const {
-  const ScopedTimer t(reductions_);
+  const ScopedTimer timed(reductions_);
   Comm::world().maxAll(values);
 }
 bool Model::rootRank() const {

@@ -14,7 +14,7 @@ namespace {
 
 std::string rangeOf(const Param& p) {
   std::string r;
-  if (p.type == ParamType::Real || p.type == ParamType::Integer || p.type == ParamType::RealArray)
+  if (p.type == ParamType::Double || p.type == ParamType::Integer || p.type == ParamType::RealArray)
     if (std::isfinite(p.lo) || std::isfinite(p.hi)) r = p.rangeText();
   if (!p.choices.empty()) {
     for (size_t i = 0; i < p.choices.size(); ++i) r += (i ? " \\| " : "") + p.choices[i];

@@ -21,7 +21,7 @@ namespace shrike {
 
 const char* teuchosTypeName(ParamType t) {
   switch (t) {
-    case ParamType::Real:
+    case ParamType::Double:
       return "double";
     case ParamType::Integer:
       return "int";
@@ -56,7 +56,7 @@ std::string Param::rangeText() const {
 std::string Param::defaultText() const {
   if (required) return "required";
   switch (type) {
-    case ParamType::Real:
+    case ParamType::Double:
       return number(realDefault);
     case ParamType::Integer:
       return std::to_string(intDefault);
@@ -94,7 +94,7 @@ Param& Spec::add(Param p) {
 Param& Spec::real(const std::string& name, double def, const std::string& unit,
                   const std::string& doc) {
   Param p;
-  p.name = name, p.type = ParamType::Real, p.realDefault = def, p.unit = unit, p.doc = doc;
+  p.name = name, p.type = ParamType::Double, p.realDefault = def, p.unit = unit, p.doc = doc;
   return add(p);
 }
 Param& Spec::realRequired(const std::string& name, const std::string& unit,
@@ -417,7 +417,7 @@ std::string typeOf(const Teuchos::ParameterEntry& e) {
 
 bool hasType(const Teuchos::ParameterEntry& e, ParamType t) {
   switch (t) {
-    case ParamType::Real:
+    case ParamType::Double:
       return e.isType<double>();
     case ParamType::Integer:
       return e.isType<int>();
@@ -445,7 +445,7 @@ std::string valueText(const Teuchos::ParameterEntry& e) {
 
 void setDefault(Teuchos::ParameterList& valid, const Param& p) {
   switch (p.type) {
-    case ParamType::Real:
+    case ParamType::Double:
       valid.set(p.name, p.realDefault, p.doc);
       break;
     case ParamType::Integer:
@@ -522,7 +522,7 @@ struct Validator {
         continue;
       }
       auto& e = list.getEntry(p->name);
-      if (p->type == ParamType::Real && e.isType<int>())
+      if (p->type == ParamType::Double && e.isType<int>())
         list.set(p->name, double(list.get<int>(p->name)));
       if (!hasType(list.getEntry(p->name), p->type))
         fail(path, "parameter '" + p->name + "' has type " + typeOf(e) + " (value " + valueText(e) +
@@ -538,9 +538,9 @@ struct Validator {
 
     // 4. Values: ranges, choices, vector sizes.
     for (auto* p : params) {
-      if (p->type == ParamType::Real || p->type == ParamType::Integer) {
-        const double v =
-            p->type == ParamType::Real ? list.get<double>(p->name) : double(list.get<int>(p->name));
+      if (p->type == ParamType::Double || p->type == ParamType::Integer) {
+        const double v = p->type == ParamType::Double ? list.get<double>(p->name)
+                                                      : double(list.get<int>(p->name));
         const bool belowLo = p->loOpen ? !(v > p->lo) : !(v >= p->lo);
         const bool aboveHi = p->hiOpen ? !(v < p->hi) : !(v <= p->hi);
         if (std::isnan(v) || belowLo || aboveHi)

@@ -19,13 +19,13 @@ class ParameterList;
 
 namespace shrike {
 
-enum class ParamType { Real, Integer, Boolean, String, Vec3, StringArray, RealArray };
+enum class ParamType { Double, Integer, Boolean, String, Vec3, StringArray, RealArray };
 const char* teuchosTypeName(ParamType t);
 
 // One declared parameter.
 struct Param {
   std::string name;
-  ParamType type = ParamType::Real;
+  ParamType type = ParamType::Double;
   std::string doc;
   std::string unit;  // "" for dimensionless
   bool required = false;

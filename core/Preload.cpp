@@ -201,8 +201,8 @@ Measures measure(Model& model, const IntView& free, const PreloadOptions& o,
           fPrev(i, d) = f(i, d);
         }
         if (!counted(i)) return;
-        double f[3];
-        load(m(i), x(i, 0), x(i, 1), x(i, 2), f);
+        double fl[3];
+        load(m(i), x(i, 0), x(i, 1), x(i, 2), fl);
         double ke = 0, r2 = 0, f2 = 0, uKu = 0, uMu = 0;
         for (int d = 0; d < 3; ++d) {
           ke += 0.5 * m(i) * vs(i, d) * vs(i, d) + 0.5 * Im(i) * w(i, d) * w(i, d);
@@ -210,10 +210,10 @@ Measures measure(Model& model, const IntView& free, const PreloadOptions& o,
           // velocity did not change): eq. (70).
           const double res = m(i) * (v(i, d) - vs(i, d)) * inv;
           r2 += res * res;
-          f2 += f[d] * f[d];
+          f2 += fl[d] * fl[d];
           // K u = f_c - r for the linear(ised) structure: eq. (69).
           const double u = x(i, d) - x0(i, d);
-          uKu += u * (f[d] - res);
+          uKu += u * (fl[d] - res);
           uMu += m(i) * u * u;
         }
         acc[0] += ke;

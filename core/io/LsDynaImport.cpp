@@ -714,14 +714,14 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
   // reads STYP 1 as a shell set only; a solid set when no shell set has the id is Shrike's).
   std::map<long long, std::string> elementSetSide;
   {
-    std::set<long long> used;
+    std::set<long long> contactSets;
     for (const ContactRec& c : s.contacts) {
-      if (c.sstyp == 1) used.insert(c.ssid);
-      if (c.mstyp == 1) used.insert(c.msid);
+      if (c.sstyp == 1) contactSets.insert(c.ssid);
+      if (c.mstyp == 1) contactSets.insert(c.msid);
     }
     for (const auto* sets : {&s.shellSets, &s.solidSets})
       for (const auto& [sid, set] : *sets)
-        if (!used.count(sid) || (sets == &s.solidSets && s.shellSets.count(sid)))
+        if (!contactSets.count(sid) || (sets == &s.solidSets && s.shellSets.count(sid)))
           s.warnings.push_back(set.where + ": " + (sets == &s.shellSets ? "shell" : "solid") +
                                " set " + std::to_string(sid) +
                                " is not a contact's surface (STYP 1): not used");
@@ -740,7 +740,7 @@ ImportedDeck importKeywordDeck(const std::string& deckFile, const ImportOptions&
       auto& at = blk.type == ElementType::Hex8 ? solidAt : shellAt;
       for (int e = 0; e < blk.numElements(); ++e) at[blk.elementIds[size_t(e)]] = {int(b), e};
     }
-    for (long long sid : used) {
+    for (long long sid : contactSets) {
       const bool shell = s.shellSets.count(sid) > 0;
       if (!shell && !s.solidSets.count(sid)) continue;  // the contact names the missing set
       const Set& set = shell ? s.shellSets.at(sid) : s.solidSets.at(sid);

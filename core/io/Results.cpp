@@ -200,16 +200,16 @@ void Results::open(const Model& model, const std::vector<std::string>& globals,
       blk.type = E.type;
       const int npe = nodesPerElement(E.type);
       std::vector<std::pair<long long, size_t>> order;  // by element id
-      const auto& all = feElementsAll[b];
-      for (size_t k = 0; k + size_t(npe) + 1 <= all.size(); k += size_t(npe) + 1)
-        order.emplace_back((long long)all[k], k);
+      const auto& rows = feElementsAll[b];
+      for (size_t k = 0; k + size_t(npe) + 1 <= rows.size(); k += size_t(npe) + 1)
+        order.emplace_back((long long)rows[k], k);
       std::sort(order.begin(), order.end());
       std::vector<long long> ids;
       for (const auto& [g, k] : order) {
         blk.elementIds.push_back(g);
         nextElementId = std::max(nextElementId, g);
         for (int a = 0; a < npe; ++a)
-          blk.connectivity.push_back(int(feIndex((long long)all[k + 1 + size_t(a)])));
+          blk.connectivity.push_back(int(feIndex((long long)rows[k + 1 + size_t(a)])));
         ids.push_back(g);
       }
       feElementIds_.push_back(ids);
@@ -381,14 +381,14 @@ void Results::write(const Model& model, const std::vector<double>& globals) {
   for (size_t b = 0; b < feElementsAll.size(); ++b) {
     const auto& ids = feElementIds_[b];
     std::vector<std::vector<double>> vals(size_t(nf), std::vector<double>(ids.size(), 0.0));
-    const auto& all = feElementsAll[b];
-    if (all.size() != ids.size() * size_t(nf + 1))
+    const auto& rows = feElementsAll[b];
+    if (rows.size() != ids.size() * size_t(nf + 1))
       throw RunError("output: elements of block '" + model.elements[b].name +
                      "' lost or duplicated in the gather");
-    for (size_t k = 0; k < all.size(); k += size_t(nf + 1)) {
+    for (size_t k = 0; k < rows.size(); k += size_t(nf + 1)) {
       const size_t j =
-          size_t(std::lower_bound(ids.begin(), ids.end(), (long long)all[k]) - ids.begin());
-      for (int f = 0; f < nf; ++f) vals[size_t(f)][j] = all[k + 1 + size_t(f)];
+          size_t(std::lower_bound(ids.begin(), ids.end(), (long long)rows[k]) - ids.begin());
+      for (int f = 0; f < nf; ++f) vals[size_t(f)][j] = rows[k + 1 + size_t(f)];
     }
     vals[5].clear(), vals[6].clear();  // not defined on FE blocks (truth table)
     element.push_back(std::move(vals));

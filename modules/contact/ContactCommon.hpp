@@ -283,9 +283,9 @@ KOKKOS_INLINE_FUNCTION FaceHit findPenetratedFace(const FaceSet& F, const Vec3Vi
       double Nc[4], e2 = 0;
       quadShape(cx, ce, Nc);
       for (int d = 0; d < 3; ++d) {
-        double c = 0;
-        for (int k = 0; k < 4; ++k) c += Nc[k] * X[k][d];
-        e2 += (p[d] - c) * (p[d] - c);
+        double xc = 0;
+        for (int k = 0; k < 4; ++k) xc += Nc[k] * X[k][d];
+        e2 += (p[d] - xc) * (p[d] - xc);
       }
       if (e2 < bestDist2) {
         bestDist2 = e2;

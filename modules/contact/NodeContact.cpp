@@ -682,7 +682,7 @@ class NodeSurfaceContact : public ContactInterface {
           // ... and the work of this force over the same step (eq. (56)).
           q[3] += -(halfDt * (Fs[0] * vrel[0] + Fs[1] * vrel[1] + Fs[2] * vrel[2]));
           pface(s) = best;
-          for (int q = 0; q < 4; ++q) pN(s, q) = Nq[q];
+          for (int corner = 0; corner < 4; ++corner) pN(s, corner) = Nq[corner];
           for (int d = 0; d < 3; ++d) pF(s, d) = Fs[d];
           mx = -g > mx ? -g : mx;
           cnt += 1;

@@ -358,14 +358,14 @@ class ParticleSurfaceContact : public ContactInterface {
           // The record for this step's work (addStepWork): face, shape functions, force and
           // the half-step relative velocity v^{n-1/2}.
           rface(i) = best;
-          for (int q = 0; q < 4; ++q) rN(i, q) = Nq[q];
+          for (int corner = 0; corner < 4; ++corner) rN(i, corner) = Nq[corner];
           for (int d = 0; d < 3; ++d) rF(i, d) = Fp[d], rV(i, d) = vrh[d];
           cnt += 1;
           if (pr2 > 0) {
             // The probe: the particle's offset from the centre, in the face's plane.
             double d[3] = {p[0] - pc[0], p[1] - pc[1], p[2] - pc[2]};
             const double dn = d[0] * hit.n[0] + d[1] * hit.n[1] + d[2] * hit.n[2];
-            for (int q = 0; q < 3; ++q) d[q] -= dn * hit.n[q];
+            for (int comp = 0; comp < 3; ++comp) d[comp] -= dn * hit.n[comp];
             if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= pr2) q[3] += fn;
           }
         },

@@ -221,8 +221,8 @@ int addFeBlock(Model& model, const MeshData& mesh, int blockIndex, const std::st
       std::unordered_map<std::array<int, 4>, int, Hash> index;
       for (int e = 0; e < ne; ++e)
         for (int s = 0; s < 6; ++s) {
-          const auto [it, fresh] = index.emplace(key(e, s), int(E.allFaces.size()));
-          if (fresh) {
+          const auto [it, isNew] = index.emplace(key(e, s), int(E.allFaces.size()));
+          if (isNew) {
             E.allFaces.push_back({hconn(e, side[s][0]), hconn(e, side[s][1]), hconn(e, side[s][2]),
                                   hconn(e, side[s][3])});
             E.allFaceElements.push_back({(long long)hgid(e), -1});

@@ -237,8 +237,8 @@ TEST(ShellCantilever, FirstBendingFrequency) {
     sim.scheduler().step(model);
     auto x0 = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x0);
     auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
-    const auto s = nodeSums(model, 2, [&](int i, std::vector<double>& s) {
-      if (x0(i, 0) > Lb - 1e-9) s[0] += x(i, 2) - x0(i, 2), s[1] += 1;
+    const auto s = nodeSums(model, 2, [&](int i, std::vector<double>& acc) {
+      if (x0(i, 0) > Lb - 1e-9) acc[0] += x(i, 2) - x0(i, 2), acc[1] += 1;
     });
     const double u = s[0] / s[1];
     if (model.t.time > 0.2 && ((uPrev > 0 && u <= 0) || (uPrev < 0 && u >= 0)))
