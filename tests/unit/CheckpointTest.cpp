@@ -323,9 +323,11 @@ TEST(Checkpoint, KeepsTheNewestAndNoTemporary) {
   std::vector<long long> steps;
   for (const auto& [k, p] : series) steps.push_back(k);
   EXPECT_EQ(steps, (std::vector<long long>{30, 40, 50}));
-  for (const auto& e : std::filesystem::directory_iterator(std::string(dir)))
-    if (e.path().filename() != "other.ckpt.000000001.h5.tmp")
+  for (const auto& e : std::filesystem::directory_iterator(std::string(dir))) {
+    if (e.path().filename() != "other.ckpt.000000001.h5.tmp") {
       EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+    }
+  }
   EXPECT_TRUE(std::filesystem::exists(ck / "other.ckpt.000000001.h5.tmp"));
 }
 
