@@ -55,7 +55,7 @@ namespace {
 // the body of forEachFieldOf's generic lambda: CUDA takes no device lambda inside one.
 template <class V>
 void copyRows(const V& f, const IntView& src, int first, int begin, int end) {
-  const int nc = int(V::rank) == 1 ? 1 : int(f.extent(1));
+  const int nc = componentsOf(f);
   Kokkos::parallel_for(
       "shrike::mirror_copy", RangePolicy(begin, end), KOKKOS_LAMBDA(int m) {
         for (int c = 0; c < nc; ++c) component(f, first + m, c) = component(f, src(m), c);

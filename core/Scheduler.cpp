@@ -234,19 +234,6 @@ void Scheduler::computeForces(Model& model) {
 }
 
 namespace {
-// Whether every component of item i of a floating-point view is finite. A function, not inline
-// in the kernel: CUDA's device lambdas cannot first capture a variable inside `if constexpr`.
-template <class V>
-KOKKOS_INLINE_FUNCTION bool isFiniteItem(const V& view, int i) {
-  bool ok = true;
-  if constexpr (int(V::rank) == 1) {
-    ok = kmath::isfinite(view(i));
-  } else {
-    for (size_t k = 0; k < view.extent(1); ++k) ok = ok && kmath::isfinite(view(i, k));
-  }
-  return ok;
-}
-
 // The first of items 0..n-1 with a non-finite component in `view`, or -1 (integer views: -1).
 template <class V>
 int firstNonFinite(const V& view, int n) {
@@ -257,10 +244,13 @@ int firstNonFinite(const V& view, int n) {
     if (n <= 0 || view.extent(0) == 0) return -1;
     int first = INT_MAX;
     const int m = view.extent(0) < size_t(n) ? int(view.extent(0)) : n;
+    const int nc = componentsOf(view);
     Kokkos::parallel_reduce(
         "shrike::check_finite", RangePolicy(0, m),
         KOKKOS_LAMBDA(int i, int& b) {
-          if (!isFiniteItem(view, i) && i < b) b = i;
+          bool ok = true;
+          for (int k = 0; k < nc; ++k) ok = ok && kmath::isfinite(component(view, i, k));
+          if (!ok && i < b) b = i;
         },
         Kokkos::Min<int>(first));
     return first == INT_MAX ? -1 : first;

@@ -56,6 +56,15 @@ using HostMirror = typename V::HostMirror;
 
 using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
 
+// The components of one item of a per-item view: 1 for rank 1, extent(1) for rank 2.
+template <class V>
+KOKKOS_INLINE_FUNCTION constexpr int componentsOf(const V& v) {
+  if constexpr (int(V::rank) == 1)
+    return 1;
+  else
+    return int(v.extent(1));
+}
+
 // Component c of item i of a per-item view, of rank 1 (c = 0) or 2: one kernel for both ranks,
 // with no `if constexpr` in the kernel (CUDA's device lambdas cannot first capture inside one).
 template <class V>

@@ -61,14 +61,6 @@ ExchangeOptions MpiExchange::options(const Params& p) {
 
 namespace {
 
-template <class V>
-constexpr int componentsOf(const V& v) {
-  if constexpr (V::rank == 1)
-    return 1;
-  else
-    return int(v.extent(1));
-}
-
 // The doubles one item of group g takes in a transfer buffer.
 int perItem(ParticleSet& P, FieldGroup g) {
   int per = 0;

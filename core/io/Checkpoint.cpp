@@ -460,14 +460,6 @@ class H5Reader : public StateReader {
 
 // ---------------------------------------------------------------- model fields -------
 
-template <class V>
-constexpr int componentsOf(const V& v) {
-  if constexpr (V::rank == 1)
-    return 1;
-  else
-    return int(v.extent(1));
-}
-
 // Rows of `view` at `idx` (items of `per` consecutive entries each), as doubles.
 template <class V>
 std::vector<double> rowsOf(const V& view, const std::vector<int>& idx, int per) {

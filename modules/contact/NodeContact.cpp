@@ -108,12 +108,8 @@ class NodeSurfaceContact : public ContactInterface {
   // every rank: 3 ranks split the Lagrangian bird, and the ranks' lists of its nodes differed).
   void prepare(Model& model) override {
     if (eroding_) ErodingSurface::prepare(model, interfaceParts(model));
-    if (p_.string("Slave Nodes") == "All") {
-      std::vector<int> slaves;
-      for (const auto& n : p_.strings("Slave Parts"))
-        slaves.push_back(partIndex(model, n, p_, "Slave Parts"));
-      ErodingSurface::prepare(model, slaves);
-    }
+    if (p_.string("Slave Nodes") == "All")
+      ErodingSurface::prepare(model, partsOf(model, {"Slave Parts"}));
   }
 
   std::string name() const override { return "contact " + name_; }
@@ -217,28 +213,22 @@ class NodeSurfaceContact : public ContactInterface {
         for (int i : setNodes) addNode(i, half[size_t(i)], true);
       }
     }
-    if (p_.string("Slave Nodes") == "All") {
-      // Every node of the slave parts' deformable blocks, inner ones too (erosion exposes
-      // them), in the blocks' face order: the same list on every rank (each holds them all,
-      // prepare()). A rigid body's inner nodes are never exposed.
-      for (const auto& E : model.elements) {
-        if (E.body >= 0 || !isSlave[size_t(E.part)]) continue;
-        for (const auto& f : E.allFaces)
-          for (int a = 0; a < 4; ++a) addNode(f[size_t(a)], 0.0, true);
-      }
-    }
+    // Every node of a deformable block, inner ones too (erosion exposes them), in the block's
+    // face order: the same list on every rank (each holds them all, prepare()).
+    auto addBlockNodes = [&](const ElementBlockData& E, bool first) {
+      for (const auto& f : E.allFaces)
+        for (int a = 0; a < 4; ++a) addNode(f[size_t(a)], 0.0, first);
+    };
+    if (p_.string("Slave Nodes") == "All")  // a rigid body's inner nodes are never exposed
+      for (const auto& E : model.elements)
+        if (E.body < 0 && isSlave[size_t(E.part)]) addBlockNodes(E, true);
     if (symmetric_) addNodes(other, false);
-    if (eroding_) {
-      // Every node of the parts' deformable blocks (erosion exposes the inner ones), in the
-      // blocks' face order: the same list on every rank (each holds them all, prepare()).
+    if (eroding_)
       for (const auto& E : model.elements) {
         if (E.body >= 0) continue;
         const bool slave = isSlave[size_t(E.part)], master = isMaster[size_t(E.part)];
-        if (!slave && !(master && symmetric_)) continue;
-        for (const auto& f : E.allFaces)
-          for (int a = 0; a < 4; ++a) addNode(f[size_t(a)], 0.0, slave);
+        if (slave || (master && symmetric_)) addBlockNodes(E, slave);
       }
-    }
     numSlaves_ = int(node.size());
     // The neighbourhood a node must not contact (theory.md §5.4): the nodes of the faces it
     // belongs to; a face with one of them is excluded. Every face of the model's exterior
@@ -478,8 +468,12 @@ class NodeSurfaceContact : public ContactInterface {
 
   // The parts of the interface, slaves and masters (the eroding contact follows them all).
   std::vector<int> interfaceParts(const Model& model) const {
+    return partsOf(model, {"Slave Parts", "Master Parts"});
+  }
+  // The parts named in the parameters `keys`, sorted, each once.
+  std::vector<int> partsOf(const Model& model, std::initializer_list<const char*> keys) const {
     std::vector<int> parts;
-    for (const char* key : {"Slave Parts", "Master Parts"})
+    for (const char* key : keys)
       for (const auto& n : p_.strings(key)) parts.push_back(partIndex(model, n, p_, key));
     std::sort(parts.begin(), parts.end());
     parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
