@@ -10,6 +10,7 @@ shrike_library(shrike_core
   Parameters.cpp
   Registry.cpp
   Comm.cpp
+  Collective.cpp
   comm/Rcb.cpp
   comm/MpiExchange.cpp
   comm/NodeExchange.cpp

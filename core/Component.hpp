@@ -1,8 +1,8 @@
 // What the scheduler runs. A component joins named phases of the step (theory.md §8) and may
-// bound the time step and add to the global sums. Components do not call MPI: the scheduler
-// refreshes halos and reduces the global sums between phases. (Some still reduce through
-// Model::sumAll / maxAll / allGather, which core carries out: rigid bodies and the contacts;
-// issue 21 part 2 moves those into the scheduler too.)
+// bound the time step and add to the global sums. Components never call MPI nor start a
+// collective: the scheduler refreshes halos and reduces the global sums between phases, and
+// what a component needs combined over the ranks midway through its work it declares between
+// two stages of that work (runStage, core/Collective.hpp), which the scheduler combines.
 #pragma once
 
 #include <limits>
@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/Collective.hpp"
 #include "core/Model.hpp"
 
 namespace shrike {
@@ -35,7 +36,18 @@ class Component {
   virtual ~Component() = default;
   virtual std::string name() const = 0;
   virtual std::vector<Phase> phases() const = 0;
-  virtual void run(Phase phase, Model& model) = 0;
+  // The component's work in a phase, when it needs nothing combined over the ranks midway.
+  virtual void run(Phase, Model&) {}
+  // The work in stages, when it does (a rigid body's resultant force, a contact's fastest
+  // particle, its total force): stage k = 0, 1, ... reads in `c` the combination over the ranks
+  // of what stage k - 1 declared there (core/Collective.hpp), may declare what the next stage
+  // needs, and returns false when the work is done. Every rank goes through the same stages,
+  // so a stage declares the same kinds of values on every rank. The default: run() alone.
+  virtual bool runStage(Phase phase, int stage, Model& model, Collective& c) {
+    (void)stage, (void)c;
+    run(phase, model);
+    return false;
+  }
   // The field groups this component reads on ghost particles in a phase: the scheduler
   // refreshes them just before that phase (theory.md §6).
   virtual std::vector<std::pair<Phase, FieldGroup>> ghostFields() const { return {}; }
@@ -50,10 +62,13 @@ class Component {
   // Verlet skin is used up): the scheduler then migrates, re-sorts and rebuilds on all ranks.
   virtual bool needsRebuild(const Model&) const { return false; }
   // Between two steps, before the neighbour search (theory.md §4.6): turns items into others
-  // (failed solid elements into particles). Called on every rank at once, so it may gather
-  // through the Model; returns true (the same on every rank) when particles were woken or
-  // moved, and the scheduler then migrates, re-sorts and rebuilds. Not called in the pre-load.
-  virtual bool convertItems(Model&) { return false; }
+  // (failed solid elements into particles), in stages as runStage. Sets `converted` (the same
+  // on every rank) when particles were woken or moved, and the scheduler then migrates,
+  // re-sorts and rebuilds. Not called in the pre-load.
+  virtual bool convertItems(int stage, Model& model, Collective& c, bool& converted) {
+    (void)stage, (void)model, (void)c, (void)converted;
+    return false;
+  }
   // The distance within which this component's items interact (halo width, sort cell size).
   virtual double interactionRange(const Model&) const { return 0; }
   // Adds this rank's share of energies and other history quantities: each item's term (or a
@@ -92,6 +107,13 @@ class BoundaryCondition : public Component {
   static constexpr const char* kKind = "Boundary Condition";
   // Called once the parts are built (sets resolved, initial values applied).
   virtual void setup(Model&) {}
+  // The set-up in stages, when it needs values combined over the ranks (as runStage). The
+  // default: setup() alone.
+  virtual bool setupStage(int stage, Model& model, Collective& c) {
+    (void)stage, (void)c;
+    setup(model);
+    return false;
+  }
 };
 
 // A monitor: time-history columns measured on the model's state (Component::addSums), selected

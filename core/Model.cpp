@@ -82,13 +82,7 @@ void Model::sumAll(std::vector<ExactSum>& values) const {
   const ScopedTimer timed(reductions_);
   Comm::world().sumAll(values);
 }
-void Model::addNodeLoads(const NodeLoads& loads, const Vec3View& target) const {
-  std::vector<double> gathered;
-  if (Comm::world().size() > 1) {
-    const ScopedTimer timed(reductions_);
-    gathered = Comm::world().allGather(loads.data);
-  }
-  const std::vector<double>& all = Comm::world().size() > 1 ? gathered : loads.data;
+void Model::addNodeLoads(const std::vector<double>& all, const Vec3View& target) const {
   const size_t n = all.size() / NodeLoads::kStride;
   if (n == 0) return;
   if (nodeIndexFor_ != nodes.count) {
@@ -119,6 +113,10 @@ void Model::addNodeLoads(const NodeLoads& loads, const Vec3View& target) const {
 std::vector<double> Model::allGather(const std::vector<double>& values) const {
   const ScopedTimer timed(reductions_);
   return Comm::world().allGather(values);
+}
+void Model::combine(Collective& c) const {
+  const ScopedTimer timed(reductions_);
+  c.combine();
 }
 void Model::maxAll(std::vector<double>& values) const {
   const ScopedTimer timed(reductions_);

@@ -12,6 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/Collective.hpp"
 #include "core/ExactSum.hpp"
 #include "core/FeData.hpp"
 #include "core/MeshData.hpp"
@@ -152,17 +153,20 @@ struct Model {
   // (unknown, empty, or of another element type).
   int meshBlock(const std::string& name, ElementType type, const Params& part) const;
   std::vector<std::pair<std::string, std::string>> blockParts;  // mesh block -> part
-  // Global reductions for components that need a value over all ranks inside a phase (a rigid
-  // body's resultant): core does the communication.
+  // Global reductions for core (the pre-load's convergence measure). Modules never call them:
+  // they declare what they need combined in a stage's Collective (tests/layering).
   void sumAll(std::vector<double>& values) const;
   void sumAll(std::vector<ExactSum>& values) const;  // exact: the same bits on any rank count
   void maxAll(std::vector<double>& values) const;
   // Loads on FE nodes that any rank may compute (contact reactions), added to `target` in one
-  // order on every rank (theory.md §6.4): every rank's records reach every rank, sorted by key,
-  // and each adds w_j F to its nodes j, so every copy of a node gets the same sum on any number
-  // of ranks. Collective.
-  void addNodeLoads(const NodeLoads& loads, const Vec3View& target) const;
+  // order on every rank (theory.md §6.4): every rank's records (NodeLoads::data, gathered to
+  // every rank by a stage's Collective) sorted by key, each rank adds w_j F to its nodes j, so
+  // every copy of a node gets the same sum on any number of ranks.
+  void addNodeLoads(const std::vector<double>& all, const Vec3View& target) const;
   std::vector<double> allGather(const std::vector<double>& values) const;  // rank order
+  // What a component's stage declared, combined over the ranks (core/Collective.hpp): for the
+  // scheduler, which runs every rank through the same stages.
+  void combine(Collective& c) const;
   // Seconds spent in those reductions (waiting for other ranks included): the scheduler takes
   // them out of the phases' compute time that balancing by time measures.
   double reductionSeconds() const { return reductions_.seconds; }

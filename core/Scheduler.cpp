@@ -70,8 +70,14 @@ void Scheduler::timerRange(std::vector<double>& lo, std::vector<double>& hi) con
 
 void Scheduler::runPhase(Phase p, Model& model) {
   ScopedTimer t(timers_[int(p)]);
-  for (Component* c : byPhase_[int(p)])
-    if (!model.preload || c->preload()) c->run(p, model);
+  for (Component* c : byPhase_[int(p)]) {
+    if (model.preload && !c->preload()) continue;
+    // The stages of the component's work, with what each declares combined over the ranks
+    // before the next (every rank runs the same stages: core/Collective.hpp).
+    Collective all;
+    for (int k = 0; c->runStage(p, k, model, all); ++k)
+      if (all.declared()) model.combine(all);
+  }
 }
 
 // Every group a phase reads on ghosts in one exchange: the State and Stress groups the forces
@@ -199,7 +205,13 @@ double Scheduler::stableTimeStep(const Model& model) {
 void Scheduler::computeForces(Model& model) {
   bool stale = model.t.step == 0 && model.t.dtPrev == 0;
   if (!model.preload)
-    for (const auto& c : components_) stale = c->convertItems(model) || stale;
+    for (const auto& c : components_) {
+      Collective all;
+      bool converted = false;
+      for (int k = 0; c->convertItems(k, model, all, converted); ++k)
+        if (all.declared()) model.combine(all);
+      stale = converted || stale;
+    }
   for (const auto& c : components_)
     stale = stale || ((!model.preload || c->preload()) && c->needsRebuild(model));
   model.rebuild = false;

@@ -328,20 +328,27 @@ void Simulation::setup() {
     if (model_.nodes.count > 0) scheduler_.setNodeExchange(MpiNodeExchange::distribute(model_));
   }
 
+  // Every rank sets a component up through the same stages, with what each declares combined
+  // over the ranks before the next (core/Collective.hpp).
+  auto setUp = [&](BoundaryCondition& bc) {
+    Collective all;
+    for (int k = 0; bc.setupStage(k, model_, all); ++k)
+      if (all.declared()) model_.combine(all);
+  };
   const Params bcs = in.sublist("Boundary Conditions");
   for (const auto& name : bcs.sublistNames()) {
     std::shared_ptr<BoundaryCondition> bc = Factory<BoundaryCondition>::create(bcs.sublist(name));
-    bc->setup(model_);
+    setUp(*bc);
     scheduler_.add(bc);
   }
 
   for (const auto& c : contactList) {
-    c->setup(model_);
+    setUp(*c);
     scheduler_.add(c);
   }
 
   for (const auto& m : monitorList) {
-    m->setup(model_);
+    setUp(*m);
     scheduler_.add(m);
   }
 

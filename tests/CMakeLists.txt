@@ -110,6 +110,11 @@ else()
                   "scripts/setup installs it")
 endif()
 
+# Physics never starts a collective (issue 21 part 2): no MPI, Comm or reduction call in modules/.
+add_test(NAME layering.no_collectives
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/layering/check_no_collectives ${PROJECT_SOURCE_DIR})
+set_tests_properties(layering.no_collectives PROPERTIES LABELS unit)
+
 # The kernels compile for CUDA (issue 21 §3): every kernel translation unit through nvcc's front
 # end with Kokkos's CUDA macros (tests/cuda/check_kernels). Debian's Kokkos has no CUDA backend,
 # so this is the check that a CUDA build elsewhere would not stop on our device lambdas. nvcc is

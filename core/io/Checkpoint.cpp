@@ -87,6 +87,18 @@ uint64_t sumShares(uint64_t mine) {
   return s;
 }
 
+}  // namespace
+
+void StateWriter::gathered(const std::string& name, const std::vector<double>& mine) {
+  values(name, Comm::world().allGather(mine));
+}
+
+long long StateReader::totalOverRanks(long long mine) const {
+  return Comm::world().sumAll(mine);
+}
+
+namespace {
+
 class H5Writer : public StateWriter {
  public:
   explicit H5Writer(const std::string& file) : file_(file) {

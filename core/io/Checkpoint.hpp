@@ -35,6 +35,9 @@ class StateWriter {
   virtual void items(const std::string& group, const std::string& field,
                      const std::vector<long long>& keys, const std::vector<double>& rows,
                      int per) = 0;
+  // Values each rank holds a part of, written as every rank's one after another in rank order
+  // (read back whole on every rank by StateReader::values).
+  void gathered(const std::string& name, const std::vector<double>& mine);
   void setScope(const std::string& scope) { scope_ = scope; }
 
  protected:
@@ -58,6 +61,8 @@ class StateReader {
                                     const std::vector<long long>& keys, int per) const = 0;
   // The number of keys of a group (0 when the group is absent).
   virtual long long count(const std::string& group) const = 0;
+  // The sum over the ranks of each rank's `mine` (the items the model holds, against count()).
+  long long totalOverRanks(long long mine) const;
   // The number of ranks that wrote the file.
   virtual int ranks() const = 0;
   const std::string& file() const { return file_; }

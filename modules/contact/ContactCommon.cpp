@@ -342,7 +342,7 @@ void ErodingSurface::setup(Model& model, const std::vector<int>& parts,
     known_[size_t(b)].assign(size_t(model.elements[size_t(b)].numElements()), 0);
 }
 
-bool ErodingSurface::update(Model& model) {
+std::vector<double> ErodingSurface::freshlyEroded(const Model& model) {
   std::vector<double> fresh;  // (block, gid) of this rank's newly eroded elements
   for (int b : blocks_) {
     const auto& E = model.elements[size_t(b)];
@@ -356,7 +356,10 @@ bool ErodingSurface::update(Model& model) {
         fresh.push_back(double(b)), fresh.push_back(double(gid(e)));
       }
   }
-  const std::vector<double> all = model.allGather(fresh);
+  return fresh;
+}
+
+bool ErodingSurface::add(const std::vector<double>& all) {
   for (size_t i = 0; i + 1 < all.size(); i += 2)
     eroded_.emplace(int(all[i]), (long long)all[i + 1]);
   return !all.empty();
@@ -609,9 +612,9 @@ void bucketCandidates(const FaceSet& F, const Vec3View& nodeX, const std::vector
   Kokkos::deep_copy(candStart, hs), Kokkos::deep_copy(candFace, hc);
 }
 
-void addContactLoads(Model& model, const FaceSet& F, int n, const IntView& face,
-                     const Kokkos::View<double* [4], Layout, MemSpace>& shape,
-                     const Vec3View& force, const GidView* keys, const IntView* slaveNode) {
+NodeLoads contactLoads(const Model& model, const FaceSet& F, int n, const IntView& face,
+                       const Kokkos::View<double* [4], Layout, MemSpace>& shape,
+                       const Vec3View& force, const GidView* keys, const IntView* slaveNode) {
   NodeLoads loads;
   if (n > 0) {
     auto fc = Kokkos::create_mirror_view_and_copy(HostSpace(), face);
@@ -635,20 +638,22 @@ void addContactLoads(Model& model, const FaceSet& F, int n, const IntView& face,
       loads.add(keys ? key(s) : GlobalId(s), c, node, w, Fv);
     }
   }
-  model.addNodeLoads(loads, model.nodes.fc);
+  return loads;
 }
 
-void Diagnostics::update(Model& model, const ExactSum f[3], const ExactSum& dEnergy, int count,
-                         double maxPen, bool first) {
+void Diagnostics::declare(std::vector<ExactSum>& sums, std::vector<double>& maxima,
+                          const ExactSum f[3], const ExactSum& dEnergy, int count, double maxPen) {
   energy += dEnergy;
-  std::vector<ExactSum> sums = {f[0], f[1], f[2], ExactSum(double(count))};
-  model.sumAll(sums);
-  std::vector<double> mx = {maxPen};
-  model.maxAll(mx);
+  sums.insert(sums.end(), {f[0], f[1], f[2], ExactSum(double(count))});
+  maxima.push_back(maxPen);
+}
+
+void Diagnostics::apply(const std::vector<ExactSum>& sums, const std::vector<double>& maxima,
+                        bool first) {
   force = {sums[0].value(), sums[1].value(), sums[2].value()};
   globalActive = (long long)sums[3].value();
   active = globalActive;
-  maxPenetration = mx[0];
+  maxPenetration = maxima[0];
   if (first) energy = ExactSum();  // no work at t = 0
 }
 

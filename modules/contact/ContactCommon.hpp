@@ -125,9 +125,11 @@ class ErodingSurface {
   // erosion of slave parts whose faces are no masters.
   void setup(Model& model, const std::vector<int>& parts,
              const std::vector<int>& surfaceParts = {});
-  // Gathers the elements that eroded since the last call on any rank (one small allGather,
-  // Model::allGather); true if the set grew (the face set must then be rebuilt).
-  bool update(Model& model);
+  // The elements of this rank that eroded since the last call, as records (block, gid) to be
+  // gathered to every rank (a Collective); add() then takes every rank's, and is true if the
+  // set grew (the face set must then be rebuilt).
+  std::vector<double> freshlyEroded(const Model& model);
+  bool add(const std::vector<double>& all);
   // The master faces for the eroded set known now, in block then face order (eq. (71)).
   FaceSet faces(Model& model);
   // For each face of the last faces(): 1 if erosion exposed it (not a face of the first set).
@@ -413,11 +415,12 @@ KOKKOS_INLINE_FUNCTION void addReaction(Access& contactForce, const FaceSet& F, 
 
 // This step's contact forces on the FE nodes from the slaves' records (theory.md eq. 52, §6.4):
 // slave s with face(s) >= 0 puts -N_a F on the face's nodes and, when `slaveNode` is given (FE
-// slaves), F on its own node; the records of every rank are added on every rank in the order of
-// keys(s), or of s itself without keys (Model::addNodeLoads), into the nodes' contact forces.
-void addContactLoads(Model& model, const FaceSet& F, int n, const IntView& face,
-                     const Kokkos::View<double* [4], Layout, MemSpace>& shape,
-                     const Vec3View& force, const GidView* keys, const IntView* slaveNode);
+// slaves), F on its own node. This rank's load records; gathered to every rank (a Collective),
+// they are added on every rank in the order of keys(s), or of s itself without keys
+// (Model::addNodeLoads), into the nodes' contact forces.
+NodeLoads contactLoads(const Model& model, const FaceSet& F, int n, const IntView& face,
+                       const Kokkos::View<double* [4], Layout, MemSpace>& shape,
+                       const Vec3View& force, const GidView* keys, const IntView* slaveNode);
 
 // theory.md §5.3: the faces' boxes grown by `margin` binned on a grid; slave i (point pts[3i..],
 // active[i]) lists the faces whose grown box holds it and that allow(i, face) accepts (all when
@@ -440,9 +443,13 @@ struct Diagnostics {
   long long globalActive = 0;  // on every rank
   // After the force kernel: this rank's force on the masters and its share of the contact
   // energy's change over the step (minus the contact forces' work), as exact sums of the
-  // slaves' terms, count and largest penetration; reduces them over the ranks.
-  void update(Model& model, const ExactSum f[3], const ExactSum& dEnergy, int count, double maxPen,
-              bool first);
+  // slaves' terms, count and largest penetration. declare() appends this rank's values to the
+  // sums and maxima of a Collective; apply() reads their combination over the ranks there (from
+  // the same positions) and returns how many of each it read.
+  void declare(std::vector<ExactSum>& sums, std::vector<double>& maxima, const ExactSum f[3],
+               const ExactSum& dEnergy, int count, double maxPen);
+  static constexpr size_t kSums = 4, kMaxima = 1;
+  void apply(const std::vector<ExactSum>& sums, const std::vector<double>& maxima, bool first);
   // Restart (core/io/Checkpoint.hpp): the energy (this rank's share) and the last values.
   void save(StateWriter& w) const;
   void load(const StateReader& r);

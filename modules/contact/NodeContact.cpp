@@ -115,7 +115,30 @@ class NodeSurfaceContact : public ContactInterface {
   std::string name() const override { return "contact " + name_; }
   std::vector<Phase> phases() const override { return {Phase::Contact}; }
 
-  void setup(Model& model) override {
+  // Two stages: the interface, with this rank's claim on each slave (core/Collective.hpp); then
+  // the rank that treats each slave, the lowest claimant over the ranks.
+  bool setupStage(int stage, Model& model, Collective& c) override {
+    if (stage == 0) {
+      c.max(setupInterface(model));
+      return true;
+    }
+    const int me = model.rank(), P = model.numRanks();
+    const std::vector<double>& r = c.maxima();
+    treated_.assign(r.size(), 0);
+    for (size_t k = 0; k < r.size(); ++k) {
+      int owner = int(-r[k]);
+      if (owner >= P) owner = 0;  // (no element holds it: cannot happen for a face's node)
+      treated_[k] = owner == me;
+    }
+    return false;
+  }
+
+  // The slaves, the masters and their faces; returns this rank's claim on each slave for the
+  // rank that treats it (theory.md §5.4): the lowest rank owning an element of the node in the
+  // element decomposition (RCB), so the slaves are shared out as the elements are; a rigid
+  // body's node (every rank holds the whole body) by its index. Minus the rank, so that the
+  // maximum over the ranks is the lowest claimant.
+  std::vector<double> setupInterface(Model& model) {
     const size_t np = model.partNames.size();
     std::vector<char> isSlave(np, 0), isMaster(np, 0);
     std::vector<int> slaves, masters;
@@ -284,47 +307,69 @@ class NodeSurfaceContact : public ContactInterface {
     slaveLive_ = IntView("contact.slave_live", node.size());
     Kokkos::deep_copy(slaveLive_, 1);
     if (eroding_) updateLiveSlaves(model);
-    // The rank that treats each slave (theory.md §5.4): the lowest rank owning an element of
-    // the node in the element decomposition (RCB), so the slaves are shared out as the
-    // elements are; a rigid body's node (every rank holds the whole body) by its index.
-    {
-      const int me = model.rank(), P = model.numRanks();
-      std::vector<char> used(size_t(model.nodes.count), 0);
-      for (const auto& E : model.elements) {
-        if (E.body >= 0) continue;
-        auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), E.connectivity);
-        for (size_t e = 0; e < c.extent(0); ++e)
-          for (size_t a = 0; a < c.extent(1); ++a) used[size_t(c(e, a))] = 1;
-      }
-      auto body = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.body);
-      std::vector<double> r(node.size());  // minus the treating rank (maxAll gives the lowest)
-      for (size_t k = 0; k < node.size(); ++k)
-        r[k] = body(node[k]) >= 0 ? -double(int(k) % P)
-                                  : (used[size_t(node[k])] ? -double(me) : -double(P));
-      model.maxAll(r);
-      treated_.assign(node.size(), 0);
-      for (size_t k = 0; k < node.size(); ++k) {
-        int owner = int(-r[k]);
-        if (owner >= P) owner = 0;  // (no element holds it: cannot happen for a face's node)
-        treated_[k] = owner == me;
-      }
+    const int me = model.rank(), P = model.numRanks();
+    std::vector<char> used(size_t(model.nodes.count), 0);
+    for (const auto& E : model.elements) {
+      if (E.body >= 0) continue;
+      auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), E.connectivity);
+      for (size_t e = 0; e < c.extent(0); ++e)
+        for (size_t a = 0; a < c.extent(1); ++a) used[size_t(c(e, a))] = 1;
     }
+    auto body = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.body);
+    std::vector<double> r(node.size());
+    for (size_t k = 0; k < node.size(); ++k)
+      r[k] = body(node[k]) >= 0 ? -double(int(k) % P)
+                                : (used[size_t(node[k])] ? -double(me) : -double(P));
+    return r;
   }
 
-  void run(Phase, Model& model) override {
-    const bool first = !initialised_;
-    // theory.md §5.5: the surface and the slaves follow the elements eroded on any rank; the
-    // last step's forces complete their work on the faces they acted on first (eq. (56)).
-    const bool eroded = eroding_ && erosion_.update(model);
-    if (eroded) {
-      settleWork(model);
-      rebuildSurface(model);
-    }
-    if (model.rebuild || stepsSinceSearch_ >= opt_.interval || first || eroded)
-      search(model, model.restartRebuild && stepsSinceSearch_ < opt_.interval);
-    ++stepsSinceSearch_;
-    computeForces(model, first);
-    initialised_ = true;
+  // The contact phase in stages, with the values combined over the ranks between them
+  // (core/Collective.hpp): the elements eroded on any rank; the search's largest speeds; the
+  // forces' totals and load records.
+  bool runStage(Phase, int stage, Model& model, Collective& c) override {
+    if (stage == 0) next_ = Step::Erosion, first_ = !initialised_;
+    for (;;) switch (next_) {
+        case Step::Erosion:
+          next_ = Step::Search;
+          if (eroding_) {
+            c.gather(erosion_.freshlyEroded(model));
+            return true;
+          }
+          break;
+        case Step::Search: {
+          // theory.md §5.5: the surface and the slaves follow the elements eroded on any rank;
+          // the last step's forces complete their work on the faces they acted on first (eq.
+          // (56)).
+          const bool eroded = eroding_ && erosion_.add(c.records());
+          if (eroded) {
+            settleWork(model);
+            rebuildSurface(model);
+          }
+          next_ = Step::Forces;
+          if (model.rebuild || stepsSinceSearch_ >= opt_.interval || first_ || eroded) {
+            keepSchedule_ = model.restartRebuild && stepsSinceSearch_ < opt_.interval;
+            c.max(searchSpeeds(model));
+            next_ = Step::Candidates;
+            return true;
+          }
+          break;
+        }
+        case Step::Candidates:
+          search(model, c.maxima());
+          next_ = Step::Forces;
+          break;
+        case Step::Forces:
+          ++stepsSinceSearch_;
+          computeForces(model, first_, c);
+          next_ = Step::Totals;
+          return true;
+        case Step::Totals:
+          model.addNodeLoads(c.records(), model.nodes.fc);
+          diag_.apply(c.sums(), c.maxima(), first_);
+          if (first_) diag_.reportInitial(model, p_, name_, "node(s)");
+          initialised_ = true;
+          return false;
+      }
   }
 
   void addSums(const Model& model, LocalSums& s) const override { diag_.addSums(model, s, name_); }
@@ -358,12 +403,7 @@ class NodeSurfaceContact : public ContactInterface {
     stepsSinceSearch_ = int(s[0]), stiffnessDt_ = s[1];
     std::vector<long long> keys;
     historyRows(model, keys, nullptr);
-    long long total = (long long)keys.size();
-    {
-      std::vector<double> t = {double(total)};
-      model.sumAll(t);
-      total = (long long)t[0];
-    }
+    const long long total = r.totalOverRanks((long long)keys.size());
     if (r.count("slaves") != total)
       r.fail("contact '" + name_ + "': the checkpoint has " + std::to_string(r.count("slaves")) +
              " slave nodes, this model " + std::to_string(total) + ": it is of another model");
@@ -539,21 +579,38 @@ class NodeSurfaceContact : public ContactInterface {
     return true;
   }
 
+  // The search margin's speeds: this rank's fastest slave node with mass and the face nodes'
+  // largest speed; their maxima over the ranks (a Collective) go to search().
+  std::vector<double> searchSpeeds(const Model& model) const {
+    const auto& N = model.nodes;
+    auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), N.v);
+    auto sn = Kokkos::create_mirror_view_and_copy(HostSpace(), slaveNode_);
+    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), N.m);
+    double vmax = 0;
+    for (int s = 0; s < numSlaves_; ++s) {
+      const int i = sn(s);
+      if (m(i) > 0)
+        vmax = std::max(vmax, std::sqrt(v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2)));
+    }
+    return {vmax, largestFaceNodeSpeed(F_, N.v)};
+  }
+
   // theory.md §5.3 with the slave nodes as the points. Each slave node is treated by one rank
-  // only, treated_ (the nodes of exterior faces are held by every rank).
-  // `keepSchedule` (the extra search after a restart): new candidates, but the schedule and the
+  // only, treated_ (the nodes of exterior faces are held by every rank). `g`: the maxima over
+  // the ranks of searchSpeeds().
+  // keepSchedule_ (the extra search after a restart): new candidates, but the schedule and the
   // stiffness step stay those of the uninterrupted run.
-  void search(Model& model, bool keepSchedule = false) {
+  void search(Model& model, const std::vector<double>& g) {
+    const bool keepSchedule = keepSchedule_;
     if (!keepSchedule) stepsSinceSearch_ = 0;
     const auto& N = model.nodes;
     auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x);
-    auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), N.v);
     auto sn = Kokkos::create_mirror_view_and_copy(HostSpace(), slaveNode_);
     auto sr = Kokkos::create_mirror_view_and_copy(HostSpace(), slaveRadius_);
     auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), slaveLive_);
     auto fh = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.halfThickness);
     const int n = numSlaves_;
-    double vmax = 0, rmax = 0, hmax = 0;
+    double rmax = 0, hmax = 0;
     std::vector<double> pts(3 * size_t(n));
     std::vector<char> active(static_cast<size_t>(n));
     // Massless nodes (their elements turned into particles) take no force (computeForces).
@@ -563,12 +620,8 @@ class NodeSurfaceContact : public ContactInterface {
       rmax = std::max(rmax, sr(s));
       for (int d = 0; d < 3; ++d) pts[3 * size_t(s) + size_t(d)] = x(i, d);
       active[size_t(s)] = treated_[size_t(s)] && hl(s) && m(i) > 0;
-      if (m(i) > 0)
-        vmax = std::max(vmax, std::sqrt(v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2)));
     }
     for (int k = 0; k < F_.count; ++k) hmax = std::max(hmax, fh(k));
-    std::vector<double> g = {vmax, largestFaceNodeSpeed(F_, N.v)};
-    model.maxAll(g);
     // The stable step, not the step just taken: the last step of a run, shortened to land on
     // the end time, must not make the soft stiffness s m / dt^2 of the next steps (and of the
     // final history row) larger.
@@ -587,8 +640,8 @@ class NodeSurfaceContact : public ContactInterface {
 
  public:  // the functions that hold kernels: CUDA takes no device lambda in a private member
   // theory.md eqs. (50)-(53), (55), (56): gap, penalty force on the slave node, its reaction on the
-  // face nodes, friction, diagnostics.
-  void computeForces(Model& model, bool first) {
+  // face nodes, friction, diagnostics. Declares in `c` this rank's load records and totals.
+  void computeForces(Model& model, bool first, Collective& c) {
     auto& N = model.nodes;
     const int n = numSlaves_;
     auto nx = N.x;
@@ -685,15 +738,18 @@ class NodeSurfaceContact : public ContactInterface {
     if (n == 0 || count == 0) maxPen = 0;
     // F on the slave node and -N_a F on the face's, in the order of the slaves on every rank
     // (the slave list is the same on every rank).
-    addContactLoads(model, F_, n, prevFace_, prevN_, prevF_, nullptr, &slaveNode_);
+    c.gather(contactLoads(model, F_, n, prevFace_, prevN_, prevF_, nullptr, &slaveNode_).data);
     const ExactSum f[3] = {sums[0], sums[1], sums[2]};
     // Minus the work of the contact forces over the step just ended, ½ (F^{n-1} + F^n) . dx_rel
     // with dx_rel = v_rel^{n-1/2} dt (eq. (56)).
     ExactSum dE = sums[3];
     dE += pendingWork_;  // the work settled before the surface changed (settleWork)
     pendingWork_ = ExactSum();
-    diag_.update(model, f, dE, count, maxPen, first);
-    if (first) diag_.reportInitial(model, p_, name_, "node(s)");
+    std::vector<ExactSum> totals;
+    std::vector<double> largest;
+    diag_.declare(totals, largest, f, dE, count, maxPen);
+    c.sum(std::move(totals));
+    c.max(std::move(largest));
   }
 
  private:
@@ -722,6 +778,11 @@ class NodeSurfaceContact : public ContactInterface {
   mutable std::vector<int> countedSlaves_;  // historyRows: the slaves of its keys
   int numSlaves_ = 0, stepsSinceSearch_ = 0;
   bool initialised_ = false;
+  // The contact phase's stages (runStage): the next one, and this step's facts they share.
+  enum class Step { Erosion, Search, Candidates, Forces, Totals };
+  Step next_ = Step::Erosion;
+  bool first_ = false;         // the first step: no work yet, initial penetrations reported
+  bool keepSchedule_ = false;  // the search after a restart keeps the run's schedule
   Diagnostics diag_;
 };
 

@@ -122,18 +122,51 @@ class ParticleSurfaceContact : public ContactInterface {
     Kokkos::deep_copy(rho0_, hr);
   }
 
-  void run(Phase phase, Model& model) override {
-    if (phase == Phase::Update) return addStepWork(model);
-    const bool first = !initialised_;
-    // theory.md §5.5: the surface follows the elements eroded on any rank, and the candidates
-    // follow the surface.
-    const bool eroded = eroding_ && erosion_.update(model);
-    if (eroded) rebuildSurface(model);
-    if (model.rebuild || stepsSinceSearch_ >= opt_.interval || first || eroded)
-      search(model, model.restartRebuild && stepsSinceSearch_ < opt_.interval);
-    ++stepsSinceSearch_;
-    computeForces(model, first);
-    initialised_ = true;
+  // The contact phase in stages, with the values combined over the ranks between them
+  // (core/Collective.hpp): the elements eroded on any rank; the search's largest speeds; the
+  // forces' totals and load records.
+  bool runStage(Phase phase, int stage, Model& model, Collective& c) override {
+    if (phase == Phase::Update) {
+      addStepWork(model);
+      return false;
+    }
+    if (stage == 0) next_ = Step::Erosion, first_ = !initialised_;
+    for (;;) switch (next_) {
+        case Step::Erosion:
+          next_ = Step::Search;
+          if (eroding_) {
+            c.gather(erosion_.freshlyEroded(model));
+            return true;
+          }
+          break;
+        case Step::Search: {
+          // theory.md §5.5: the surface follows the elements eroded on any rank, and the
+          // candidates follow the surface.
+          const bool eroded = eroding_ && erosion_.add(c.records());
+          if (eroded) rebuildSurface(model);
+          next_ = Step::Forces;
+          if (model.rebuild || stepsSinceSearch_ >= opt_.interval || first_ || eroded) {
+            keepSchedule_ = model.restartRebuild && stepsSinceSearch_ < opt_.interval;
+            c.max(searchSpeeds(model));
+            next_ = Step::Candidates;
+            return true;
+          }
+          break;
+        }
+        case Step::Candidates:
+          search(model, c.maxima());
+          next_ = Step::Forces;
+          break;
+        case Step::Forces:
+          ++stepsSinceSearch_;
+          computeForces(model, first_, c);
+          next_ = Step::Totals;
+          return true;
+        case Step::Totals:
+          applyTotals(model, c);
+          initialised_ = true;
+          return false;
+      }
   }
 
   void addSums(const Model& model, LocalSums& s) const override {
@@ -153,7 +186,7 @@ class ParticleSurfaceContact : public ContactInterface {
   // Coulomb friction here keeps no history (it acts on the current sliding velocity).
   void saveState(StateWriter& w, const Model& model) const override {
     diag_.save(w);
-    w.values("records", gatherRecords(model));
+    w.gathered("records", ownRecords(model));
     w.values("schedule",
              {double(stepsSinceSearch_), stiffnessDt_, maxPressure_, probe_, probePeak_});
     if (eroding_) {
@@ -185,31 +218,39 @@ class ParticleSurfaceContact : public ContactInterface {
   }
 
  private:
-  // theory.md §5.3: each particle lists the faces whose box, grown by the search margin,
-  // holds it. The margin covers the relative motion until the next search.
-  // `keepSchedule` (the extra search after a restart): new candidates, but the schedule and the
-  // stiffness step stay those of the uninterrupted run.
-  void search(Model& model, bool keepSchedule = false) {
-    if (!keepSchedule) stepsSinceSearch_ = 0;
+  // The search's margin from this rank's largest particle speed and contact radius and the
+  // face nodes' largest speed: the maxima over the ranks of these (a Collective) go to search().
+  std::vector<double> searchSpeeds(const Model& model) const {
     const auto& P = model.particles;
     const int n = P.numOwned;
-    auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), P.x);
     auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), P.v);
     auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.m);
-    auto part = Kokkos::create_mirror_view_and_copy(HostSpace(), P.part);
     auto mat = Kokkos::create_mirror_view_and_copy(HostSpace(), P.material);
-    auto fh = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.halfThickness);
     auto r0 = Kokkos::create_mirror_view_and_copy(HostSpace(), rho0_);
     double vmax = 0, rmax = 0;
     for (int i = 0; i < n; ++i) {
       vmax = std::max(vmax, std::sqrt(v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2)));
       rmax = std::max(rmax, 0.5 * thick_ * std::cbrt(m(i) / r0(mat(i))));
     }
+    return {vmax, rmax, largestFaceNodeSpeed(F_, model.nodes.v)};
+  }
+
+  // theory.md §5.3: each particle lists the faces whose box, grown by the search margin,
+  // holds it. The margin covers the relative motion until the next search; `g` are the
+  // largest speeds over the ranks of searchSpeeds().
+  // keepSchedule_ (the extra search after a restart): new candidates, but the schedule and the
+  // stiffness step stay those of the uninterrupted run.
+  void search(Model& model, const std::vector<double>& g) {
+    const bool keepSchedule = keepSchedule_;
+    if (!keepSchedule) stepsSinceSearch_ = 0;
+    const auto& P = model.particles;
+    const int n = P.numOwned;
+    auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), P.x);
+    auto part = Kokkos::create_mirror_view_and_copy(HostSpace(), P.part);
+    auto fh = Kokkos::create_mirror_view_and_copy(HostSpace(), F_.halfThickness);
     double hmax = 0;
     for (int k = 0; k < F_.count; ++k) hmax = std::max(hmax, fh(k));
-    std::vector<double> g = {vmax, rmax, largestFaceNodeSpeed(F_, model.nodes.v)};
-    model.maxAll(g);
-    vmax = g[0], rmax = g[1];
+    const double vmax = g[0], rmax = g[1];
     const double vnode = g[2];
     // The stable step, not the step just taken: the last step of a run, shortened to land on
     // the end time, must not make the soft stiffness s m / dt^2 of the next steps (and of the
@@ -237,7 +278,10 @@ class ParticleSurfaceContact : public ContactInterface {
 
  public:  // the functions that hold kernels: CUDA takes no device lambda in a private member
   // theory.md eqs. (50)-(54): gap, penalty force, friction, reaction on the face nodes.
-  void computeForces(Model& model, bool first) {
+  // Declares in `c` this rank's totals (force, count, probe force; largest penetration and
+  // pressure) and load records (and the first-contact offsets of an eroding surface) for
+  // applyTotals.
+  void computeForces(Model& model, bool first, Collective& c) {
     auto& P = model.particles;
     auto& N = model.nodes;
     const int n = numSlaves_;
@@ -381,24 +425,38 @@ class ParticleSurfaceContact : public ContactInterface {
         KOKKOS_LAMBDA(int i, double& mx) { mx = presv(i) > mx ? presv(i) : mx; },
         Kokkos::Max<double>(maxP));
     // The reactions on the face's nodes, in the order of the particles' ids on every rank.
-    addContactLoads(model, F_, n, recFace_, recN_, recF_, &model.particles.gid, nullptr);
-    if (eroding_) updateOffsets(model, n);
+    c.gather(
+        contactLoads(model, F_, n, recFace_, recN_, recF_, &model.particles.gid, nullptr).data);
+    if (eroding_) c.gather(offsetRecords(model, n));
     const ExactSum f[3] = {sums[0], sums[1], sums[2]};
     recCount_ = n;
     // The contact energy (eq. (54)) gets this step's work in addStepWork.
-    diag_.update(model, f, ExactSum(), count, maxPen, first);
-    std::vector<double> mx = {maxP};
-    model.maxAll(mx);
-    maxPressure_ = mx[0] > -1e299 ? mx[0] : 0.0;
+    std::vector<ExactSum> totals;
+    std::vector<double> largest;
+    diag_.declare(totals, largest, f, ExactSum(), count, maxPen);
+    totals.push_back(sums[3]);
+    largest.push_back(maxP);
+    c.sum(std::move(totals));
+    c.max(std::move(largest));
+  }
+
+  // The step's totals over the ranks (computeForces): the reactions into the nodes' contact
+  // forces, the diagnostics, the largest pressure and the probe.
+  void applyTotals(Model& model, const Collective& c) {
+    model.addNodeLoads(c.records(0), model.nodes.fc);
+    if (eroding_) setOffsets(c.records(1));
+    const auto& sums = c.sums();
+    const auto& mx = c.maxima();
+    diag_.apply(sums, mx, first_);
+    maxPressure_ = mx[Diagnostics::kMaxima] > -1e299 ? mx[Diagnostics::kMaxima] : 0.0;
     if (probeRadius_ > 0) {
       // theory.md §5.6: the probe pressure, sampled every step so that its peak is not missed
       // between output times.
-      std::vector<ExactSum> pf = {sums[3]};
-      model.sumAll(pf);
-      probe_ = pf[0].value() / (probeFraction_ * M_PI * pr2);
+      const double pr2 = probeRadius_ * probeRadius_;
+      probe_ = sums[Diagnostics::kSums].value() / (probeFraction_ * M_PI * pr2);
       probePeak_ = std::max(probePeak_, probe_);
     }
-    if (first) diag_.reportInitial(model, p_, name_, "particle(s)");
+    if (first_) diag_.reportInitial(model, p_, name_, "particle(s)");
   }
 
   // theory.md eq. (54): the work of this step's contact forces F^n over the step, with the mean
@@ -470,8 +528,9 @@ class ParticleSurfaceContact : public ContactInterface {
   }
 
   // eq. (72a): after the forces, the particles on exposed faces keep their offset (a new
-  // contact: its penetration now), which only rises as they leave; every rank's, on every rank.
-  void updateOffsets(Model& model, int n) {
+  // contact: its penetration now), which only rises as they leave: this rank's records, for
+  // every rank (setOffsets).
+  std::vector<double> offsetRecords(const Model& model, int n) const {
     auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), model.particles.gid);
     auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), hitFace_);
     auto hg = Kokkos::create_mirror_view_and_copy(HostSpace(), hitGap_);
@@ -486,7 +545,9 @@ class ParticleSurfaceContact : public ContactInterface {
       const auto& key = erosion_.keys()[size_t(f)];
       mine.insert(mine.end(), {double(gid(i)), double(key.first), double(key.second), o});
     }
-    const std::vector<double> all = model.allGather(mine);
+    return mine;
+  }
+  void setOffsets(const std::vector<double>& all) {
     offsets_.clear();
     for (size_t k = 0; k + 3 < all.size(); k += 4)
       offsets_[(long long)all[k]] = {{int(all[k + 1]), (long long)all[k + 2]}, all[k + 3]};
@@ -499,8 +560,8 @@ class ParticleSurfaceContact : public ContactInterface {
     return masters;
   }
 
-  // The contact records of the owned particles (face >= 0), every rank's, on every rank.
-  std::vector<double> gatherRecords(const Model& model) const {
+  // The contact records of this rank's owned particles (face >= 0).
+  std::vector<double> ownRecords(const Model& model) const {
     std::vector<double> mine;
     if (recCount_ > 0) {
       auto gid = Kokkos::create_mirror_view_and_copy(HostSpace(), model.particles.gid);
@@ -517,7 +578,7 @@ class ParticleSurfaceContact : public ContactInterface {
         for (int d = 0; d < 3; ++d) mine.push_back(rV(i, d));
       }
     }
-    return model.allGather(mine);
+    return mine;
   }
 
   void allocateRecords(int n) {
@@ -586,6 +647,11 @@ class ParticleSurfaceContact : public ContactInterface {
   ScalarView pen_, pres_;
   int numSlaves_ = 0, stepsSinceSearch_ = 0;
   bool initialised_ = false;
+  // The contact phase's stages (runStage): the next one, and this step's facts they share.
+  enum class Step { Erosion, Search, Candidates, Forces, Totals };
+  Step next_ = Step::Erosion;
+  bool first_ = false;         // the first step: no work yet, initial penetrations reported
+  bool keepSchedule_ = false;  // the search after a restart keeps the run's schedule
   Diagnostics diag_;
   double maxPressure_ = 0;
 };

@@ -180,12 +180,18 @@ void RigidBodies::computeMassProperties(Model& model, int bi) {
   b.com = b.com0;
 }
 
-// The resultant force and moment (about the current centre) of the node forces of each body:
-// every rank holds the body's nodes with their whole force (Model::addNodeLoads), the counted
-// copies enter an exact sum over the ranks (theory.md §6.4), the same bits on any rank count.
-void RigidBodies::resultants(Model& model, const HostVec3& f, const HostVec3& x,
-                             const HostInt& body) {
+// This rank's terms of the resultant force and moment (about the current centre) of the node
+// forces of each body: every rank holds the body's nodes with their whole force
+// (Model::addNodeLoads), the counted copies enter an exact sum over the ranks (theory.md §6.4),
+// the same bits on any rank count. The node fields stay on the host for advance().
+std::vector<ExactSum> RigidBodies::resultantTerms(Model& model) {
   const auto& N = model.nodes;
+  x_ = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x);
+  f_ = Kokkos::create_mirror_view_and_copy(HostSpace(), N.f);
+  body_ = Kokkos::create_mirror_view_and_copy(HostSpace(), N.body);
+  const auto& x = x_;
+  const auto& f = f_;
+  const auto& body = body_;
   auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
   std::vector<ExactSum> sums(6 * bodies_.size());
   for (int i = 0; i < N.count; ++i) {
@@ -199,26 +205,42 @@ void RigidBodies::resultants(Model& model, const HostVec3& f, const HostVec3& x,
       sums[6 * size_t(b) + size_t(d)] += fi[size_t(d)],
           sums[6 * size_t(b) + 3 + size_t(d)] += mi[size_t(d)];
   }
-  model.sumAll(sums);
+  return sums;
+}
+
+// The work of a phase in three stages, with the sums over the ranks between them (core/
+// Collective.hpp): the resultants' terms, the bodies' motion with the drives' work terms, the
+// drives' work.
+bool RigidBodies::runStage(Phase, int stage, Model& model, Collective& c) {
+  if (bodies_.empty()) return false;
+  if (stage == 0) {
+    c.sum(resultantTerms(model));
+    return true;
+  }
+  if (stage == 1) {
+    c.sum(advance(model, c.sums()));
+    return true;
+  }
+  for (size_t k = 0; k < bodies_.size(); ++k)
+    if (bodies_[k].prescribed) bodies_[k].externalWork += c.sums()[k].value();
+  return false;
+}
+
+// theory.md §4.4: each body's motion over the step n -> n+1 under the resultants (summed over
+// the ranks), imposed on its nodes as the velocity v^{n+1/2} = (x^{n+1}_target - x^n) / dt, so
+// that the one integrator moves them. Returns this rank's terms of the drives' work.
+std::vector<ExactSum> RigidBodies::advance(Model& model, const std::vector<ExactSum>& sums) {
   for (size_t b = 0; b < bodies_.size(); ++b)
     for (size_t d = 0; d < 3; ++d)
       bodies_[b].force[d] = sums[6 * b + d].value(),
       bodies_[b].moment[d] = sums[6 * b + 3 + d].value();
-}
-
-// theory.md §4.4: each body's motion over the step n -> n+1, imposed on its nodes as the
-// velocity v^{n+1/2} = (x^{n+1}_target - x^n) / dt, so that the one integrator moves them.
-void RigidBodies::run(Phase, Model& model) {
-  if (bodies_.empty()) return;
-  // The node fields on the host, copied once for the resultants and the targets.
   auto& N = model.nodes;
-  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x);
+  const auto& x = x_;
+  const auto& f = f_;
+  const auto& body = body_;
   auto x0 = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x0);
   auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), N.v);
   auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), N.vs);
-  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), N.f);
-  auto body = Kokkos::create_mirror_view_and_copy(HostSpace(), N.body);
-  resultants(model, f, x, body);
   const double dt = model.t.dt, dtMid = 0.5 * (model.t.dtPrev + dt);
   const double t1 = model.t.time + dt;
   std::vector<Mat3> Rn(bodies_.size());
@@ -306,9 +328,7 @@ void RigidBodies::run(Phase, Model& model) {
   }
   Kokkos::deep_copy(N.v, v);
   if (rotations) Kokkos::deep_copy(N.w, w);
-  model.sumAll(work);
-  for (size_t k = 0; k < bodies_.size(); ++k)
-    if (bodies_[k].prescribed) bodies_[k].externalWork += work[k].value();
+  return work;
 }
 
 void RigidBodies::addSums(const Model& model, LocalSums& s) const {

@@ -56,7 +56,7 @@ class RigidBodies : public Component {
  public:
   std::string name() const override { return "rigid bodies"; }
   std::vector<Phase> phases() const override { return {Phase::Constraints}; }
-  void run(Phase phase, Model& model) override;
+  bool runStage(Phase phase, int stage, Model& model, Collective& c) override;
   void addSums(const Model& model, LocalSums& s) const override;
   void saveState(StateWriter& w, const Model& model) const override;
   void loadState(const StateReader& r, Model& model) override;
@@ -71,8 +71,11 @@ class RigidBodies : public Component {
  private:
   using HostVec3 = HostMirror<Vec3View>;
   using HostInt = HostMirror<IntView>;
-  void resultants(Model& model, const HostVec3& f, const HostVec3& x, const HostInt& body);
+  std::vector<ExactSum> resultantTerms(Model& model);
+  std::vector<ExactSum> advance(Model& model, const std::vector<ExactSum>& sums);
   std::vector<RigidBodyState> bodies_;
+  HostVec3 x_, f_;  // the node positions and forces, from the resultants to the motion
+  HostInt body_;
 };
 
 RigidBodies& rigidBodies(Model& model);

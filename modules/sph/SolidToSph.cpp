@@ -208,10 +208,17 @@ void SolidToSph::wake(ParticleSet& P, const std::vector<double>& records) {
       });
 }
 
-bool SolidToSph::convertItems(Model& model) {
-  if (block_ == -2) block_ = sourceBlock(model, opt_.sourcePart);
-  const std::vector<double> all = model.allGather(collect(model));
+// Two stages: this rank's failed elements and their particles' records, gathered to every rank
+// (core/Collective.hpp); then every rank converts them all.
+bool SolidToSph::convertItems(int stage, Model& model, Collective& c, bool& converted) {
+  if (stage == 0) {
+    if (block_ == -2) block_ = sourceBlock(model, opt_.sourcePart);
+    c.gather(collect(model));
+    return true;
+  }
+  const std::vector<double>& all = c.records();
   if (all.empty()) return false;
+  converted = true;
   removeNodeMasses(model, all);
   // The particle records, sorted by global id for the search in wake().
   std::vector<size_t> rows;
@@ -226,7 +233,7 @@ bool SolidToSph::convertItems(Model& model) {
   for (size_t r : rows)
     sorted.insert(sorted.end(), all.begin() + long(r), all.begin() + long(r + kParticleValues));
   wake(model.particles, sorted);
-  return true;
+  return false;
 }
 
 void SolidToSph::addSums(const Model&, LocalSums& s) const {

@@ -30,7 +30,7 @@ class SolidToSph : public Component {
   std::string name() const override { return "solid to SPH"; }
   std::vector<Phase> phases() const override { return {}; }
   void run(Phase, Model&) override {}
-  bool convertItems(Model& model) override;
+  bool convertItems(int stage, Model& model, Collective& c, bool& converted) override;
   int sourcePart() const { return opt_.sourcePart; }
   // The index in Model::elements of part `part`'s hex8 block, or -1.
   static int sourceBlock(const Model& model, int part);
