@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/Collective.hpp"
 #include "core/Model.hpp"
 #include "core/Parameters.hpp"
 
@@ -458,6 +459,62 @@ struct Diagnostics {
   // At t = 0: slaves already inside a master are reported, or the run stops (Error).
   void reportInitial(const Model& model, const Params& p, const std::string& name,
                      const char* what) const;
+};
+
+// The contact phase of an interface in stages (Component::runStage), with the values combined
+// over the ranks between them (core/Collective.hpp): the elements eroded on any rank (an
+// eroding surface, theory.md §5.5), the search margin's speeds when a search is due (§5.3),
+// then the forces' totals, maxima and load records (§5.4). The interface `I` (a friend) has
+// initialised_, stepsSinceSearch_, opt_.interval, eroding_, erosion_ and onErosion(model),
+// searchSpeeds(model), search(model, maxima), computeForces(model, first, c),
+// applyTotals(model, c).
+struct ContactStages {
+  enum class Step { Erosion, Search, Candidates, Forces, Totals };
+  Step next = Step::Erosion;
+  bool first = false;         // the first step: no work yet, initial penetrations reported
+  bool keepSchedule = false;  // the search after a restart keeps the run's schedule
+
+  template <class I>
+  bool run(I& in, int stage, Model& model, Collective& c) {
+    if (stage == 0) next = Step::Erosion, first = !in.initialised_;
+    for (;;) switch (next) {
+        case Step::Erosion:
+          next = Step::Search;
+          if (in.eroding_) {
+            c.gather(in.erosion_.freshlyEroded(model));
+            return true;
+          }
+          break;
+        case Step::Search: {
+          // The surface follows the elements eroded on any rank, and the candidates follow the
+          // surface.
+          const bool eroded = in.eroding_ && in.erosion_.add(c.records());
+          if (eroded) in.onErosion(model);
+          next = Step::Forces;
+          const int interval = in.opt_.interval;
+          if (model.rebuild || in.stepsSinceSearch_ >= interval || first || eroded) {
+            keepSchedule = model.restartRebuild && in.stepsSinceSearch_ < interval;
+            c.max(in.searchSpeeds(model));
+            next = Step::Candidates;
+            return true;
+          }
+          break;
+        }
+        case Step::Candidates:
+          in.search(model, c.maxima());
+          next = Step::Forces;
+          break;
+        case Step::Forces:
+          ++in.stepsSinceSearch_;
+          in.computeForces(model, first, c);
+          next = Step::Totals;
+          return true;
+        case Step::Totals:
+          in.applyTotals(model, c);
+          in.initialised_ = true;
+          return false;
+      }
+  }
 };
 
 }  // namespace shrike::contact

@@ -323,53 +323,24 @@ class NodeSurfaceContact : public ContactInterface {
     return r;
   }
 
-  // The contact phase in stages, with the values combined over the ranks between them
-  // (core/Collective.hpp): the elements eroded on any rank; the search's largest speeds; the
-  // forces' totals and load records.
+  // The contact phase in stages (ContactStages).
   bool runStage(Phase, int stage, Model& model, Collective& c) override {
-    if (stage == 0) next_ = Step::Erosion, first_ = !initialised_;
-    for (;;) switch (next_) {
-        case Step::Erosion:
-          next_ = Step::Search;
-          if (eroding_) {
-            c.gather(erosion_.freshlyEroded(model));
-            return true;
-          }
-          break;
-        case Step::Search: {
-          // theory.md §5.5: the surface and the slaves follow the elements eroded on any rank;
-          // the last step's forces complete their work on the faces they acted on first (eq.
-          // (56)).
-          const bool eroded = eroding_ && erosion_.add(c.records());
-          if (eroded) {
-            settleWork(model);
-            rebuildSurface(model);
-          }
-          next_ = Step::Forces;
-          if (model.rebuild || stepsSinceSearch_ >= opt_.interval || first_ || eroded) {
-            keepSchedule_ = model.restartRebuild && stepsSinceSearch_ < opt_.interval;
-            c.max(searchSpeeds(model));
-            next_ = Step::Candidates;
-            return true;
-          }
-          break;
-        }
-        case Step::Candidates:
-          search(model, c.maxima());
-          next_ = Step::Forces;
-          break;
-        case Step::Forces:
-          ++stepsSinceSearch_;
-          computeForces(model, first_, c);
-          next_ = Step::Totals;
-          return true;
-        case Step::Totals:
-          model.addNodeLoads(c.records(), model.nodes.fc);
-          diag_.apply(c.sums(), c.maxima(), first_);
-          if (first_) diag_.reportInitial(model, p_, name_, "node(s)");
-          initialised_ = true;
-          return false;
-      }
+    return stages_.run(*this, stage, model, c);
+  }
+
+  // theory.md §5.5: the surface and the slaves follow the elements eroded on any rank; the last
+  // step's forces complete their work on the faces they acted on first (eq. (56)).
+  void onErosion(Model& model) {
+    settleWork(model);
+    rebuildSurface(model);
+  }
+
+  // The step's totals over the ranks (computeForces): the reactions into the nodes' contact
+  // forces and the diagnostics.
+  void applyTotals(Model& model, const Collective& c) {
+    model.addNodeLoads(c.records(), model.nodes.fc);
+    diag_.apply(c.sums(), c.maxima(), stages_.first);
+    if (stages_.first) diag_.reportInitial(model, p_, name_, "node(s)");
   }
 
   void addSums(const Model& model, LocalSums& s) const override { diag_.addSums(model, s, name_); }
@@ -598,10 +569,10 @@ class NodeSurfaceContact : public ContactInterface {
   // theory.md §5.3 with the slave nodes as the points. Each slave node is treated by one rank
   // only, treated_ (the nodes of exterior faces are held by every rank). `g`: the maxima over
   // the ranks of searchSpeeds().
-  // keepSchedule_ (the extra search after a restart): new candidates, but the schedule and the
-  // stiffness step stay those of the uninterrupted run.
+  // stages_.keepSchedule (the extra search after a restart): new candidates, but the schedule and
+  // the stiffness step stay those of the uninterrupted run.
   void search(Model& model, const std::vector<double>& g) {
-    const bool keepSchedule = keepSchedule_;
+    const bool keepSchedule = stages_.keepSchedule;
     if (!keepSchedule) stepsSinceSearch_ = 0;
     const auto& N = model.nodes;
     auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x);
@@ -778,11 +749,8 @@ class NodeSurfaceContact : public ContactInterface {
   mutable std::vector<int> countedSlaves_;  // historyRows: the slaves of its keys
   int numSlaves_ = 0, stepsSinceSearch_ = 0;
   bool initialised_ = false;
-  // The contact phase's stages (runStage): the next one, and this step's facts they share.
-  enum class Step { Erosion, Search, Candidates, Forces, Totals };
-  Step next_ = Step::Erosion;
-  bool first_ = false;         // the first step: no work yet, initial penetrations reported
-  bool keepSchedule_ = false;  // the search after a restart keeps the run's schedule
+  ContactStages stages_;  // the contact phase's stages (runStage)
+  friend struct contact::ContactStages;
   Diagnostics diag_;
 };
 

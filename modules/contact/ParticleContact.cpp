@@ -122,52 +122,18 @@ class ParticleSurfaceContact : public ContactInterface {
     Kokkos::deep_copy(rho0_, hr);
   }
 
-  // The contact phase in stages, with the values combined over the ranks between them
-  // (core/Collective.hpp): the elements eroded on any rank; the search's largest speeds; the
-  // forces' totals and load records.
+  // The contact phase in stages (ContactStages), and the work of its forces after the
+  // positions (Update).
   bool runStage(Phase phase, int stage, Model& model, Collective& c) override {
     if (phase == Phase::Update) {
       addStepWork(model);
       return false;
     }
-    if (stage == 0) next_ = Step::Erosion, first_ = !initialised_;
-    for (;;) switch (next_) {
-        case Step::Erosion:
-          next_ = Step::Search;
-          if (eroding_) {
-            c.gather(erosion_.freshlyEroded(model));
-            return true;
-          }
-          break;
-        case Step::Search: {
-          // theory.md §5.5: the surface follows the elements eroded on any rank, and the
-          // candidates follow the surface.
-          const bool eroded = eroding_ && erosion_.add(c.records());
-          if (eroded) rebuildSurface(model);
-          next_ = Step::Forces;
-          if (model.rebuild || stepsSinceSearch_ >= opt_.interval || first_ || eroded) {
-            keepSchedule_ = model.restartRebuild && stepsSinceSearch_ < opt_.interval;
-            c.max(searchSpeeds(model));
-            next_ = Step::Candidates;
-            return true;
-          }
-          break;
-        }
-        case Step::Candidates:
-          search(model, c.maxima());
-          next_ = Step::Forces;
-          break;
-        case Step::Forces:
-          ++stepsSinceSearch_;
-          computeForces(model, first_, c);
-          next_ = Step::Totals;
-          return true;
-        case Step::Totals:
-          applyTotals(model, c);
-          initialised_ = true;
-          return false;
-      }
+    return stages_.run(*this, stage, model, c);
   }
+
+  // theory.md §5.5: elements eroded on some rank changed the surface.
+  void onErosion(Model& model) { rebuildSurface(model); }
 
   void addSums(const Model& model, LocalSums& s) const override {
     diag_.addSums(model, s, name_);
@@ -238,10 +204,10 @@ class ParticleSurfaceContact : public ContactInterface {
   // theory.md §5.3: each particle lists the faces whose box, grown by the search margin,
   // holds it. The margin covers the relative motion until the next search; `g` are the
   // largest speeds over the ranks of searchSpeeds().
-  // keepSchedule_ (the extra search after a restart): new candidates, but the schedule and the
-  // stiffness step stay those of the uninterrupted run.
+  // stages_.keepSchedule (the extra search after a restart): new candidates, but the schedule and
+  // the stiffness step stay those of the uninterrupted run.
   void search(Model& model, const std::vector<double>& g) {
-    const bool keepSchedule = keepSchedule_;
+    const bool keepSchedule = stages_.keepSchedule;
     if (!keepSchedule) stepsSinceSearch_ = 0;
     const auto& P = model.particles;
     const int n = P.numOwned;
@@ -447,7 +413,7 @@ class ParticleSurfaceContact : public ContactInterface {
     if (eroding_) setOffsets(c.records(1));
     const auto& sums = c.sums();
     const auto& mx = c.maxima();
-    diag_.apply(sums, mx, first_);
+    diag_.apply(sums, mx, stages_.first);
     maxPressure_ = mx[Diagnostics::kMaxima] > -1e299 ? mx[Diagnostics::kMaxima] : 0.0;
     if (probeRadius_ > 0) {
       // theory.md §5.6: the probe pressure, sampled every step so that its peak is not missed
@@ -456,7 +422,7 @@ class ParticleSurfaceContact : public ContactInterface {
       probe_ = sums[Diagnostics::kSums].value() / (probeFraction_ * M_PI * pr2);
       probePeak_ = std::max(probePeak_, probe_);
     }
-    if (first_) diag_.reportInitial(model, p_, name_, "particle(s)");
+    if (stages_.first) diag_.reportInitial(model, p_, name_, "particle(s)");
   }
 
   // theory.md eq. (54): the work of this step's contact forces F^n over the step, with the mean
@@ -647,11 +613,8 @@ class ParticleSurfaceContact : public ContactInterface {
   ScalarView pen_, pres_;
   int numSlaves_ = 0, stepsSinceSearch_ = 0;
   bool initialised_ = false;
-  // The contact phase's stages (runStage): the next one, and this step's facts they share.
-  enum class Step { Erosion, Search, Candidates, Forces, Totals };
-  Step next_ = Step::Erosion;
-  bool first_ = false;         // the first step: no work yet, initial penetrations reported
-  bool keepSchedule_ = false;  // the search after a restart keeps the run's schedule
+  ContactStages stages_;  // the contact phase's stages (runStage)
+  friend struct contact::ContactStages;
   Diagnostics diag_;
   double maxPressure_ = 0;
 };
