@@ -11,9 +11,6 @@ namespace {
 
 using V3 = std::array<double, 3>;
 
-V3 cross(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 double dot(const V3& a, const V3& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
@@ -183,27 +180,33 @@ void RigidBodies::computeMassProperties(Model& model, int bi) {
 // This rank's terms of the resultant force and moment (about the current centre) of the node
 // forces of each body: every rank holds the body's nodes with their whole force
 // (Model::addNodeLoads), the counted copies enter an exact sum over the ranks (theory.md §6.4),
-// the same bits on any rank count. The node fields stay on the host for advance().
+// the same bits on any rank count. One pass over the nodes per body.
 std::vector<ExactSum> RigidBodies::resultantTerms(Model& model) {
   const auto& N = model.nodes;
-  x_ = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x);
-  f_ = Kokkos::create_mirror_view_and_copy(HostSpace(), N.f);
-  body_ = Kokkos::create_mirror_view_and_copy(HostSpace(), N.body);
-  const auto& x = x_;
-  const auto& f = f_;
-  const auto& body = body_;
-  auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
+  auto x = N.x;
+  auto f = N.f;
+  auto body = N.body;
+  auto counted = N.counted;
   std::vector<ExactSum> sums(6 * bodies_.size());
-  for (int i = 0; i < N.count; ++i) {
-    const int b = body(i);
-    if (b < 0 || !counted(i)) continue;
-    const V3 r{x(i, 0) - bodies_[size_t(b)].com[0], x(i, 1) - bodies_[size_t(b)].com[1],
-               x(i, 2) - bodies_[size_t(b)].com[2]};
-    const V3 fi{f(i, 0), f(i, 1), f(i, 2)};
-    const V3 mi = cross(r, fi);
-    for (int d = 0; d < 3; ++d)
-      sums[6 * size_t(b) + size_t(d)] += fi[size_t(d)],
-          sums[6 * size_t(b) + 3 + size_t(d)] += mi[size_t(d)];
+  for (size_t k = 0; k < bodies_.size(); ++k) {
+    const int kb = int(k);
+    const double c0 = bodies_[k].com[0], c1 = bodies_[k].com[1], c2 = bodies_[k].com[2];
+    ExactSums<6> fm;
+    Kokkos::parallel_reduce(
+        "shrike::rigid_resultants", RangePolicy(0, N.count),
+        KOKKOS_LAMBDA(int i, ExactSums<6>& u) {
+          if (body(i) != kb || !counted(i)) return;
+          const double r0 = x(i, 0) - c0, r1 = x(i, 1) - c1, r2 = x(i, 2) - c2;
+          const double f0 = f(i, 0), f1 = f(i, 1), f2 = f(i, 2);
+          u[0] += f0, u[1] += f1, u[2] += f2;
+          // r x f with its roundings fixed by explicit fused multiply-adds (the same bits
+          // whatever the compiler contracts; those of the host loop this kernel replaced).
+          u[3] += fma(-r2, f1, r1 * f2);
+          u[4] += fma(-r0, f2, r2 * f0);
+          u[5] += fma(r0, f1, -(r1 * f0));
+        },
+        ExactReducer<ExactSums<6>>(fm));
+    for (int d = 0; d < 6; ++d) sums[6 * k + size_t(d)] = fm[d];
   }
   return sums;
 }
@@ -235,12 +238,6 @@ std::vector<ExactSum> RigidBodies::advance(Model& model, const std::vector<Exact
       bodies_[b].force[d] = sums[6 * b + d].value(),
       bodies_[b].moment[d] = sums[6 * b + 3 + d].value();
   auto& N = model.nodes;
-  const auto& x = x_;
-  const auto& f = f_;
-  const auto& body = body_;
-  auto x0 = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x0);
-  auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), N.v);
-  auto vs = Kokkos::create_mirror_view_and_copy(HostSpace(), N.vs);
   const double dt = model.t.dt, dtMid = 0.5 * (model.t.dtPrev + dt);
   const double t1 = model.t.time + dt;
   std::vector<Mat3> Rn(bodies_.size());
@@ -286,48 +283,59 @@ std::vector<ExactSum> RigidBodies::advance(Model& model, const std::vector<Exact
       for (int d = 0; d < 3; ++d) b.momentum[size_t(d)] = b.mass * v1[size_t(d)];
     }
   }
-  // Node velocities towards their targets; the work of prescribed drives (exact sums of the
-  // counted copies' terms).
-  auto counted = Kokkos::create_mirror_view_and_copy(HostSpace(), N.counted);
-  // Nodes with rotations (shell nodes tied to a body, rigid shells) turn with the body's
-  // angular velocity at n+1/2; the drive's work includes the moments on them.
-  auto Im = Kokkos::create_mirror_view_and_copy(HostSpace(), N.Im);
-  auto w = Kokkos::create_mirror_view_and_copy(HostSpace(), N.w);
-  auto ws = Kokkos::create_mirror_view_and_copy(HostSpace(), N.ws);
-  auto mt = Kokkos::create_mirror_view_and_copy(HostSpace(), N.mt);
-  std::vector<V3> spin(bodies_.size());
+  // Node velocities towards their targets (theory.md §4.4); the work of prescribed drives
+  // (exact sums of the counted copies' terms). Nodes with rotations (shell nodes tied to a
+  // body, rigid shells) turn with the body's angular velocity at n+1/2; the drive's work
+  // includes the moments on them. One pass over the nodes per body.
+  auto x = N.x;
+  auto x0 = N.x0;
+  auto v = N.v;
+  auto vs = N.vs;
+  auto f = N.f;
+  auto body = N.body;
+  auto counted = N.counted;
+  auto Im = N.Im;
+  auto w = N.w;
+  auto ws = N.ws;
+  auto mt = N.mt;
+  std::vector<ExactSum> work(bodies_.size());
   for (size_t k = 0; k < bodies_.size(); ++k) {
     const RigidBodyState& b = bodies_[k];
+    double spin[3];
     if (b.prescribed) {
       const double tm = model.t.time + 0.5 * dt;
       const double rate = b.ramp > 0 && tm < b.ramp ? b.omega * tm / b.ramp : b.omega;
-      for (int d = 0; d < 3; ++d) spin[k][size_t(d)] = rate * b.axis[size_t(d)];
+      for (int d = 0; d < 3; ++d) spin[d] = rate * b.axis[size_t(d)];
     } else {
-      spin[k] = angularVelocity(b, b.R, b.L);
+      const V3 om = angularVelocity(b, b.R, b.L);
+      for (int d = 0; d < 3; ++d) spin[d] = om[size_t(d)];
     }
+    double R[9], cb[3], cr[3];
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) R[3 * i + j] = Rn[k][size_t(i)][size_t(j)];
+      cb[i] = cn[k][size_t(i)], cr[i] = c0[k][size_t(i)];
+    }
+    const int kb = int(k);
+    Kokkos::parallel_reduce(
+        "shrike::rigid_node_velocities", RangePolicy(0, N.count),
+        KOKKOS_LAMBDA(int i, ExactSum& u) {
+          if (body(i) != kb) return;
+          const double r[3] = {x0(i, 0) - cr[0], x0(i, 1) - cr[1], x0(i, 2) - cr[2]};
+          for (int d = 0; d < 3; ++d) {
+            double Rr = 0;
+            for (int j = 0; j < 3; ++j) Rr += R[3 * d + j] * r[j];
+            v(i, d) = dt > 0 ? (cb[d] + Rr - x(i, d)) / dt : v(i, d);
+          }
+          if (Im(i) > 0)
+            for (int d = 0; d < 3; ++d) w(i, d) = spin[d];
+          if (counted(i)) {
+            for (int d = 0; d < 3; ++d) u += -(f(i, d) * 0.5 * (vs(i, d) + v(i, d)) * dtMid);
+            if (Im(i) > 0)
+              for (int d = 0; d < 3; ++d) u += -(mt(i, d) * 0.5 * (ws(i, d) + w(i, d)) * dtMid);
+          }
+        },
+        ExactReducer<ExactSum>(work[k]));
   }
-  std::vector<ExactSum> work(bodies_.size());
-  bool rotations = false;
-  for (int i = 0; i < N.count; ++i) {
-    const int b = body(i);
-    if (b < 0) continue;
-    const size_t k = size_t(b);
-    const V3 r{x0(i, 0) - c0[k][0], x0(i, 1) - c0[k][1], x0(i, 2) - c0[k][2]};
-    const V3 Rr = mul(Rn[k], r);
-    for (int d = 0; d < 3; ++d)
-      v(i, d) = dt > 0 ? (cn[k][size_t(d)] + Rr[size_t(d)] - x(i, d)) / dt : v(i, d);
-    if (Im(i) > 0) {
-      rotations = true;
-      for (int d = 0; d < 3; ++d) w(i, d) = spin[k][size_t(d)];
-    }
-    if (counted(i)) {
-      for (int d = 0; d < 3; ++d) work[k] += -(f(i, d) * 0.5 * (vs(i, d) + v(i, d)) * dtMid);
-      if (Im(i) > 0)
-        for (int d = 0; d < 3; ++d) work[k] += -(mt(i, d) * 0.5 * (ws(i, d) + w(i, d)) * dtMid);
-    }
-  }
-  Kokkos::deep_copy(N.v, v);
-  if (rotations) Kokkos::deep_copy(N.w, w);
   return work;
 }
 

@@ -68,14 +68,12 @@ class RigidBodies : public Component {
   RigidBodyState& body(int b) { return bodies_[size_t(b)]; }
   const std::vector<RigidBodyState>& bodies() const { return bodies_; }
 
- private:
-  using HostVec3 = HostMirror<Vec3View>;
-  using HostInt = HostMirror<IntView>;
+  // The stages' work (public: CUDA takes no device lambda in a private member).
   std::vector<ExactSum> resultantTerms(Model& model);
   std::vector<ExactSum> advance(Model& model, const std::vector<ExactSum>& sums);
+
+ private:
   std::vector<RigidBodyState> bodies_;
-  HostVec3 x_, f_;  // the node positions and forces, from the resultants to the motion
-  HostInt body_;
 };
 
 RigidBodies& rigidBodies(Model& model);
