@@ -279,56 +279,83 @@ void MpiNodeExchange::planSlots(Model& model, const std::vector<std::pair<int, i
       slotSource_.push_back(r == me ? row : -1 - (recvStart[size_t(r)] + row));
     slotOffset_.push_back(int(slotSource_.size()));
   }
+  // The plan on the device: the rows sent, rank after rank, and the slot nodes' sources.
+  std::vector<int> sendRows;
+  slotSendStart_.assign(1, 0);
+  for (int r = 0; r < P; ++r) {
+    sendRows.insert(sendRows.end(), slotSend_[size_t(r)].begin(), slotSend_[size_t(r)].end());
+    slotSendStart_.push_back(int(sendRows.size()));
+  }
+  auto toDevice = [](const std::string& label, const std::vector<int>& v) {
+    IntView d(label, v.size());
+    auto h = Kokkos::create_mirror_view(d);
+    for (size_t k = 0; k < v.size(); ++k) h(k) = v[k];
+    Kokkos::deep_copy(d, h);
+    return d;
+  };
+  slotSendRows_ = toDevice("nodes.slot_send", sendRows);
+  slotNodes_ = toDevice("nodes.slot_node", slotNode_);
+  slotOffsets_ = toDevice("nodes.slot_offset", slotOffset_);
+  slotSources_ = toDevice("nodes.slot_source", slotSource_);
+  slotOut_ = ScalarView("nodes.slot_out", 6 * sendRows.size());
+  slotIn_ = ScalarView("nodes.slot_in", 6 * size_t(recvStart[size_t(P)]));
+  slotOutHost_ = Kokkos::create_mirror_view(slotOut_);
+  slotInHost_ = Kokkos::create_mirror_view(slotIn_);
 }
 
+// theory.md §6.4: the slots of the nodes other ranks hold packed and sent to them, the slots
+// received, and every slot node's sources added in element order into its force and moment. The
+// packing and the sums are kernels; MPI works on host mirrors of the buffers (the same memory
+// where the execution space is the host's).
 void MpiNodeExchange::assembleSlots(Model& model) {
   const Comm& comm = Comm::world();
   const int P = comm.size();
   NodeData& N = model.nodes;
   if (slotNode_.empty() && N.slots.extent(0) == 0) return;
-  auto slots = Kokkos::create_mirror_view_and_copy(HostSpace(), N.slots);
-  // Kept buffers: sized once, reused every step (fresh megabytes each step cost page faults:
-  // with every blade node held by every rank, 76 % of a relaxation step).
-  std::vector<std::vector<double>>& out = slotOut_;
-  std::vector<double>& in = slotIn_;
-  out.resize(static_cast<size_t>(P));
+  auto slots = N.slots;
+  auto rows = slotSendRows_;
+  auto out = slotOut_;
+  Kokkos::parallel_for(
+      "shrike::node_slots_pack", RangePolicy(0, int(rows.extent(0))), KOKKOS_LAMBDA(int k) {
+        for (int c = 0; c < 6; ++c) out(6 * k + c) = slots(rows(k), c);
+      });
+  Kokkos::deep_copy(slotOutHost_, slotOut_);
   std::vector<int> start(size_t(P) + 1, 0);
   for (int r = 0; r < P; ++r)
     start[size_t(r) + 1] = start[size_t(r)] + 6 * slotRecvCount_[size_t(r)];
-  in.resize(size_t(start[size_t(P)]));
   std::vector<MPI_Request> req;
   MPI_Comm mpi = *static_cast<MPI_Comm*>(comm.raw());
   for (int r = 0; r < P; ++r) {
     if (slotRecvCount_[size_t(r)] > 0) {
       req.emplace_back();
-      MPI_Irecv(in.data() + start[size_t(r)], 6 * slotRecvCount_[size_t(r)], MPI_DOUBLE, r, 72, mpi,
-                &req.back());
+      MPI_Irecv(slotInHost_.data() + start[size_t(r)], 6 * slotRecvCount_[size_t(r)], MPI_DOUBLE, r,
+                72, mpi, &req.back());
     }
-    const auto& list = slotSend_[size_t(r)];
-    if (list.empty()) continue;
-    auto& o = out[size_t(r)];
-    o.resize(6 * list.size());
-    for (size_t k = 0; k < list.size(); ++k)
-      for (int c = 0; c < 6; ++c) o[6 * k + size_t(c)] = slots(list[k], c);
+    const int n = slotSendStart_[size_t(r) + 1] - slotSendStart_[size_t(r)];
+    if (n == 0) continue;
     req.emplace_back();
-    MPI_Isend(o.data(), int(o.size()), MPI_DOUBLE, r, 72, mpi, &req.back());
+    MPI_Isend(slotOutHost_.data() + 6 * slotSendStart_[size_t(r)], 6 * n, MPI_DOUBLE, r, 72, mpi,
+              &req.back());
   }
   if (!req.empty()) MPI_Waitall(int(req.size()), req.data(), MPI_STATUSES_IGNORE);
-  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), N.f);
-  auto mt = Kokkos::create_mirror_view_and_copy(HostSpace(), N.mt);
-  for (size_t s = 0; s < slotNode_.size(); ++s) {
-    const int node = slotNode_[s];
-    double sum[6] = {0, 0, 0, 0, 0, 0};
-    for (int q = slotOffset_[s]; q < slotOffset_[s + 1]; ++q) {
-      const int src = slotSource_[size_t(q)];
-      for (int c = 0; c < 6; ++c)
-        sum[c] += src >= 0 ? slots(src, c) : in[size_t(6 * (-1 - src) + c)];
-    }
-    // The elements added nothing to a slot node: its element part is this sum.
-    for (int d = 0; d < 3; ++d) f(node, d) += sum[d], mt(node, d) += sum[3 + d];
-  }
-  Kokkos::deep_copy(N.f, f);
-  Kokkos::deep_copy(N.mt, mt);
+  Kokkos::deep_copy(slotIn_, slotInHost_);
+  auto in = slotIn_;
+  auto node = slotNodes_;
+  auto offset = slotOffsets_;
+  auto source = slotSources_;
+  auto f = N.f;
+  auto mt = N.mt;
+  Kokkos::parallel_for(
+      "shrike::node_slots_add", RangePolicy(0, int(node.extent(0))), KOKKOS_LAMBDA(int s) {
+        double sum[6] = {0, 0, 0, 0, 0, 0};
+        for (int q = offset(s); q < offset(s + 1); ++q) {
+          const int src = source(q);
+          for (int c = 0; c < 6; ++c) sum[c] += src >= 0 ? slots(src, c) : in(6 * (-1 - src) + c);
+        }
+        // The elements added nothing to a slot node: its element part is this sum.
+        const int i = node(s);
+        for (int d = 0; d < 3; ++d) f(i, d) += sum[d], mt(i, d) += sum[3 + d];
+      });
 }
 
 }  // namespace shrike

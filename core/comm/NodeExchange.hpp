@@ -32,8 +32,12 @@ class MpiNodeExchange : public NodeExchange {
   std::vector<std::vector<int>> slotSend_;
   std::vector<int> slotRecvCount_;
   std::vector<int> slotNode_, slotOffset_, slotSource_;
-  std::vector<std::vector<double>> slotOut_;  // the send buffers, one a rank, kept
-  std::vector<double> slotIn_;                // the receive buffer, kept
+  // The same on the device: the rows sent (rank after rank, from slotSendStart_), the slot
+  // nodes, their sources' offsets and sources; the kept buffers and their host mirrors (MPI).
+  std::vector<int> slotSendStart_;
+  IntView slotSendRows_, slotNodes_, slotOffsets_, slotSources_;
+  ScalarView slotOut_, slotIn_;
+  HostMirror<ScalarView> slotOutHost_, slotInHost_;
 };
 
 }  // namespace shrike
