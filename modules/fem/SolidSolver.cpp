@@ -181,13 +181,7 @@ void SolidSolver::updateMaterials(Model& model) {
     if (!isSolid(E)) continue;
     const MaterialPoints pts = pointsOf(E);
     const double erosionStep = opt_.erosionStep / opt_.cfl;  // before the CFL factor
-    std::vector<int> ids;
-    {
-      auto hm = Kokkos::create_mirror_view_and_copy(HostSpace(), E.pointMaterial);
-      for (int k = 0; k < pts.count; ++k)
-        if (std::find(ids.begin(), ids.end(), hm(k)) == ids.end()) ids.push_back(hm(k));
-    }
-    for (int id : ids) lib[id].update(pts, id, dt);
+    lib.update(pts, dt);
     auto conn = E.connectivity;
     auto vol = E.volume;
     auto mass = E.mass;

@@ -13,14 +13,14 @@ namespace {
 // Evaluates F(rho, e, p, c) at every active point of material `id`.
 template <class F>
 void forPoints(const char* label, const MaterialPoints& pts, int id, const F& f) {
-  auto mat = pts.material;
+  auto idx = pts.index;
   auto rho = pts.rho;
   auto e = pts.e;
   auto p = pts.p;
   auto c = pts.c;
   Kokkos::parallel_for(
-      label, RangePolicy(0, pts.count), KOKKOS_LAMBDA(int i) {
-        if (mat(i) != id) return;
+      label, RangePolicy(0, pts.count), KOKKOS_LAMBDA(int sel) {
+        const int i = selectedPoint(idx, sel);
         f(rho(i), e(i), p(i), c(i));
       });
 }

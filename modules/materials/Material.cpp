@@ -17,13 +17,13 @@ class LinearBulk : public Eos {
   explicit LinearBulk(double K) : K_(K) {}
   void evaluate(const MaterialPoints& pts, int id) const override {
     const double K = K_, rho0 = rho0_;
-    auto mat = pts.material;
+    auto idx = pts.index;
     auto rho = pts.rho;
     auto p = pts.p;
     auto c = pts.c;
     Kokkos::parallel_for(
-        "shrike::eos_linear_bulk", RangePolicy(0, pts.count), KOKKOS_LAMBDA(int i) {
-          if (mat(i) != id) return;
+        "shrike::eos_linear_bulk", RangePolicy(0, pts.count), KOKKOS_LAMBDA(int sel) {
+          const int i = selectedPoint(idx, sel);
           p(i) = K * (rho(i) / rho0 - 1);
           c(i) = kmath::sqrt(K / rho(i));
         });
@@ -101,23 +101,24 @@ void Material::update(const MaterialPoints& pts, int id, double dt) const {
   eos_->evaluate(pts, id);
   if (pressureCutoff_ > -1e29) {
     const double pc = pressureCutoff_;
-    auto mat = pts.material;
+    auto idx = pts.index;
     auto p = pts.p;
     Kokkos::parallel_for(
-        "shrike::material_pressure_cutoff", RangePolicy(0, pts.count), KOKKOS_LAMBDA(int i) {
-          if (mat(i) == id && p(i) < pc) p(i) = pc;
+        "shrike::material_pressure_cutoff", RangePolicy(0, pts.count), KOKKOS_LAMBDA(int sel) {
+          const int i = selectedPoint(idx, sel);
+          if (p(i) < pc) p(i) = pc;
         });
   }
   if (G_ > 0 && dt > 0) updateDeviator(pts, id, dt);
   // The sound speed of a solid is the longitudinal one: the bulk c plus the shear stiffness.
   if (G_ > 0) {
     const double G = G_;
-    auto mat = pts.material;
+    auto idx = pts.index;
     auto rho = pts.rho;
     auto c = pts.c;
     Kokkos::parallel_for(
-        "shrike::material_wave_speed", RangePolicy(0, pts.count), KOKKOS_LAMBDA(int i) {
-          if (mat(i) != id) return;
+        "shrike::material_wave_speed", RangePolicy(0, pts.count), KOKKOS_LAMBDA(int sel) {
+          const int i = selectedPoint(idx, sel);
           c(i) = kmath::sqrt(c(i) * c(i) + 4 * G / (3 * rho(i)));
         });
   }
@@ -125,14 +126,15 @@ void Material::update(const MaterialPoints& pts, int id, double dt) const {
   if (erosionStrain_ > 0 || damage_) {
     const double lim = erosionStrain_ > 0 ? erosionStrain_ : 1e300;
     const bool byDamage = damage_;
-    auto mat = pts.material;
+    auto idx = pts.index;
     auto st = pts.status;
     auto ep = pts.epsp;
     auto dmg = pts.damage;
     auto S = pts.S;
     Kokkos::parallel_for(
-        "shrike::material_erosion", RangePolicy(0, pts.count), KOKKOS_LAMBDA(int i) {
-          if (mat(i) != id || st(i) != 0) return;
+        "shrike::material_erosion", RangePolicy(0, pts.count), KOKKOS_LAMBDA(int sel) {
+          const int i = selectedPoint(idx, sel);
+          if (st(i) != 0) return;
           if (ep(i) < lim && !(byDamage && dmg(i) >= 1)) return;
           st(i) = 1;
           for (int k = 0; k < 6; ++k) S(i, k) = 0;
@@ -167,7 +169,7 @@ struct NoDamage {
 template <class Yield, class Damage>
 void returnMapping(const MaterialPoints& pts, int id, double dt, double G, const Yield& yield,
                    const Damage& damage, const char* label) {
-  auto mat = pts.material;
+  auto idx = pts.index;
   auto st = pts.status;
   auto S = pts.S;
   auto D = pts.D;
@@ -177,8 +179,9 @@ void returnMapping(const MaterialPoints& pts, int id, double dt, double G, const
   auto p = pts.p;
   auto dmg = pts.damage;
   Kokkos::parallel_for(
-      label, RangePolicy(0, pts.count), KOKKOS_LAMBDA(int i) {
-        if (mat(i) != id || st(i) != 0) return;
+      label, RangePolicy(0, pts.count), KOKKOS_LAMBDA(int sel) {
+        const int i = selectedPoint(idx, sel);
+        if (st(i) != 0) return;
         // Thermal softening (1 for laws without it), from the energy at time n.
         const double th = yield.thermal(e(i));
         double s[6], d[6], w[3];
@@ -509,6 +512,39 @@ int MaterialLibrary::withoutFailure(int id) {
   params_.push_back(params_[size_t(id)]);
   noFail_.emplace_back(id, size() - 1);
   return size() - 1;
+}
+
+void MaterialLibrary::update(const MaterialPoints& pts, double dt) const {
+  if (pts.count == 0) return;
+  auto mat = pts.material;
+  int lo = 0, hi = 0;
+  Kokkos::parallel_reduce(
+      "shrike::material_ids", RangePolicy(0, pts.count),
+      KOKKOS_LAMBDA(int i, int& mn, int& mx) {
+        mn = mat(i) < mn ? mat(i) : mn;
+        mx = mat(i) > mx ? mat(i) : mx;
+      },
+      Kokkos::Min<int>(lo), Kokkos::Max<int>(hi));
+  if (lo == hi) return materials_[size_t(lo)]->update(pts, lo, dt);  // one material: all points
+  if (int(selection_.extent(0)) < pts.count)
+    selection_ = IntView("materials.selection", size_t(pts.count));
+  auto sel = selection_;
+  for (int id = lo; id <= hi; ++id) {
+    int n = 0;
+    Kokkos::parallel_scan(
+        "shrike::material_select", RangePolicy(0, pts.count),
+        KOKKOS_LAMBDA(int i, int& at, bool last) {
+          if (mat(i) != id) return;
+          if (last) sel(at) = i;
+          ++at;
+        },
+        n);
+    if (n == 0) continue;
+    MaterialPoints own = pts;
+    own.count = n;
+    own.index = Kokkos::subview(sel, std::make_pair(0, n));
+    materials_[size_t(id)]->update(own, id, dt);
+  }
 }
 
 int MaterialLibrary::id(const std::string& name, const Params& where) const {

@@ -37,7 +37,8 @@ class Material {
   static Spec baseSpec(bool eosRequired, bool strength);
 
   // Advances the deviatoric stress and plastic state over dt (Jaumann rate, return mapping),
-  // then pressure and sound speed from the EOS, then erosion (theory.md §3).
+  // then pressure and sound speed from the EOS, then erosion (theory.md §3), at the points of
+  // `pts` (all of this material, `id`: MaterialLibrary::update selects them).
   void update(const MaterialPoints& pts, int id, double dt) const;
 
   const std::string& name() const { return name_; }
@@ -90,8 +91,12 @@ class MaterialLibrary {
   int size() const { return int(materials_.size()); }
   // Material `id` without its failure criteria (Material::disableFailure), added on first use.
   int withoutFailure(int id);
+  // Every point of `pts` advanced by its own material: each material runs over its own points
+  // only (a selection built by a scan when the points have several materials).
+  void update(const MaterialPoints& pts, double dt) const;
 
  private:
+  mutable IntView selection_;  // the points of one material (update), kept
   std::vector<std::unique_ptr<Material>> materials_;
   std::vector<Params> params_;               // each material's input
   std::vector<std::pair<int, int>> noFail_;  // (material, its copy without failure)

@@ -8,7 +8,8 @@
 namespace shrike {
 
 struct MaterialPoints {
-  int count = 0;      // points [0, count)
+  int count = 0;      // points [0, count), or the count of `index`
+  IntView index;      // a selection: the points index(k), k < count; empty: every point
   IntView material;   // material id of each point
   IntView status;     // 0 active; the model may set kEroded (1)
   ScalarView rho, e;  // density, specific internal energy (inputs)
@@ -19,5 +20,10 @@ struct MaterialPoints {
   SymTensorView D;    // strain rate (input)
   Vec3View W;         // spin components (R_yz, R_zx, R_xy) (input)
 };
+
+// The k-th point of a selection (MaterialPoints::index; empty: every point).
+KOKKOS_INLINE_FUNCTION int selectedPoint(const IntView& index, int k) {
+  return index.extent(0) > 0 ? index(k) : k;
+}
 
 }  // namespace shrike

@@ -480,7 +480,7 @@ void SphSolver::updateMaterials(Model& model) {
   pts.p = P.p, pts.c = P.c, pts.epsp = P.epsp, pts.S = P.S, pts.D = P.D, pts.W = P.W;
   pts.damage = P.damage;
   const MaterialLibrary& lib = materials(model);
-  for (int id = 0; id < lib.size(); ++id) lib[id].update(pts, id, model.t.dtPrev);
+  lib.update(pts, model.t.dtPrev);
 }
 
 // --------------------------------------------------------------------------- forces ---
