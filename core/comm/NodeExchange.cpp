@@ -196,7 +196,7 @@ void MpiNodeExchange::planSlots(Model& model, const std::vector<std::pair<int, i
                                 const std::vector<int>& newIndex) {
   const Comm& comm = Comm::world();
   const int me = comm.rank(), P = comm.size();
-  slotSend_.assign(size_t(P), {});
+  std::vector<std::vector<int>> slotSend(static_cast<size_t>(P));  // rows sent to each rank
   slotRecvCount_.assign(size_t(P), 0);
   auto isSlotNode = [&](int i) { return users[size_t(i)].size() > 1; };
   // Slot nodes this rank holds, and their sources in element order.
@@ -227,7 +227,7 @@ void MpiNodeExchange::planSlots(Model& model, const std::vector<std::pair<int, i
         bs(localOf[k], a) = rows;
         src.emplace_back(me, rows);
         for (int r : u)
-          if (r != me) slotSend_[size_t(r)].push_back(rows);
+          if (r != me) slotSend[size_t(r)].push_back(rows);
         ++rows;
       } else {
         src.emplace_back(o, slotRecvCount_[size_t(o)]++);
@@ -267,23 +267,23 @@ void MpiNodeExchange::planSlots(Model& model, const std::vector<std::pair<int, i
   std::vector<int> recvStart(size_t(P) + 1, 0);
   for (int r = 0; r < P; ++r)
     recvStart[size_t(r) + 1] = recvStart[size_t(r)] + slotRecvCount_[size_t(r)];
-  slotNode_.assign(sources.size(), -1);
-  slotOffset_.assign(1, 0);
-  slotSource_.clear();
+  // Every slot node, and its sources in element order: a row of slots (>= 0) or -1 - its
+  // position in the received rows.
+  std::vector<int> slotNode(sources.size(), -1), slotOffset(1, 0), slotSource;
   for (size_t i = 0; i < users.size(); ++i) {
     if (slotIndex[i] < 0) continue;
-    slotNode_[size_t(slotIndex[i])] = newIndex[i];
+    slotNode[size_t(slotIndex[i])] = newIndex[i];
   }
   for (const auto& src : sources) {
     for (const auto& [r, row] : src)
-      slotSource_.push_back(r == me ? row : -1 - (recvStart[size_t(r)] + row));
-    slotOffset_.push_back(int(slotSource_.size()));
+      slotSource.push_back(r == me ? row : -1 - (recvStart[size_t(r)] + row));
+    slotOffset.push_back(int(slotSource.size()));
   }
   // The plan on the device: the rows sent, rank after rank, and the slot nodes' sources.
   std::vector<int> sendRows;
   slotSendStart_.assign(1, 0);
   for (int r = 0; r < P; ++r) {
-    sendRows.insert(sendRows.end(), slotSend_[size_t(r)].begin(), slotSend_[size_t(r)].end());
+    sendRows.insert(sendRows.end(), slotSend[size_t(r)].begin(), slotSend[size_t(r)].end());
     slotSendStart_.push_back(int(sendRows.size()));
   }
   auto toDevice = [](const std::string& label, const std::vector<int>& v) {
@@ -294,9 +294,9 @@ void MpiNodeExchange::planSlots(Model& model, const std::vector<std::pair<int, i
     return d;
   };
   slotSendRows_ = toDevice("nodes.slot_send", sendRows);
-  slotNodes_ = toDevice("nodes.slot_node", slotNode_);
-  slotOffsets_ = toDevice("nodes.slot_offset", slotOffset_);
-  slotSources_ = toDevice("nodes.slot_source", slotSource_);
+  slotNodes_ = toDevice("nodes.slot_node", slotNode);
+  slotOffsets_ = toDevice("nodes.slot_offset", slotOffset);
+  slotSources_ = toDevice("nodes.slot_source", slotSource);
   slotOut_ = ScalarView("nodes.slot_out", 6 * sendRows.size());
   slotIn_ = ScalarView("nodes.slot_in", 6 * size_t(recvStart[size_t(P)]));
   slotOutHost_ = Kokkos::create_mirror_view(slotOut_);
@@ -311,7 +311,7 @@ void MpiNodeExchange::assembleSlots(Model& model) {
   const Comm& comm = Comm::world();
   const int P = comm.size();
   NodeData& N = model.nodes;
-  if (slotNode_.empty() && N.slots.extent(0) == 0) return;
+  if (slotNodes_.extent(0) == 0 && N.slots.extent(0) == 0) return;
   auto slots = N.slots;
   auto rows = slotSendRows_;
   auto out = slotOut_;

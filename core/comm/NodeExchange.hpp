@@ -23,16 +23,14 @@ class MpiNodeExchange : public NodeExchange {
  private:
   // The element slots (theory.md §6.4): rows of NodeData::slots sent to each rank (in the order
   // of the elements and their local nodes), rows received from each, and for every slot node
-  // its sources in element order: a row of slots (>= 0) or -1 - position in the received rows.
+  // its sources in element order.
   void planSlots(Model& model, const std::vector<std::pair<int, int>>& elems,
                  const std::vector<int>& owner,
                  const std::vector<Kokkos::View<int**, Layout, HostSpace>>& conn,
                  const std::vector<int>& localOf, const std::vector<std::vector<int>>& users,
                  const std::vector<int>& newIndex);
-  std::vector<std::vector<int>> slotSend_;
-  std::vector<int> slotRecvCount_;
-  std::vector<int> slotNode_, slotOffset_, slotSource_;
-  // The same on the device: the rows sent (rank after rank, from slotSendStart_), the slot
+  std::vector<int> slotRecvCount_;  // rows received from each rank
+  // The plan in device views: the rows sent (rank after rank, from slotSendStart_), the slot
   // nodes, their sources' offsets and sources; the kept buffers and their host mirrors (MPI).
   std::vector<int> slotSendStart_;
   IntView slotSendRows_, slotNodes_, slotOffsets_, slotSources_;
