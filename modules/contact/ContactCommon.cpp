@@ -288,6 +288,7 @@ FaceSet buildFaceSet(Model& model, const std::vector<std::array<int, 4>>& nodes,
   F.count = int(nodes.size());
   F.nodes = Int2DView("contact.faces", nodes.size(), 4);
   F.volume = ScalarView("contact.volume", nodes.size());
+  F.area = ScalarView("contact.area", nodes.size());
   F.bulk = ScalarView("contact.bulk", nodes.size());
   F.halfThickness = ScalarView("contact.half", nodes.size());
   F.twoSided = IntView("contact.two", nodes.size());
@@ -305,6 +306,20 @@ FaceSet buildFaceSet(Model& model, const std::vector<std::array<int, 4>>& nodes,
   Kokkos::deep_copy(F.nodes, hn), Kokkos::deep_copy(F.volume, hv);
   Kokkos::deep_copy(F.bulk, hb), Kokkos::deep_copy(F.halfThickness, hh);
   Kokkos::deep_copy(F.twoSided, ht), Kokkos::deep_copy(F.part, hp);
+  // The reference area of each face (theory.md eq. (51)), from the positions x0 its element's
+  // volume was taken at.
+  {
+    auto x0 = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x0);
+    auto ha = Kokkos::create_mirror_view(F.area);
+    for (size_t k = 0; k < nodes.size(); ++k) {
+      double X[4][3], cr[3];
+      for (int a = 0; a < 4; ++a)
+        for (int c = 0; c < 3; ++c) X[a][c] = x0(nodes[k][size_t(a)], c);
+      faceCross(X, cr);
+      ha(k) = 0.5 * std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+    }
+    Kokkos::deep_copy(F.area, ha);
+  }
   // The largest face size bounds how deep a penetration can be told from the far side.
   auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), model.nodes.x);
   for (size_t k = 0; k < nodes.size(); ++k)

@@ -63,10 +63,11 @@ KOKKOS_INLINE_FUNCTION void projectOnQuad(const double X[4][3], const double p[3
 
 struct FaceSet {
   // All master faces of an interface, gathered from the blocks: node indices, the element's
-  // volume, the block's bulk modulus (0 for rigid), the shell half-thickness (0 for solids),
-  // two-sidedness (shells) and the part of the face.
+  // volume and the face's area (both of the reference geometry, x0), the block's bulk modulus
+  // (0 for rigid), the shell half-thickness (0 for solids), two-sidedness (shells) and the part
+  // of the face.
   Int2DView nodes;
-  ScalarView volume, bulk, halfThickness;
+  ScalarView volume, area, bulk, halfThickness;
   IntView twoSided, part;
   int count = 0;
   double size = 0;  // the largest distance between two nodes of a face, at set-up
@@ -312,16 +313,12 @@ KOKKOS_INLINE_FUNCTION FaceHit findPenetratedFace(const FaceSet& F, const Vec3Vi
 }
 
 // theory.md eq. (51): k = min(max(f_s K A^2 / V, s m / dt^2), c_k m / dt^2) for the slave of
-// mass m on face f (K = 0 on rigid faces: the soft term alone). dtk is the step of the last
-// search.
-KOKKOS_INLINE_FUNCTION double penaltyStiffness(const PenaltyOptions& o, const FaceSet& F,
-                                               const Vec3View& nx, int f, double m, double dtk) {
-  double X[4][3];
-  for (int k = 0; k < 4; ++k)
-    for (int d = 0; d < 3; ++d) X[k][d] = nx(F.nodes(f, k), d);
-  double cr[3];
-  faceCross(X, cr);
-  const double A = 0.5 * kmath::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+// mass m on face f (K = 0 on rigid faces: the soft term alone); A and V are the reference
+// face's area and element's volume, so a face that stretches does not stiffen a loaded spring.
+// dtk is the step of the searches (the largest so far).
+KOKKOS_INLINE_FUNCTION double penaltyStiffness(const PenaltyOptions& o, const FaceSet& F, int f,
+                                               double m, double dtk) {
+  const double A = F.area(f);
   const double kseg = o.fs * F.bulk(f) * A * A / F.volume(f);
   const double ksoft = dtk > 0 ? o.soft * m / (dtk * dtk) : 0.0;
   // Capped for stability: a light slave on a stiff face would otherwise make an explicit

@@ -671,7 +671,7 @@ class NodeSurfaceContact : public ContactInterface {
           double Nq[4];
           quadShape(hit.xi, hit.eta, Nq);
           const double mu = reducedMass(m(i), m, F, best, Nq);  // theory.md eq. (55)
-          const double k = penaltyStiffness(opt, F, nx, best, mu, dtk);
+          const double k = penaltyStiffness(opt, F, best, mu, dtk);
           // Relative velocity of the slave node against the face point (damping, friction).
           const double vi[3] = {nvs(i, 0), nvs(i, 1), nvs(i, 2)};
           double vr[3];

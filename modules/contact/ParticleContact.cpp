@@ -335,7 +335,7 @@ class ParticleSurfaceContact : public ContactInterface {
           // The reduced mass of the particle and the face point (theory.md eq. (55)): a heavy
           // particle on the light face nodes of a converting solid.
           const double mu = reducedMass(m(i), nm, F, best, Nq);
-          const double k = penaltyStiffness(opt, F, nx, best, mu, dtk);
+          const double k = penaltyStiffness(opt, F, best, mu, dtk);
           // Relative velocity of the particle against the face point (integer time and half
           // step).
           const double vp[3] = {vs(i, 0), vs(i, 1), vs(i, 2)};
