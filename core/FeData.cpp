@@ -45,6 +45,7 @@ void ElementBlockData::allocate(int n, int nodesPerElement, int points) {
   epsp = ScalarView(name + ".epsp", np);
   q = ScalarView(name + ".q", np);
   damage = ScalarView(name + ".damage", np);
+  temperature = ScalarView(name + ".temperature", np);
 }
 
 }  // namespace shrike

@@ -93,6 +93,7 @@ struct ElementBlockData {
   IntView pointMaterial, pointStatus;
   ScalarView p, c, rho, e, epsp, q;  // q: bulk viscosity pressure
   ScalarView damage;                 // Johnson-Cook damage D (theory.md eq. (58))
+  ScalarView temperature;            // K (theory.md eq. (26b)); 0 for materials without one
   // The block's exterior faces (hex8: faces of one element only, outward by the right-hand
   // rule; shells: the element itself, two-sided): node indices, and the volume of the element
   // each belongs to (contact stiffness). Every rank holds all of them, with their nodes.
@@ -120,7 +121,7 @@ struct ElementBlockData {
   template <class F>
   void forEachPointField(F&& f) {
     f(S), f(D), f(W), f(pointMaterial), f(pointStatus), f(p), f(c), f(rho), f(e), f(epsp), f(q),
-        f(damage);
+        f(damage), f(temperature);
   }
   // Allocates every view for n elements of `points` material points each.
   void allocate(int n, int nodesPerElement, int points);

@@ -46,15 +46,16 @@ struct ParticleSet {
   Vec3View xb;
   ScalarView hb;
   // State.
-  ScalarView m;       // mass (constant)
-  ScalarView rho;     // density
-  ScalarView e;       // specific internal energy
-  ScalarView h;       // smoothing length
-  ScalarView h0;      // initial smoothing length (HMIN/HMAX bounds are relative to it)
-  ScalarView p;       // pressure
-  ScalarView c;       // sound speed
-  ScalarView epsp;    // equivalent plastic strain
-  ScalarView damage;  // Johnson-Cook damage D (theory.md eq. (58))
+  ScalarView m;            // mass (constant)
+  ScalarView rho;          // density
+  ScalarView e;            // specific internal energy
+  ScalarView h;            // smoothing length
+  ScalarView h0;           // initial smoothing length (HMIN/HMAX bounds are relative to it)
+  ScalarView p;            // pressure
+  ScalarView c;            // sound speed
+  ScalarView epsp;         // equivalent plastic strain
+  ScalarView damage;       // Johnson-Cook damage D (theory.md eq. (58))
+  ScalarView temperature;  // K (theory.md eq. (26b)); 0 for materials without one
   // Contact history (theory.md eq. (52b)): the interface that holds the particle (0: none), its
   // gap at the last step (< 0 while in contact) and the part of it not counted (<= 0).
   IntView contactOwner;
@@ -88,41 +89,26 @@ struct ParticleSet {
         f(epsp), f(S);
     f(drho), f(de), f(D), f(W), f(Binv), f(gid), f(material), f(part), f(status), f(neighbours),
         f(sets);
-    f(damage);
+    f(damage), f(temperature);
     f(contactOwner), f(contactGap), f(contactOffset);
   }
   // The names of the views in forEachField's order (view labels "particles.<name>", messages).
-  static constexpr const char* kFieldNames[] = {"x",
-                                                "v",
-                                                "a",
-                                                "vs",
-                                                "x0",
-                                                "xb",
-                                                "hb",
-                                                "m",
-                                                "rho",
-                                                "e",
-                                                "h",
-                                                "h0",
-                                                "p",
-                                                "c",
-                                                "epsp",
-                                                "S",
-                                                "drho",
-                                                "de",
-                                                "D",
-                                                "W",
-                                                "Binv",
-                                                "gid",
-                                                "material",
-                                                "part",
-                                                "status",
-                                                "neighbours",
-                                                "sets",
-                                                "damage",
-                                                "contact_owner",
-                                                "contact_gap",
-                                                "contact_offset"};
+  static constexpr const char* kFieldNames[] = {"x",           "v",
+                                                "a",           "vs",
+                                                "x0",          "xb",
+                                                "hb",          "m",
+                                                "rho",         "e",
+                                                "h",           "h0",
+                                                "p",           "c",
+                                                "epsp",        "S",
+                                                "drho",        "de",
+                                                "D",           "W",
+                                                "Binv",        "gid",
+                                                "material",    "part",
+                                                "status",      "neighbours",
+                                                "sets",        "damage",
+                                                "temperature", "contact_owner",
+                                                "contact_gap", "contact_offset"};
   // One name per field of forEachField (checked by the Particles unit test).
   static constexpr int kNumFields = int(sizeof(kFieldNames) / sizeof(kFieldNames[0]));
 

@@ -569,6 +569,10 @@ endforeach()
 # hex8 and one shell (one element, also at 2 ranks) fail at the analytic failure strain in
 # tension, shear and biaxial tension.
 shrike_gtest(JohnsonCookDamage LABELS verification)
+# Johnson-Cook heating by plastic work (issue 22 part 5, theory.md eq. (26b)): one hex8 and one
+# shell (one element, also at 2 ranks) sheared to a shear strain of 1 follow the analytic
+# adiabatic curve T* = 1 - exp(-k ep), and TEMPERATURE is in the results.
+shrike_gtest(JohnsonCookHeating LABELS verification)
 # Distortion erosion of hex8 (issue 20 part 2, theory.md eqs. (83)-(84)): one element sheared
 # to the 'Erosion Jacobian' (and turned into particles) or compressed to the 'Erosion Time Step
 # Ratio' fails in the step that crosses the analytic time.

@@ -25,7 +25,8 @@ namespace {
 constexpr const char* kFormat = "shrike checkpoint";
 // 2: every dataset carries a checksum of its data (attribute "checksum").
 // 3: accumulated works and forces kept as exact sums (their words, core/ExactSum.hpp).
-constexpr int kVersion = 3;
+// 4: the particles' and element points' temperature (theory.md eq. (26b)).
+constexpr int kVersion = 4;
 constexpr const char* kChecksum = "checksum";
 
 // HDF5 handles closed at scope exit.

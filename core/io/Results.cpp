@@ -18,7 +18,7 @@ constexpr int kHead = 11;
 std::vector<std::string> Results::particleFields() {
   return {"DENSITY",          "PRESSURE",   "VON_MISES", "PLASTIC_STRAIN", "INTERNAL_ENERGY",
           "SMOOTHING_LENGTH", "NEIGHBOURS", "STATUS",    "MASS",           "DAMAGE",
-          "FAILED_POINTS"};
+          "FAILED_POINTS",    "TEMPERATURE"};
 }
 
 namespace {
@@ -40,6 +40,7 @@ std::vector<double> pack(const ParticleSet& P) {
   auto st = Kokkos::create_mirror_view_and_copy(HostSpace(), P.status);
   auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.m);
   auto dmg = Kokkos::create_mirror_view_and_copy(HostSpace(), P.damage);
+  auto T = Kokkos::create_mirror_view_and_copy(HostSpace(), P.temperature);
   std::vector<double> out(size_t(P.numOwned) * stride);
   for (int i = 0; i < P.numOwned; ++i) {
     double* o = &out[size_t(i) * stride];
@@ -54,6 +55,7 @@ std::vector<double> pack(const ParticleSet& P) {
     f[5] = h(i), f[6] = nb(i), f[7] = st(i), f[8] = m(i);
     // Damage (theory.md eq. (58)) and failure: 1 for a particle failed (eroded), else 0.
     f[9] = dmg(i), f[10] = st(i) == kEroded ? 1 : 0;
+    f[11] = T(i);  // K (theory.md eq. (26b)); 0 for materials without a temperature
   }
   return out;
 }
@@ -81,9 +83,9 @@ std::vector<double> packNodes(const NodeData& N) {
 }
 
 // FE elements of block b held (and counted) here: gid, then the node gids (`withNodes`) or the
-// fields of Results::particleFields() (von Mises, plastic strain and damage: the largest over
-// the element's points; FAILED_POINTS the number of failed points, e.g. a shell's failed
-// layers; the other fields their mean).
+// fields of Results::particleFields() (von Mises, plastic strain, damage and temperature: the
+// largest over the element's points; FAILED_POINTS the number of failed points, e.g. a shell's
+// failed layers; the other fields their mean).
 std::vector<double> packElements(const Model& model, size_t b, bool withNodes) {
   const ElementBlockData& E = model.elements[b];
   std::vector<double> out;
@@ -108,18 +110,20 @@ std::vector<double> packElements(const Model& model, size_t b, bool withNodes) {
   auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), E.mass);
   auto dmg = Kokkos::create_mirror_view_and_copy(HostSpace(), E.damage);
   auto pst = Kokkos::create_mirror_view_and_copy(HostSpace(), E.pointStatus);
+  auto T = Kokkos::create_mirror_view_and_copy(HostSpace(), E.temperature);
   const int per = E.pointsPerElement();
   for (int e = 0; e < n; ++e) {
-    double r = 0, pr = 0, vm = 0, ep = 0, en = 0, dm = 0, failed = 0;
+    double r = 0, pr = 0, vm = 0, ep = 0, en = 0, dm = 0, failed = 0, tm = 0;
     for (int k = e * per; k < (e + 1) * per; ++k) {
       const double ss = S(k, 0) * S(k, 0) + S(k, 1) * S(k, 1) + S(k, 2) * S(k, 2) +
                         2 * (S(k, 3) * S(k, 3) + S(k, 4) * S(k, 4) + S(k, 5) * S(k, 5));
       r += rho(k) / per, pr += p(k) / per, en += ie(k) / per;
       vm = std::max(vm, std::sqrt(1.5 * ss)), ep = std::max(ep, epsp(k));
-      dm = std::max(dm, dmg(k)), failed += pst(k) != 0 ? 1 : 0;
+      dm = std::max(dm, dmg(k)), failed += pst(k) != 0 ? 1 : 0, tm = std::max(tm, T(k));
     }
-    const double f[] = {double(gid(e)), r, pr, vm, ep, en, 0, 0, double(st(e)), m(e), dm, failed};
-    out.insert(out.end(), f, f + 12);
+    const double f[] = {double(gid(e)), r,    pr, vm,     ep, en, 0, 0,
+                        double(st(e)),  m(e), dm, failed, tm};
+    out.insert(out.end(), f, f + 13);
   }
   return out;
 }

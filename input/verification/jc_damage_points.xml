@@ -3,7 +3,7 @@
   <!-- The titanium of input/fan_birdstrike_titanium.xml with its full Johnson-Cook damage
        (D1 = -0.09, D2 = 0.25, D3 = -0.5, D4 = 0.014, D5 = 3.87; see that input for the
        sources). The test drives particles of this material directly (strain rate, density for
-       the pressure, internal energy for the temperature) through uniaxial tension, shear and
+       the pressure, the temperature held) through uniaxial tension, shear and
        equibiaxial tension at two temperatures; the part only makes the input a complete run. -->
   <ParameterList name="Materials">
     <ParameterList name="titanium">

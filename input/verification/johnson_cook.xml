@@ -27,6 +27,32 @@
       <Parameter name="N" type="double" value="0.36"/>
       <Parameter name="C" type="double" value="0.022"/>
     </ParameterList>
+    <!-- For the heating test (theory.md eq. (26b)): no hardening, no rate term, linear
+         softening, a small specific heat: T* = 1 - exp(-k ep), k = chi A / (rho c_p (T_melt -
+         T_room)) = 0.9 x 1.098 / (4.428e-6 x 141 x 1585) = 0.9986; the same with chi = 0.45. -->
+    <ParameterList name="adiabatic">
+      <Parameter name="Type" type="string" value="Johnson-Cook"/>
+      <Parameter name="Density" type="double" value="4.428e-6"/>
+      <Parameter name="Young's Modulus" type="double" value="113.8"/>
+      <Parameter name="Poisson's Ratio" type="double" value="0.342"/>
+      <Parameter name="A" type="double" value="1.098"/>
+      <Parameter name="M" type="double" value="1"/>
+      <Parameter name="Melt Temperature" type="double" value="1878"/>
+      <Parameter name="Room Temperature" type="double" value="293"/>
+      <Parameter name="Specific Heat" type="double" value="141"/>
+    </ParameterList>
+    <ParameterList name="adiabatic_half">
+      <Parameter name="Type" type="string" value="Johnson-Cook"/>
+      <Parameter name="Density" type="double" value="4.428e-6"/>
+      <Parameter name="Young's Modulus" type="double" value="113.8"/>
+      <Parameter name="Poisson's Ratio" type="double" value="0.342"/>
+      <Parameter name="A" type="double" value="1.098"/>
+      <Parameter name="M" type="double" value="1"/>
+      <Parameter name="Melt Temperature" type="double" value="1878"/>
+      <Parameter name="Room Temperature" type="double" value="293"/>
+      <Parameter name="Specific Heat" type="double" value="141"/>
+      <Parameter name="Taylor-Quinney" type="double" value="0.45"/>
+    </ParameterList>
   </ParameterList>
   <ParameterList name="Parts">
     <ParameterList name="block">

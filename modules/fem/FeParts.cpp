@@ -255,6 +255,7 @@ int addFeBlock(Model& model, const MeshData& mesh, int blockIndex, const std::st
   Kokkos::deep_copy(E.pointMaterial, o.material);
   Kokkos::deep_copy(E.rho, rho0);
   Kokkos::deep_copy(E.e, mat.eos().initialEnergy());
+  Kokkos::deep_copy(E.temperature, mat.initialTemperature());  // theory.md eq. (26b)
   // 'Initial State Fields': each element's energy and plastic strain (all its layers).
   const InitialStateFields state(where, model, E.meshBlock, o.body >= 0);
   if (state.active()) {

@@ -118,6 +118,7 @@ void ShellSolver::computeForces(Model& model) {
     auto en = E.e;
     auto ep = E.epsp;
     auto dmg = E.damage;
+    auto Tk = E.temperature;
     auto pst = E.pointStatus;
     auto rho = E.rho;
     auto mass = E.mass;
@@ -192,11 +193,12 @@ void ShellSolver::computeForces(Model& model) {
               } else if (plastic) {
                 // Johnson-Cook (theory.md eqs. 26, 26a, 41, (60)): the deviatoric rate with
                 // the plastically incompressible thickness rate d_zz = -(d_xx + d_yy), the
-                // thermal factor from the energy at time n.
+                // thermal factor at the layer's temperature of time n.
                 const double dz = -(d0 + d1);
                 const double rate =
                     kmath::sqrt(2.0 / 3.0 * (d0 * d0 + d1 * d1 + dz * dz + 0.5 * d2 * d2));
-                const double thf = law.thermal(en(i));
+                const double Tn = Tk(i);
+                const double thf = law.thermal(Tn);
                 double dep = 0;
                 if (thf > 0) {
                   dep =
@@ -208,11 +210,14 @@ void ShellSolver::computeForces(Model& model) {
                   s[0] = s[1] = s[2] = 0;
                 }
                 ep(i) += dep;
-                if (withDamage && dep > 0) {
-                  // theory.md eqs. (58), (60) at the returned plane stress: p = -(s_xx + s_yy)/3.
+                if (dep > 0) {
+                  // theory.md eqs. (58), (60) at the returned plane stress: p = -(s_xx + s_yy)/3;
+                  // eq. (26b): the layer heated by the plastic work at its flow stress q.
                   const double q =
                       kmath::sqrt(s[0] * s[0] - s[0] * s[1] + s[1] * s[1] + 3 * s[2] * s[2]);
-                  dmg(i) += dlaw.increment(law, dep, q, -(s[0] + s[1]) / 3, rate, en(i));
+                  if (withDamage)
+                    dmg(i) += dlaw.increment(law, dep, q, -(s[0] + s[1]) / 3, rate, Tn);
+                  Tk(i) += law.heating(q, dep, rc);
                 }
               }
               // Specific internal energy: the stress power with the mean of old and new stress.

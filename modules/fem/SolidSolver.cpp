@@ -44,6 +44,7 @@ MaterialPoints pointsOf(const ElementBlockData& E) {
   pts.status = E.pointStatus;
   pts.rho = E.rho, pts.e = E.e, pts.p = E.p, pts.c = E.c, pts.epsp = E.epsp;
   pts.damage = E.damage;
+  pts.T = E.temperature;
   pts.S = E.S, pts.D = E.D, pts.W = E.W;
   return pts;
 }

@@ -178,12 +178,16 @@ void returnMapping(const MaterialPoints& pts, int id, double dt, double G, const
   auto e = pts.e;
   auto p = pts.p;
   auto dmg = pts.damage;
+  auto rho = pts.rho;
+  auto T = pts.T;
+  const bool withT = T.extent(0) > 0;
   Kokkos::parallel_for(
       label, RangePolicy(0, pts.count), KOKKOS_LAMBDA(int sel) {
         const int i = selectedPoint(idx, sel);
         if (st(i) != 0) return;
-        // Thermal softening (1 for laws without it), from the energy at time n.
-        const double th = yield.thermal(e(i));
+        // Thermal softening (1 for laws without it), at the temperature of time n.
+        const double Tn = withT ? T(i) : 0.0;
+        const double th = yield.thermal(Tn);
         double s[6], d[6], w[3];
         for (int k = 0; k < 6; ++k) s[k] = S(i, k), d[k] = D(i, k);
         for (int k = 0; k < 3; ++k) w[k] = W(i, k);
@@ -212,9 +216,11 @@ void returnMapping(const MaterialPoints& pts, int id, double dt, double G, const
           // theory.md eq. (58), with the pressure of this step (the EOS ran first); held at 1,
           // failure (one step past ε_f can add orders of magnitude at the EFMIN floor).
           if (damage.on) {
-            const double dn = dmg(i) + damage.increment(yield, dep, scale * q, p(i), rate, e(i));
+            const double dn = dmg(i) + damage.increment(yield, dep, scale * q, p(i), rate, Tn);
             dmg(i) = dn < 1 ? dn : 1.0;
           }
+          // theory.md eq. (26b): the share chi of the plastic work at the returned flow stress.
+          if (withT) T(i) += yield.heating(scale * q, dep, rho(i));
         }
         for (int k = 0; k < 6; ++k) S(i, k) = s[k];
       });
@@ -223,6 +229,7 @@ void returnMapping(const MaterialPoints& pts, int id, double dt, double G, const
 struct NoYield {
   bool plastic = false;
   KOKKOS_INLINE_FUNCTION double thermal(double) const { return 1; }
+  KOKKOS_INLINE_FUNCTION double heating(double, double, double) const { return 0; }
   KOKKOS_INLINE_FUNCTION double operator()(double, double) const { return 1e300; }
   KOKKOS_INLINE_FUNCTION double slope(double, double) const { return 0; }
 };
@@ -249,6 +256,7 @@ struct LinearHardening {
   bool plastic = true;
   double sy0, H;
   KOKKOS_INLINE_FUNCTION double thermal(double) const { return 1; }
+  KOKKOS_INLINE_FUNCTION double heating(double, double, double) const { return 0; }
   KOKKOS_INLINE_FUNCTION double operator()(double ep, double) const { return sy0 + H * ep; }
   KOKKOS_INLINE_FUNCTION double slope(double, double) const { return H; }
 };
@@ -361,12 +369,18 @@ class JohnsonCook : public Material {
            "26a); 0: no thermal softening")
         .nonNegative();
     s.real("Room Temperature", 293, "K",
-           "room temperature T_room, the temperature at zero specific internal energy")
+           "room temperature T_room: every point starts at it (theory.md eq. 26b)")
         .positive();
     s.real("Specific Heat", 0, "J/(kg K)",
-           "specific heat c_p; the temperature is T = T_room + e / c_p, e the specific internal "
-           "energy (J/kg = mm^2/ms^2). Needed with 'Melt Temperature'")
+           "specific heat c_p: the plastic work heats a point by dT = chi sy dep / (rho c_p) "
+           "(theory.md eq. 26b); 0: the temperature stays at T_room. Needed with 'Melt "
+           "Temperature'")
         .nonNegative();
+    s.real("Taylor-Quinney", 0.9, "",
+           "Taylor-Quinney factor chi, the share of the plastic work that turns into heat "
+           "(theory.md eq. 26b; 0.9 for most metals); the rest is stored in the material")
+        .min(0)
+        .max(1);
     // Damage (theory.md §3.3, eqs. (58)-(62)); LS-DYNA *MAT_JOHNSON_COOK D1-D5, EFMIN.
     s.real("D1", 0, "",
            "damage constant D1 of the failure strain ef = [D1 + D2 exp(D3 s*)][1 + D4 ln "
@@ -384,17 +398,19 @@ class JohnsonCook : public Material {
   explicit JohnsonCook(const Params& p) : Material(p) {
     law_ = {true,        p.real("A"), p.real("B"),
             p.real("N"), p.real("C"), p.real("Reference Strain Rate")};
+    law_.troom = p.real("Room Temperature"), law_.cp = p.real("Specific Heat");
+    law_.chi = p.real("Taylor-Quinney");
     if (p.real("Melt Temperature") > 0) {
       if (!(p.real("Specific Heat") > 0))
         p.fail(
-            "'Melt Temperature' needs a positive 'Specific Heat' (the temperature comes "
-            "from the internal energy, T = T_room + e / c_p)");
+            "'Melt Temperature' needs a positive 'Specific Heat' (the plastic work heats a "
+            "point by chi sy dep / (rho c_p); without it the temperature never rises and "
+            "'Melt Temperature' would have no effect)");
       if (!(p.real("Melt Temperature") > p.real("Room Temperature")))
         p.fail("'Melt Temperature' (" + std::to_string(p.real("Melt Temperature")) +
                ") must exceed 'Room Temperature' (" + std::to_string(p.real("Room Temperature")) +
                ")");
-      law_.m = p.real("M"), law_.troom = p.real("Room Temperature");
-      law_.tmelt = p.real("Melt Temperature"), law_.cp = p.real("Specific Heat");
+      law_.m = p.real("M"), law_.tmelt = p.real("Melt Temperature");
     }
     readDamage(p);
   }
@@ -403,6 +419,7 @@ class JohnsonCook : public Material {
     c.plastic = true, c.johnsonCook = true, c.law = law_, c.damage = damageLaw_;
     return true;
   }
+  double initialTemperature() const override { return law_.troom; }
 
  protected:
   void updateDeviator(const MaterialPoints& pts, int id, double dt) const override {
@@ -467,13 +484,14 @@ class JohnsonCook : public Material {
   JohnsonCookLaw law_;
   JohnsonCookDamage damageLaw_;
 };
-SHRIKE_REGISTER(Material, JohnsonCook, "Johnson-Cook",
-                "Johnson-Cook viscoplasticity sigma_y = (A + B ep^n)(1 + C ln rate*)(1 - T*^m), "
-                "radial return with a Newton solve for the plastic increment (theory.md eqs. 26, "
-                "26a); the temperature from the specific internal energy, T = T_room + e / c_p; "
-                "no thermal softening without 'Melt Temperature'. Optional Johnson-Cook damage "
-                "D = sum dep / ef, failure at D = 1 (D1-D5; theory.md eqs. (58)-(62)); shells "
-                "use the plane-stress form of the same law.")
+SHRIKE_REGISTER(
+    Material, JohnsonCook, "Johnson-Cook",
+    "Johnson-Cook viscoplasticity sigma_y = (A + B ep^n)(1 + C ln rate*)(1 - T*^m), "
+    "radial return with a Newton solve for the plastic increment (theory.md eqs. 26, "
+    "26a); the temperature raised by the Taylor-Quinney share of the plastic work "
+    "(eq. 26b); no thermal softening without 'Melt Temperature'. Optional Johnson-Cook damage "
+    "D = sum dep / ef, failure at D = 1 (D1-D5; theory.md eqs. (58)-(62)); shells "
+    "use the plane-stress form of the same law.")
 
 class Rigid : public Material {
  public:

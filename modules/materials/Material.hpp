@@ -61,6 +61,9 @@ class Material {
   }
   // The plane-stress form of this model for shells; false when it has none (fluids, rigid).
   virtual bool planeStress(PlaneStressConstants&) const { return false; }
+  // The temperature its points start at (K; theory.md eq. (26b)): the room temperature of the
+  // models that track one (Johnson-Cook), 0 for the others (no temperature).
+  virtual double initialTemperature() const { return 0; }
 
  protected:
   // The deviatoric update of this model at the points of material `id`.

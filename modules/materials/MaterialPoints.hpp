@@ -16,6 +16,7 @@ struct MaterialPoints {
   ScalarView p, c;    // pressure, sound speed (outputs)
   ScalarView epsp;    // equivalent plastic strain (state)
   ScalarView damage;  // Johnson-Cook damage D (state; read only by models with damage)
+  ScalarView T;       // temperature, K (state; Johnson-Cook: heated by plastic work, eq. (26b))
   SymTensorView S;    // deviatoric stress (state), Voigt xx yy zz xy yz zx
   SymTensorView D;    // strain rate (input)
   Vec3View W;         // spin components (R_yz, R_zx, R_xy) (input)

@@ -8,23 +8,30 @@
 namespace shrike {
 
 // sy = (A + B ep^n)(1 + C ln max(rate/rate0, 1))(1 - T*^m), T* = (T - Troom)/(Tmelt - Troom),
-// T = Troom + e / cp (theory.md eqs. 26, 26a).
+// T the point's temperature, raised by the share chi of the plastic work (theory.md eqs. 26,
+// 26a, 26b).
 struct JohnsonCookLaw {
   bool plastic = true;
   double A = 0, B = 0, n = 1, C = 0, rate0 = 1e-3;
-  double m = 1, troom = 0, tmelt = 0, cp = 0;  // tmelt = 0: no thermal softening
-  // T* from the specific internal energy, clamped to [0, 1] (0 without thermal constants).
-  KOKKOS_INLINE_FUNCTION double homologous(double e) const {
+  double m = 1, troom = 0, tmelt = 0;  // tmelt = 0: no thermal softening
+  double cp = 0, chi = 0.9;            // cp = 0: no heating (the temperature stays at troom)
+  // T* of the temperature T, clamped to [0, 1] (0 without thermal softening).
+  KOKKOS_INLINE_FUNCTION double homologous(double T) const {
     if (!(tmelt > 0)) return 0;
-    const double ts = e / (cp * (tmelt - troom));  // T* with T - Troom = e / cp
+    const double ts = (T - troom) / (tmelt - troom);
     return ts <= 0 ? 0.0 : (ts >= 1 ? 1.0 : ts);
   }
-  KOKKOS_INLINE_FUNCTION double thermal(double e) const {
+  KOKKOS_INLINE_FUNCTION double thermal(double T) const {
     if (!(tmelt > 0)) return 1;
-    const double ts = e / (cp * (tmelt - troom));
+    const double ts = (T - troom) / (tmelt - troom);
     if (ts <= 0) return 1;  // at or below room temperature: no softening, no hardening
     if (ts >= 1) return 0;  // melted: no strength
     return 1 - kmath::pow(ts, m);
+  }
+  // theory.md eq. (26b): the temperature rise of the plastic increment dep at the flow stress
+  // sy (GPa) and density rho (kg/mm^3): chi sy dep / (rho cp), sy dep / rho in J/kg.
+  KOKKOS_INLINE_FUNCTION double heating(double sy, double dep, double rho) const {
+    return cp > 0 && rho > 0 ? chi * sy * dep / (rho * cp) : 0.0;
   }
   KOKKOS_INLINE_FUNCTION double rateFactor(double rate) const {
     const double r = rate / rate0;
@@ -48,6 +55,7 @@ struct TabulatedHardening {
   int n = 0;
   double ep[kMaxPoints] = {}, sy[kMaxPoints] = {};
   KOKKOS_INLINE_FUNCTION double thermal(double) const { return 1; }
+  KOKKOS_INLINE_FUNCTION double heating(double, double, double) const { return 0; }
   // The segment holding e (the last one past the end).
   KOKKOS_INLINE_FUNCTION int segment(double e) const {
     int k = 0;
@@ -77,18 +85,19 @@ struct JohnsonCookDamage {
   double efmin = 1e-6;
   // theory.md eq. (59).
   KOKKOS_INLINE_FUNCTION double failureStrain(const JohnsonCookLaw& law, double triax, double rate,
-                                              double e) const {
+                                              double T) const {
     const double r = rate / law.rate0;
     const double ef = (d1 + d2 * kmath::exp(d3 * triax)) * (1 + d4 * kmath::log(r > 1 ? r : 1.0)) *
-                      (1 + d5 * law.homologous(e));
+                      (1 + d5 * law.homologous(T));
     return ef > efmin ? ef : efmin;
   }
   // The damage increment of a plastic increment dep ending at von Mises stress q and pressure p
-  // (theory.md eq. (58)). None without a deviator (at the melt the triaxiality is undefined).
+  // (theory.md eq. (58)) at temperature T. None without a deviator (at the melt the triaxiality
+  // is undefined).
   KOKKOS_INLINE_FUNCTION double increment(const JohnsonCookLaw& law, double dep, double q, double p,
-                                          double rate, double e) const {
+                                          double rate, double T) const {
     if (!(dep > 0) || !(q > 0)) return 0;
-    return dep / failureStrain(law, -p / q, rate, e);
+    return dep / failureStrain(law, -p / q, rate, T);
   }
 };
 

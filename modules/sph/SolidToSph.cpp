@@ -44,6 +44,7 @@ std::vector<double> SolidToSph::collect(Model& model) {
   auto e = Kokkos::create_mirror_view_and_copy(HostSpace(), E.e);
   auto epsp = Kokkos::create_mirror_view_and_copy(HostSpace(), E.epsp);
   auto dmg = Kokkos::create_mirror_view_and_copy(HostSpace(), E.damage);
+  auto Te = Kokkos::create_mirror_view_and_copy(HostSpace(), E.temperature);
   auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x);
   auto x0 = Kokkos::create_mirror_view_and_copy(HostSpace(), N.x0);
   auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), N.v);
@@ -113,6 +114,7 @@ std::vector<double> SolidToSph::collect(Model& model) {
       rec.push_back(rho), rec.push_back(e(el)), rec.push_back(epsp(el)), rec.push_back(dmg(el));
       for (int c = 0; c < 6; ++c) rec.push_back(S(el, c));
       rec.push_back(double(opt_.material));
+      rec.push_back(Te(el));
     }
     // eq. (82): the kinetic energy the averaging removed, booked as the conversion's work.
     converted_ += 1.0, convertedMass_ += me;
@@ -167,7 +169,7 @@ void SolidToSph::wake(ParticleSet& P, const std::vector<double>& records) {
   auto st = P.status;
   auto x = P.x, v = P.v, vs = P.vs, a = P.a, xb = P.xb;
   auto m = P.m, rho = P.rho, e = P.e, hh = P.h, h0 = P.h0, hb = P.hb, p = P.p, c = P.c;
-  auto epsp = P.epsp, damage = P.damage, drho = P.drho, de = P.de;
+  auto epsp = P.epsp, damage = P.damage, drho = P.drho, de = P.de, T = P.temperature;
   auto S = P.S, D = P.D;
   auto W = P.W;
   auto mat = P.material;
@@ -203,6 +205,7 @@ void SolidToSph::wake(ParticleSet& P, const std::vector<double>& records) {
         rho(i) = rec(r, 12), e(i) = rec(r, 13), epsp(i) = rec(r, 14), damage(i) = rec(r, 15);
         for (int k = 0; k < 6; ++k) S(i, k) = rec(r, 16 + k), D(i, k) = 0;
         mat(i) = int(rec(r, 22));
+        T(i) = rec(r, 23);
         p(i) = 0, c(i) = 0, drho(i) = 0, de(i) = 0;
         owner(i) = 0, gap(i) = 0, offset(i) = 0;
       });

@@ -39,8 +39,8 @@ class SolidToSph : public Component {
   void loadState(const StateReader& r, Model& model) override;
 
   // Values per particle in a conversion record (theory.md eqs. (79), (80)): gid, m, x, v, vs, h,
-  // rho, e, epsp, damage, S, material.
-  static constexpr int kParticleValues = 23;
+  // rho, e, epsp, damage, S, material, temperature.
+  static constexpr int kParticleValues = 24;
   // Per element: its mesh id, mass, its 8 nodes' mesh ids, its particle count.
   static constexpr int kElementValues = 11;
   // Wakes the dormant particles of `records` (kParticleValues each, sorted by gid) owned here

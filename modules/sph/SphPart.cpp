@@ -363,6 +363,8 @@ class SphPart : public Part {
     SolidToSphOptions o;
     o.material = lib.withoutFailure(lib.id(p.string("Material"), p));
     Kokkos::deep_copy(Kokkos::subview(P.material, range), o.material);
+    // The element's temperature at the conversion replaces this (SolidToSph::wake).
+    Kokkos::deep_copy(Kokkos::subview(P.temperature, range), lib[o.material].initialTemperature());
     o.sourcePart = sourcePart;
     o.targetPart = model.partId(p.name());
     o.perEdge = n;
@@ -530,6 +532,9 @@ class SphPart : public Part {
                       Kokkos::subview(P.h, std::make_pair(first, first + n)));
     Kokkos::deep_copy(Kokkos::subview(P.x0, std::make_pair(first, first + n), Kokkos::ALL),
                       Kokkos::subview(P.x, std::make_pair(first, first + n), Kokkos::ALL));
+    // The particles start at their material's temperature (theory.md eq. (26b)).
+    Kokkos::deep_copy(Kokkos::subview(P.temperature, std::make_pair(first, first + n)),
+                      material.initialTemperature());
     return firstGid;
   }
 

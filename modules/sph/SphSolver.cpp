@@ -479,6 +479,7 @@ void SphSolver::updateMaterials(Model& model) {
   pts.material = P.material, pts.status = P.status, pts.rho = P.rho, pts.e = P.e;
   pts.p = P.p, pts.c = P.c, pts.epsp = P.epsp, pts.S = P.S, pts.D = P.D, pts.W = P.W;
   pts.damage = P.damage;
+  pts.T = P.temperature;
   const MaterialLibrary& lib = materials(model);
   lib.update(pts, model.t.dtPrev);
 }

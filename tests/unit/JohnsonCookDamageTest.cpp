@@ -7,7 +7,7 @@
 // strain reaches the analytic ef(s*) within 2 %:
 //   - JohnsonCookDamage.ParticlesFailAtTheFailureStrain: particles (ParticleSet views, through
 //     Material::update as the SPH solver calls it) given the strain rate, the density that makes
-//     the pressure -s* q, and an internal energy for T* = 0 or 0.2; the rate and temperature
+//     the pressure -s* q, and a temperature held at T* = 0 or 0.2; the rate and temperature
 //     factors enter ef;
 //   - JohnsonCookDamage.Hex8FailsAtTheFailureStrain: a hex8 element in a uniform state driven by
 //     node velocities (input/verification/jc_damage_hex8_*.xml: one element, held by one of the
@@ -58,7 +58,7 @@ TEST(JohnsonCookDamage, ParticlesFailAtTheFailureStrain) {
   ASSERT_TRUE(mat.hasDamage());
   const double K = mat.bulkModulus(), rho0 = mat.density();
   const double rate = 10.0, rate0 = 1e-3, dt = 2e-5;  // 1/ms, 1/ms, ms: dep ~ 2e-4 per step
-  const double cp = 580, tmelt = 1878, troom = 293;
+  const double tmelt = 1878, troom = 293;
   const std::vector<double> tstars = {0.0, 0.2};
   // Points: every state at every temperature.
   const int n = int(std::size(kStates) * tstars.size());
@@ -69,26 +69,28 @@ TEST(JohnsonCookDamage, ParticlesFailAtTheFailureStrain) {
   pts.count = P.numOwned;
   pts.material = P.material, pts.status = P.status, pts.rho = P.rho, pts.e = P.e;
   pts.p = P.p, pts.c = P.c, pts.epsp = P.epsp, pts.S = P.S, pts.D = P.D, pts.W = P.W;
-  pts.damage = P.damage;
-  auto he = Kokkos::create_mirror_view(P.e);
+  pts.damage = P.damage, pts.T = P.temperature;
+  auto hT = Kokkos::create_mirror(P.temperature);  // a copy: the held temperatures
   auto hD = Kokkos::create_mirror_view(P.D);
   std::vector<double> triax(static_cast<size_t>(n)), tstar(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     triax[size_t(i)] = kStates[size_t(i) % std::size(kStates)].triax;
     tstar[size_t(i)] = tstars[size_t(i) / std::size(kStates)];
-    he(i) = tstar[size_t(i)] * cp * (tmelt - troom);
+    hT(i) = troom + tstar[size_t(i)] * (tmelt - troom);
     // The deviatoric stretch of each state (the triaxiality comes from the pressure; the
     // direction only has to be deviatoric with sqrt(2/3 D:D) = rate).
     for (int k = 0; k < 6; ++k) hD(i, k) = 0;
     hD(i, 0) = rate, hD(i, 1) = hD(i, 2) = -0.5 * rate;
   }
-  Kokkos::deep_copy(P.e, he), Kokkos::deep_copy(P.D, hD);
+  Kokkos::deep_copy(P.D, hD);
   std::vector<double> failedAt(static_cast<size_t>(n), -1), q(static_cast<size_t>(n), 0);
   auto hr = Kokkos::create_mirror_view(P.rho);
   for (int step = 0; step < 20000; ++step) {
     // The density that gives p = -s* q with the last von Mises stress (linear bulk EOS).
     for (int i = 0; i < n; ++i) hr(i) = rho0 * (1 - triax[size_t(i)] * q[size_t(i)] / K);
     Kokkos::deep_copy(P.rho, hr);
+    // The temperature held at its T* (the plastic work would heat the points, eq. (26b)).
+    Kokkos::deep_copy(P.temperature, hT);
     mat.update(pts, 0, dt);
     auto S = Kokkos::create_mirror_view_and_copy(HostSpace(), P.S);
     auto st = Kokkos::create_mirror_view_and_copy(HostSpace(), P.status);
