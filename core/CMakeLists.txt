@@ -15,7 +15,9 @@ shrike_library(shrike_core
   comm/MpiExchange.cpp
   comm/NodeExchange.cpp
   FeData.cpp
-  io/Exodus.cpp
+  io/ExodusHeader.cpp
+  io/ExodusReader.cpp
+  io/ExodusWriter.cpp
   io/KeywordDeck.cpp
   io/LsDynaImport.cpp
   io/LsDynaMesh.cpp
@@ -29,7 +31,11 @@ shrike_library(shrike_core
   meshgen/FanGenerator.cpp
   meshgen/MeshGenerator.cpp
   Scheduler.cpp
+  SchedulerChecks.cpp
   Simulation.cpp
+  SimulationCheckpoint.cpp
+  InputSections.cpp
+  StopSignals.cpp
   Preload.cpp
   Progress.cpp
   ParameterDoc.cpp

@@ -22,224 +22,10 @@
 #include "core/io/Exodus.hpp"
 #include "core/io/Results.hpp"
 #include "core/io/TimeHistory.hpp"
+#include "core/SimulationOutputs.hpp"
+#include "core/StopSignals.hpp"
 
 namespace shrike {
-
-namespace {
-constexpr const char* kSectionKind = "Section";
-
-Spec meshSpec() {
-  Spec s("The Exodus II mesh the parts refer to by block name.");
-  s.string("File", "",
-           "Exodus II mesh file (relative paths are relative to the input file); empty when "
-           "every part generates its own items");
-  return s;
-}
-
-Spec timeSpec() {
-  Spec s("Time integration: one central-difference integrator for all items.");
-  s.realRequired("End Time", "ms", "simulated time at which the run ends").positive();
-  s.real("Max Time Step", 1e30, "ms", "upper bound on the time step").positive();
-  s.real("Min Time Step", 1e-12, "ms",
-         "the run stops with an error when the stable step falls below this")
-      .nonNegative();
-  s.real("Time Step Scale", 1.0, "",
-         "factor on the smallest component step (each component applies its own CFL number)")
-      .min(0, true)
-      .max(1);
-  s.integer("Max Steps", -1, "stop after this many steps (-1: no limit)").min(-1);
-  return s;
-}
-
-Spec limitsSpec() {
-  Spec s(
-      "Limits that stop a run which has gone wrong (the run then writes a last frame and "
-      "exits with code 2).");
-  s.vec3("Bounding Box Lower Corner", {0, 0, 0}, "mm",
-         "lower corner of the box every active particle and every node must stay in; the box is "
-         "off unless both corners are given");
-  s.vec3("Bounding Box Upper Corner", {0, 0, 0}, "mm",
-         "upper corner of that box (each component larger than the lower corner's)");
-  return s;
-}
-
-Spec outputSpec() {
-  Spec s("Results for ParaView (Exodus II), the time history (CSV) and the progress line.");
-  s.string("Directory", "out", "directory for every output file (created when missing)");
-  s.string("Prefix", "", "base name of the output files; empty: the input file's name");
-  s.real("Interval", 0, "ms", "time between result frames; 0: 20 frames over the run")
-      .nonNegative();
-  s.real("History Interval", 0, "ms", "time between time-history rows; 0: every step")
-      .nonNegative();
-  s.real("Progress Interval", 10, "s", "wall-clock time between progress lines").positive();
-  return s;
-}
-
-Spec checkpointSpec() {
-  Spec s(
-      "Checkpoints for restart (shrike INPUT.xml --restart FILE): one parallel HDF5 file "
-      "<prefix>.ckpt.<step>.h5 per checkpoint, written under a temporary name and renamed, so "
-      "a crash while writing keeps the earlier ones.");
-  s.integer("Interval Steps", 0, "steps between checkpoints (0: none by step count)").min(0);
-  s.real("Wall Interval", 0, "min", "wall-clock time between checkpoints (0: none by time)")
-      .nonNegative();
-  s.integer("Keep", 2, "the newest checkpoints kept; older ones are removed").min(1);
-  s.boolean("On Signal", true,
-            "on SIGTERM, SIGINT, SIGUSR1 or SIGUSR2 (a batch system's time limit or its warning "
-            "ahead of it, Ctrl-C, mpirun passing a signal on): write a checkpoint and the last "
-            "result frame at the end of the current step and stop with exit code 75; false: the "
-            "signals keep their default action (the process ends at once)");
-  s.real("Wall Time Limit", 0, "min",
-         "elapsed wall-clock time (since shrike started, rank 0's clock) by which the run must "
-         "have stopped: it writes a checkpoint and the last result frame and stops with exit "
-         "code 75 at the end of the first step where the elapsed time plus a margin reaches "
-         "the limit; margin = 2 x (the longest checkpoint write of this run + the longest "
-         "step with its output), where before this run's first checkpoint the write is taken "
-         "as 5 % of the limit; 0: no limit")
-      .nonNegative();
-  s.string("Directory", "", "directory of the checkpoints; empty: the output directory");
-  return s;
-}
-
-// Set by the signal handler only (to the first signal of a run: a second one, also one that
-// arrives while the checkpoint is written, changes nothing); the time loop reads it once per
-// step.
-volatile std::sig_atomic_t gSignal = 0;
-extern "C" void onSignal(int sig) {
-  if (gSignal == 0) gSignal = sig;
-}
-
-// The signals that stop a run cleanly: what batch systems and launchers send. Open MPI's
-// mpirun forwards SIGUSR1 and SIGUSR2 to the ranks; on SIGTERM or SIGINT it sends the ranks
-// SIGCONT, then SIGTERM and SIGKILL, each after odls_base_sigkill_timeout seconds (README,
-// "Signals"). Slurm's srun sends SIGTERM to every rank, its --signal option SIGUSR1 or another
-// signal ahead of the time limit.
-constexpr int kStopSignals[] = {SIGTERM, SIGINT, SIGUSR1, SIGUSR2};
-
-std::string signalName(int sig) {
-  switch (sig) {
-    case SIGTERM:
-      return "SIGTERM";
-    case SIGINT:
-      return "SIGINT";
-    case SIGUSR1:
-      return "SIGUSR1";
-    case SIGUSR2:
-      return "SIGUSR2";
-    default:
-      return "signal " + std::to_string(sig);
-  }
-}
-}  // namespace
-
-// The handlers of kStopSignals for the lifetime of a simulation (the previous ones restored
-// after), installed when it is set up: a signal during the set-up stops the run after its
-// first step.
-class Simulation::SignalGuard {
- public:
-  explicit SignalGuard(bool on) : on_(on) {
-    if (!on_) return;
-    gSignal = 0;
-    struct sigaction a {};
-    a.sa_handler = onSignal;
-    sigemptyset(&a.sa_mask);
-    a.sa_flags = SA_RESTART;
-    for (size_t k = 0; k < std::size(kStopSignals); ++k) sigaction(kStopSignals[k], &a, &old_[k]);
-  }
-  // A run told to stop (a signal, the wall time limit) keeps ignoring the signals to its end:
-  // one more (a batch system or a user repeating it) while MPI_Finalize runs would otherwise
-  // end the rank by the default action, with 143 instead of 75.
-  ~SignalGuard() {
-    if (!on_) return;
-    struct sigaction ignore {};
-    ignore.sa_handler = SIG_IGN;
-    sigemptyset(&ignore.sa_mask);
-    const bool told = stopping_ || gSignal != 0;
-    for (size_t k = 0; k < std::size(kStopSignals); ++k)
-      sigaction(kStopSignals[k], told ? &ignore : &old_[k], nullptr);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-  void stopping() { stopping_ = true; }
-
- private:
-  bool on_, stopping_ = false;
-  struct sigaction old_[std::size(kStopSignals)]{};
-};
-
-namespace {
-// The checkpoint group of component k (names may hold any character but '/').
-std::string componentScope(size_t k, std::string name) {
-  std::replace(name.begin(), name.end(), '/', '_');
-  char b[16];
-  std::snprintf(b, sizeof b, "%02zu ", k);
-  return "components/" + std::string(b) + name;
-}
-}  // namespace
-
-bool registerSection(const std::string& name, const std::string& doc, std::function<Spec()> spec) {
-  Registry::instance().add({kSectionKind, name, doc, std::move(spec)});
-  return true;
-}
-
-Spec inputSpec() {
-  Spec s("A Shrike run.");
-  s.string("Title", "", "a title for the run, written to the outputs");
-  s.sublist("Mesh", meshSpec());
-  s.instances("Materials", "Material", "named materials, each selected by its Type");
-  s.instances("Parts", "Part", "named parts: a mesh block or generated items, with a material");
-  s.instances("Boundary Conditions", "Boundary Condition",
-              "named boundary conditions, each selected by its Type");
-  s.instances("Contacts", "Contact",
-              "named contact interfaces between parts, each selected by its Type");
-  s.instances("Monitors", "Monitor",
-              "named monitors, each selected by its Type: time-history columns measured on "
-              "the state (e.g. per-blade loads and deflections)");
-  s.sublist("Time", timeSpec(), true);
-  s.sublist("Output", outputSpec());
-  s.sublist("Checkpoint", checkpointSpec());
-  s.sublist("Limits", limitsSpec());
-  s.sublist("Parallel", MpiExchange::spec());
-  for (const auto& name : Registry::instance().names(kSectionKind))
-    s.sublist(name, Registry::instance().find(kSectionKind, name)->spec());
-  return s;
-}
-
-Params readInput(const std::string& file) {
-  const Comm& comm = Comm::world();
-  std::string text, error;
-  if (comm.root()) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-      error = file + ": cannot open the input file";
-    else if (std::filesystem::is_directory(file))
-      error = file + ": is a directory, not an input file";
-    else {
-      std::ostringstream s;
-      s << in.rdbuf();
-      text = s.str();
-    }
-  }
-  error = comm.broadcast(error);
-  if (!error.empty()) throw InputError(error);
-  text = comm.broadcast(text);
-  return validate(parseXml(text, file), inputSpec(), file);
-}
-
-struct Simulation::Outputs {
-  std::unique_ptr<Results> results;
-  std::unique_ptr<TimeHistory> history;
-  std::unique_ptr<Progress> progress;
-  std::vector<std::string> globalNames;
-  double interval = 0, historyInterval = 0, nextFrame = 0, nextHistory = 0;
-  std::string writeError;  // the first failed write (a fault then writes nothing more)
-  bool faulted = false;    // a non-finite global sum stopped the run (not checked again)
-  long long lastFrameStep = -1, lastHistoryStep = -1;
-  double lastFrameTime = -1e300;
-  // Checkpoints.
-  int checkpointSteps = 0, keep = 2;
-  double checkpointWall = 0, wallLimit = 0;  // s
-};
 
 Simulation::Simulation(const std::string& inputFile, RunOptions options)
     : options_(std::move(options)), started_(std::chrono::steady_clock::now()) {
@@ -273,7 +59,7 @@ void Simulation::setup() {
   const Comm& comm = Comm::world();
   const Params& in = model_.input;
   if (!options_.checkOnly && !signals_)
-    signals_ = std::make_unique<SignalGuard>(in.sublist("Checkpoint").boolean("On Signal"));
+    signals_ = std::make_unique<StopSignals>(in.sublist("Checkpoint").boolean("On Signal"));
 
   // Mesh: every rank reads it (the decomposition then chooses what each rank owns).
   std::string meshFile = in.sublist("Mesh").string("File");
@@ -469,139 +255,6 @@ void Simulation::setup() {
   if (!restart) output(true);
 }
 
-std::string Simulation::writeCheckpoint() {
-  const Comm& comm = Comm::world();
-  const std::string dir = checkpointDirectory();
-  const std::string file = checkpointName(dir, prefix_, model_.t.step);
-  const std::string tmp = file + ".tmp";
-  {
-    CheckpointFile f(tmp);
-    StateWriter& w = f.writer();
-    w.text("input", toXml(model_.input));
-    w.text("input file", model_.inputFile);
-    w.values("time", {model_.t.time, model_.t.dt, model_.t.dtPrev, double(model_.t.step),
-                      model_.t.dtStable});
-    w.values("outputs", {out_->nextFrame, out_->nextHistory, double(out_->lastFrameStep),
-                         double(out_->lastHistoryStep), out_->lastFrameTime});
-    std::string names;
-    for (const auto& c : scheduler_.components()) names += c->name() + "\n";
-    w.text("components", names);
-    saveModelState(w, model_);
-    if (scheduler_.exchange()) {
-      w.setScope("exchange");
-      scheduler_.exchange()->saveState(w);
-    }
-    const auto& cs = scheduler_.components();
-    for (size_t k = 0; k < cs.size(); ++k) {
-      w.setScope(componentScope(k, cs[k]->name()));
-      cs[k]->saveState(w, model_);
-    }
-    w.setScope("");
-    f.finish();
-  }
-  commitCheckpoint(tmp, file);
-  // Keep the newest K of this run's series; checkpoints after this step belong to a run that
-  // was continued from an earlier one and are superseded.
-  if (comm.root()) {
-    auto series = checkpointSeries(dir, prefix_);
-    std::vector<std::string> kept;
-    for (const auto& [step, path] : series) {
-      std::error_code ec;
-      if (step > model_.t.step)
-        std::filesystem::remove(path, ec);
-      else
-        kept.push_back(path);
-    }
-    for (size_t k = 0; k + size_t(out_->keep) < kept.size(); ++k) {
-      std::error_code ec;
-      std::filesystem::remove(kept[k], ec);
-    }
-    // A temporary of the series left by a run killed while writing (SIGKILL, a crash) never
-    // became a checkpoint: removed now that a complete one exists.
-    std::error_code ec;
-    const std::string head = prefix_ + ".ckpt.";
-    std::vector<std::filesystem::path> stale;
-    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
-      const std::string n = e.path().filename().string();
-      if (n.size() > head.size() + 7 && n.compare(0, head.size(), head) == 0 &&
-          n.compare(n.size() - 7, 7, ".h5.tmp") == 0)
-        stale.push_back(e.path());
-    }
-    for (const auto& path : stale) std::filesystem::remove(path, ec);
-  }
-  return file;
-}
-
-void Simulation::restore(const std::string& file) {
-  auto r = openCheckpoint(file);
-  std::string names;
-  for (const auto& c : scheduler_.components()) names += c->name() + "\n";
-  if (r->text("components") != names) {
-    std::string a = r->text("components"), b = names;
-    std::replace(a.begin(), a.end(), '\n', ';'), std::replace(b.begin(), b.end(), '\n', ';');
-    r->fail("written by a run with the components '" + a + "', the input makes '" + b +
-            "': another model");
-  }
-  loadModelState(*r, model_);
-  const auto& cs = scheduler_.components();
-  for (size_t k = 0; k < cs.size(); ++k) {
-    r->setScope(componentScope(k, cs[k]->name()));
-    cs[k]->loadState(*r, model_);
-  }
-  r->setScope("");
-  // On as many ranks as wrote it: every particle back on its rank and at its index, the
-  // exchange's regions as they were; the continued run is then the uninterrupted one, bitwise.
-  // On another number of ranks the next rebuild migrates the particles where they belong.
-  const Comm& comm = Comm::world();
-  const bool exact = r->ranks() == comm.size();
-  if (exact) {
-    auto& P = model_.particles;
-    auto placement = [&] {
-      auto g = Kokkos::create_mirror_view_and_copy(HostSpace(), P.gid);
-      std::vector<long long> keys(size_t(P.numOwned));
-      for (int i = 0; i < P.numOwned; ++i) keys[size_t(i)] = g(i);
-      r->setScope("model");
-      const std::vector<double> v = r->items("particles", "placement", keys, 2);
-      r->setScope("");
-      return v;
-    };
-    std::vector<double> v = placement();
-    std::vector<int> dest(size_t(P.numOwned));
-    for (int i = 0; i < P.numOwned; ++i) dest[size_t(i)] = int(v[2 * size_t(i)]);
-    scheduler_.placeParticles(model_, dest);
-    v = placement();
-    IntView perm("restart.perm", size_t(P.numOwned));
-    auto hp = Kokkos::create_mirror_view(perm);
-    std::vector<char> seen(size_t(P.numOwned), 0);
-    bool bad = false;
-    for (int i = 0; i < P.numOwned && !bad; ++i) {
-      const int at = int(v[2 * size_t(i) + 1]);
-      bad = at < 0 || at >= P.numOwned || seen[size_t(at)] || int(v[2 * size_t(i)]) != comm.rank();
-      if (!bad) seen[size_t(at)] = 1, hp(at) = i;
-    }
-    if (comm.anyAll(bad)) r->fail("malformed particle placement (damaged file)");
-    Kokkos::deep_copy(perm, hp);
-    P.permuteOwned(perm);
-    if (scheduler_.exchange()) {
-      r->setScope("exchange");
-      scheduler_.exchange()->loadState(*r);
-      r->setScope("");
-    }
-  }
-  const auto t = r->values("time");
-  const auto o = r->values("outputs");
-  if (t.size() != 5 || o.size() != 5) r->fail("malformed time-loop state");
-  model_.t.time = t[0], model_.t.dt = t[1], model_.t.dtPrev = t[2], model_.t.step = (long long)t[3];
-  model_.t.dtStable = t[4];
-  out_->nextFrame = o[0], out_->nextHistory = o[1];
-  out_->lastFrameStep = (long long)o[2], out_->lastHistoryStep = (long long)o[3];
-  out_->lastFrameTime = o[4];
-  scheduler_.restarted(exact);
-  if (Comm::world().root() && !options_.quiet)
-    std::cout << "restart from " << file << ": step " << model_.t.step << ", time " << model_.t.time
-              << " ms" << std::endl;
-}
-
 GlobalSums Simulation::sums() const {
   const Comm& comm = Comm::world();
   LocalSums l = scheduler_.localSums(model_);
@@ -724,19 +377,6 @@ std::string Simulation::onFault() {
 // A fault writes a last checkpoint after the last output frame (every rank is here: the fault
 // was agreed). The state may hold the non-finite value that stopped the run: it is for
 // inspection and for a restart with changed input, not for continuing as it is.
-std::string Simulation::writeFaultCheckpoint() {
-  // Not after a failed write (a full disk or a file-size limit): the checkpoint would fail the
-  // same way, and a parallel HDF5 write that fails mid-file leaves MPI-IO in a state that
-  // crashes at MPI_Finalize (seen with Open MPI's ompio under a file-size limit).
-  if (out_ && !out_->writeError.empty())
-    return "; no last checkpoint (the output could not be written)";
-  try {
-    return "; last checkpoint " + writeCheckpoint();
-  } catch (const std::exception& e) {
-    return std::string("; the last checkpoint could not be written: ") + e.what();
-  }
-}
-
 long long Simulation::run() {
   const Comm& comm = Comm::world();
   const Params time = model_.input.sublist("Time");
@@ -779,7 +419,8 @@ long long Simulation::run() {
       const double margin =
           2 * ((longestCheckpoint >= 0 ? longestCheckpoint : 0.05 * limit) + longestStep);
       std::vector<double> due = {
-          double(gSignal), comm.root() && out_->checkpointWall > 0 && wall >= nextWall ? 1.0 : 0.0,
+          double(StopSignals::received()),
+          comm.root() && out_->checkpointWall > 0 && wall >= nextWall ? 1.0 : 0.0,
           comm.root() && limit > 0 && elapsed + margin >= limit ? 1.0 : 0.0};
       comm.maxAll(due);
       // A run that has just reached its end finishes instead (exit code 0).
@@ -797,7 +438,7 @@ long long Simulation::run() {
           std::ostringstream m;
           m << "shrike: stopped by ";
           if (sig != 0)
-            m << signalName(sig);
+            m << StopSignals::name(sig);
           else
             m << "the wall time limit (Checkpoint/Wall Time Limit = " << limit / 60 << " min; "
               << elapsed << " s elapsed, " << margin << " s kept for the checkpoint)";

@@ -6,19 +6,13 @@
 #include <memory>
 #include <string>
 
+#include "core/InputSections.hpp"
 #include "core/Model.hpp"
 #include "core/Scheduler.hpp"
 
 namespace shrike {
 
-// The Spec of the whole input file: core's sections plus every registered "Section".
-Spec inputSpec();
-
-// Reads `file` on rank 0, broadcasts it, parses and validates it on every rank.
-Params readInput(const std::string& file);
-
-// Registers a top-level input section (e.g. "SPH") that a module reads.
-bool registerSection(const std::string& name, const std::string& doc, std::function<Spec()> spec);
+class StopSignals;
 
 struct RunOptions {
   bool checkOnly = false;       // validate input and mesh, build the model, do not step
@@ -60,12 +54,11 @@ class Simulation {
   void restore(const std::string& file);  // the state of a checkpoint, after the model is built
   std::string onFault();                  // last frame and history row; what was written
   std::string writeFaultCheckpoint();     // the checkpoint writer's hook (issue 8)
-  struct Outputs;
-  class SignalGuard;
+  struct Outputs;                         // core/SimulationOutputs.hpp
   bool interrupted_ = false;
   RunOptions options_;
   std::chrono::steady_clock::time_point started_;  // the wall time limit counts from here
-  std::unique_ptr<SignalGuard> signals_;           // from setup() on
+  std::unique_ptr<StopSignals> signals_;           // from setup() on
   Model model_;
   Scheduler scheduler_;
   std::unique_ptr<Outputs> out_;

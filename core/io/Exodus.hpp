@@ -1,7 +1,9 @@
 // Exodus II mesh input and results output through the Exodus 6.02 C API. Reads classic and
 // netCDF-4 files; writes classic (64-bit offset) files with 8-byte reals and 32-bit integers.
 // Everything Exodus-specific (1-based numbering, library handles, error codes) stays in
-// Exodus.cpp, so the rest of the code only sees MeshData and shrike errors.
+// ExodusReader.cpp, ExodusWriter.cpp and their internal ExodusHeader (the checks before the
+// library opens a file) and ExodusLibrary (what both share of the library), so the rest of the
+// code only sees MeshData and shrike errors.
 #pragma once
 
 #include "core/MeshData.hpp"
