@@ -2,6 +2,7 @@ shrike_library(shrike_fem
   Module.cpp
   FeParts.cpp
   SolidPart.cpp
+  FeSolver.cpp
   SolidSolver.cpp
   ShellPart.cpp
   ShellSolver.cpp

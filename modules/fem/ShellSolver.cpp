@@ -495,12 +495,4 @@ void ShellSolver::afterPreload(Model& model) {
   hourglass_ = stored;
 }
 
-// Restart: this rank's share of the accumulated hourglass work.
-void ShellSolver::saveState(StateWriter& w, const Model&) const {
-  w.rankValues("hourglass", hourglass_.words());
-}
-void ShellSolver::loadState(const StateReader& r, Model&) {
-  hourglass_ = ExactSum::fromWords(r.rankValues("hourglass"));
-}
-
 }  // namespace shrike

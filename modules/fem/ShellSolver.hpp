@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "core/Component.hpp"
+#include "modules/fem/FeSolver.hpp"
 #include "modules/fem/Shell4.hpp"
 
 namespace shrike {
@@ -18,7 +18,7 @@ struct ShellOptions {
   double shearFactor = 5.0 / 6.0;  // transverse shear correction
 };
 
-class ShellSolver : public Component {
+class ShellSolver : public FeSolver {
  public:
   explicit ShellSolver(const ShellOptions& o) : opt_(o) {}
   std::string name() const override { return "FE shells"; }
@@ -27,19 +27,14 @@ class ShellSolver : public Component {
   double stableTimeStep(const Model& model) const override;
   std::string timeStepItem(const Model& model) const override;
   void addSums(const Model& model, LocalSums& s) const override;
-  void saveState(StateWriter& w, const Model& model) const override;
-  void loadState(const StateReader& r, Model& model) override;
   bool preload() const override { return true; }
   void afterPreload(Model& model) override;
 
   void computeForces(Model& model);
-  void addErodedSums(const Model& model, LocalSums& s) const;    // public: a kernel (STYLE.md)
-  double hourglassEnergy() const { return hourglass_.value(); }  // this rank's
+  void addErodedSums(const Model& model, LocalSums& s) const;  // public: a kernel (STYLE.md)
 
  private:
   ShellOptions opt_;
-  double dt_ = 1e30;    // element step of the current state (before the CFL factor)
-  ExactSum hourglass_;  // this rank's accumulated hourglass work
 };
 
 ShellSolver& shellSolver(Model& model);

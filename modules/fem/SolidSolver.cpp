@@ -571,12 +571,4 @@ void SolidSolver::afterPreload(Model& model) {
   hourglass_ = stored;
 }
 
-// Restart: this rank's share of the accumulated hourglass work.
-void SolidSolver::saveState(StateWriter& w, const Model&) const {
-  w.rankValues("hourglass", hourglass_.words());
-}
-void SolidSolver::loadState(const StateReader& r, Model&) {
-  hourglass_ = ExactSum::fromWords(r.rankValues("hourglass"));
-}
-
 }  // namespace shrike

@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "core/Component.hpp"
+#include "modules/fem/FeSolver.hpp"
 
 namespace shrike {
 
@@ -19,7 +19,7 @@ struct SolidOptions {
   double erosionStep = 0;  // erode elements whose step falls below this (ms); 0: never
 };
 
-class SolidSolver : public Component {
+class SolidSolver : public FeSolver {
  public:
   explicit SolidSolver(const SolidOptions& o) : opt_(o) {}
   std::string name() const override { return "FE solids"; }
@@ -30,20 +30,15 @@ class SolidSolver : public Component {
   double stableTimeStep(const Model& model) const override;
   std::string timeStepItem(const Model& model) const override;
   void addSums(const Model& model, LocalSums& s) const override;
-  void saveState(StateWriter& w, const Model& model) const override;
-  void loadState(const StateReader& r, Model& model) override;
   bool preload() const override { return true; }
   void afterPreload(Model& model) override;
 
   void computeRates(Model& model);
   void updateMaterials(Model& model);
   void computeForces(Model& model);
-  double hourglassEnergy() const { return hourglass_.value(); }  // this rank's
 
  private:
   SolidOptions opt_;
-  double dt_ = 1e30;    // element step of the current state (before the CFL factor)
-  ExactSum hourglass_;  // this rank's accumulated hourglass work
   // Per block: the volume gradient B_a at x^n (24 values per element), computed in the rates
   // phase and reused by the forces phase of the same step (the geometry does not change).
   std::vector<Hex8GradientView> gradient_;

@@ -25,6 +25,31 @@ void forPoints(const char* label, const MaterialPoints& pts, int id, const F& f)
       });
 }
 
+// An EOS evaluated by the functor F, whose field rho0 takes the material's reference density,
+// in the kernel `label` (evaluate) or once on the host (pointValue).
+template <class F>
+class FunctorEos : public Eos {
+ public:
+  void evaluate(const MaterialPoints& pts, int id) const override {
+    forPoints(label_, pts, id, functor());
+  }
+  void pointValue(double rho, double e, double& p, double& c) const override {
+    functor()(rho, e, p, c);
+  }
+
+ protected:
+  FunctorEos(const char* label, const F& f) : label_(label), f_(f) {}
+
+ private:
+  F functor() const {
+    F f = f_;
+    f.rho0 = rho0_;
+    return f;
+  }
+  const char* label_;
+  F f_;
+};
+
 // ---------------------------------------------------------------------- Mie-Gruneisen ---
 // theory.md eq. (21): the paper's form, compression and tension branches, mu = rho/rho0 - 1.
 struct MieGruneisenF {
@@ -51,7 +76,7 @@ struct MieGruneisenF {
   }
 };
 
-class MieGruneisen : public Eos {
+class MieGruneisen : public FunctorEos<MieGruneisenF> {
  public:
   static Spec spec() {
     Spec s;
@@ -65,22 +90,12 @@ class MieGruneisen : public Eos {
     return s;
   }
   explicit MieGruneisen(const Params& p)
-      : f_{0, p.real("C"), p.real("S1"), p.real("S2"), p.real("S3"), p.real("Gamma0"), p.real("A")},
+      : FunctorEos("shrike::eos_mie_gruneisen", {0, p.real("C"), p.real("S1"), p.real("S2"),
+                                                 p.real("S3"), p.real("Gamma0"), p.real("A")}),
         e0_(p.real("E0")) {}
-  void evaluate(const MaterialPoints& pts, int id) const override {
-    MieGruneisenF f = f_;
-    f.rho0 = rho0_;
-    forPoints("shrike::eos_mie_gruneisen", pts, id, f);
-  }
-  void pointValue(double rho, double e, double& p, double& c) const override {
-    MieGruneisenF f = f_;
-    f.rho0 = rho0_;
-    f(rho, e, p, c);
-  }
   double initialEnergy() const override { return e0_; }
 
  private:
-  MieGruneisenF f_;
   double e0_;
 };
 SHRIKE_REGISTER(Eos, MieGruneisen, "Mie-Gruneisen",
@@ -107,7 +122,7 @@ struct LinearPolynomialF {
   }
 };
 
-class LinearPolynomial : public Eos {
+class LinearPolynomial : public FunctorEos<LinearPolynomialF> {
  public:
   static Spec spec() {
     Spec s;
@@ -121,27 +136,9 @@ class LinearPolynomial : public Eos {
     return s;
   }
   explicit LinearPolynomial(const Params& p)
-      : f_{0,
-           p.real("C0"),
-           p.real("C1"),
-           p.real("C2"),
-           p.real("C3"),
-           p.real("C4"),
-           p.real("C5"),
-           p.real("C6")} {}
-  void evaluate(const MaterialPoints& pts, int id) const override {
-    auto f = f_;
-    f.rho0 = rho0_;
-    forPoints("shrike::eos_linear_polynomial", pts, id, f);
-  }
-  void pointValue(double rho, double e, double& p, double& c) const override {
-    auto f = f_;
-    f.rho0 = rho0_;
-    f(rho, e, p, c);
-  }
-
- private:
-  LinearPolynomialF f_;
+      : FunctorEos("shrike::eos_linear_polynomial",
+                   {0, p.real("C0"), p.real("C1"), p.real("C2"), p.real("C3"), p.real("C4"),
+                    p.real("C5"), p.real("C6")}) {}
 };
 SHRIKE_REGISTER(Eos, LinearPolynomial, "Linear Polynomial",
                 "p = C0 + C1 mu + C2 mu^2 + C3 mu^3 + (C4 + C5 mu + C6 mu^2) rho0 e, mu = "
@@ -160,7 +157,7 @@ struct TaitF {
   }
 };
 
-class Tait : public Eos {
+class Tait : public FunctorEos<TaitF> {
  public:
   static Spec spec() {
     Spec s;
@@ -170,20 +167,8 @@ class Tait : public Eos {
     return s;
   }
   explicit Tait(const Params& p)
-      : f_{0, p.real("Sound Speed"), p.real("Gamma"), p.real("Reference Pressure")} {}
-  void evaluate(const MaterialPoints& pts, int id) const override {
-    auto f = f_;
-    f.rho0 = rho0_;
-    forPoints("shrike::eos_tait", pts, id, f);
-  }
-  void pointValue(double rho, double e, double& p, double& c) const override {
-    auto f = f_;
-    f.rho0 = rho0_;
-    f(rho, e, p, c);
-  }
-
- private:
-  TaitF f_;
+      : FunctorEos("shrike::eos_tait",
+                   {0, p.real("Sound Speed"), p.real("Gamma"), p.real("Reference Pressure")}) {}
 };
 SHRIKE_REGISTER(Eos, Tait, "Tait",
                 "Weakly compressible liquid (water): p = rho0 c0^2/gamma ((rho/rho0)^gamma - 1) + "
