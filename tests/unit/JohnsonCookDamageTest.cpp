@@ -17,8 +17,6 @@
 //     (jc_damage_shell_*.xml), plane stress.
 #include <gtest/gtest.h>
 
-#include <exodusII.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +26,7 @@
 #include "core/Comm.hpp"
 #include "core/Simulation.hpp"
 #include "modules/materials/Material.hpp"
+#include "tests/unit/ExodusTestUtil.hpp"
 #include "tests/unit/SphVerificationUtil.hpp"
 
 using namespace shrike;
@@ -191,30 +190,7 @@ ElementRun runElement(const std::string& input, const std::string& dirName) {
   }
   if (c.root()) {
     // The last frame's DAMAGE, FAILED_POINTS and STATUS of the element.
-    const std::string file = sim.resultsFile();
-    int cpu = 8, io = 0;
-    float version = 0;
-    const int id = ex_open(file.c_str(), EX_READ, &cpu, &io, &version);
-    EXPECT_GE(id, 0) << file;
-    if (id >= 0) {
-      const int steps = int(ex_inquire_int(id, EX_INQ_TIME));
-      int nv = 0;
-      ex_get_variable_param(id, EX_ELEM_BLOCK, &nv);
-      std::vector<std::vector<char>> buf(size_t(nv), std::vector<char>(MAX_NAME_LENGTH + 1, '\0'));
-      std::vector<char*> names;
-      for (auto& b : buf) names.push_back(b.data());
-      if (nv > 0) ex_get_variable_names(id, EX_ELEM_BLOCK, nv, names.data());
-      for (const char* want : {"DAMAGE", "FAILED_POINTS", "STATUS"}) {
-        int index = -1;
-        for (int v = 0; v < nv; ++v)
-          if (std::string(names[size_t(v)]) == want) index = v + 1;
-        EXPECT_GT(index, 0) << "no element variable " << want << " in " << file;
-        double val = -1;
-        if (index > 0) ex_get_var(id, steps, EX_ELEM_BLOCK, index, 1, 1, &val);
-        r.exodus.push_back(val);
-      }
-      ex_close(id);
-    }
+    r.exodus = lastFrameElementValues(sim.resultsFile(), {"DAMAGE", "FAILED_POINTS", "STATUS"});
   }
   return r;
 }

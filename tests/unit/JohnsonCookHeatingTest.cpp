@@ -9,8 +9,6 @@
 // the path. Checked on the element's fields and on the TEMPERATURE of the last results frame.
 #include <gtest/gtest.h>
 
-#include <exodusII.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +17,7 @@
 
 #include "core/Comm.hpp"
 #include "core/Simulation.hpp"
+#include "tests/unit/ExodusTestUtil.hpp"
 #include "tests/unit/SphVerificationUtil.hpp"
 
 using namespace shrike;
@@ -57,29 +56,8 @@ Heated shear(const std::string& kind) {
   }
   h.ep = c.maxAll(ep), h.T = c.maxAll(T), h.q = c.maxAll(q);
   if (c.root()) {
-    const std::string file = sim.resultsFile();
-    int cpu = 8, io = 0;
-    float version = 0;
-    const int id = ex_open(file.c_str(), EX_READ, &cpu, &io, &version);
-    EXPECT_GE(id, 0) << file;
-    if (id >= 0) {
-      const int steps = int(ex_inquire_int(id, EX_INQ_TIME));
-      int nv = 0;
-      ex_get_variable_param(id, EX_ELEM_BLOCK, &nv);
-      std::vector<std::vector<char>> buf(size_t(nv), std::vector<char>(MAX_NAME_LENGTH + 1, '\0'));
-      std::vector<char*> names;
-      for (auto& b : buf) names.push_back(b.data());
-      if (nv > 0) ex_get_variable_names(id, EX_ELEM_BLOCK, nv, names.data());
-      for (const auto& [want, out] : {std::make_pair("TEMPERATURE", &h.exodusT),
-                                      std::make_pair("PLASTIC_STRAIN", &h.exodusEp)}) {
-        int index = -1;
-        for (int v = 0; v < nv; ++v)
-          if (std::string(names[size_t(v)]) == want) index = v + 1;
-        EXPECT_GT(index, 0) << "no element variable " << want << " in " << file;
-        if (index > 0) ex_get_var(id, steps, EX_ELEM_BLOCK, index, 1, 1, out);
-      }
-      ex_close(id);
-    }
+    const auto v = lastFrameElementValues(sim.resultsFile(), {"TEMPERATURE", "PLASTIC_STRAIN"});
+    h.exodusT = v[0], h.exodusEp = v[1];
   }
   return h;
 }
