@@ -175,7 +175,6 @@ void returnMapping(const MaterialPoints& pts, int id, double dt, double G, const
   auto D = pts.D;
   auto W = pts.W;
   auto ep = pts.epsp;
-  auto e = pts.e;
   auto p = pts.p;
   auto dmg = pts.damage;
   auto rho = pts.rho;
